@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(tauex VERSION 0.1.0 DESCRIPTION "Minimum-energy exploration server for articulated robots"
+        LANGUAGES CXX)
+
+# Simbody 3.7's headers do not compile as C++20 with g++ 12.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAUEX_BUILD_TESTS "Build the unit, contract and end-to-end tests" ON)
+option(TAUEX_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
+option(TAUEX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(TAUEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(engine/cmake/Dependencies.cmake)
+include(engine/cmake/TauexTargets.cmake)
+
+add_subdirectory(engine)
+add_subdirectory(server)
+if(TAUEX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,35 @@
+# Engine modules, one static library each. The links below are the architecture diagram
+# (docs/architecture.md): every module depends only on the ones listed after DEPENDS.
+
+find_package(Git QUIET)
+set(TAUEX_GIT_REVISION "unknown")
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE TAUEX_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET)
+  if(NOT TAUEX_GIT_REVISION)
+    set(TAUEX_GIT_REVISION "unknown")
+  endif()
+endif()
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/tauex/core/version.hpp @ONLY)
+
+tauex_add_module(core
+  SOURCES src/core/types.cpp src/core/error.cpp src/core/random.cpp src/core/params.cpp
+  DEPENDS Eigen3::Eigen Threads::Threads)
+target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
+
+tauex_add_module(robot
+  SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp
+  DEPENDS tauex::core)
+
+tauex_add_module(geometry
+  SOURCES src/geometry/scene.cpp src/geometry/mesh_io.cpp src/geometry/volume.cpp
+  DEPENDS tauex::core
+  PRIVATE_DEPENDS CGAL::CGAL)
+
+tauex_add_module(io
+  SOURCES src/io/json_reader.cpp src/io/json_util.cpp src/io/robot_io.cpp src/io/scene_io.cpp
+          src/io/catalog.cpp
+  DEPENDS tauex::robot tauex::geometry nlohmann_json::nlohmann_json)
+target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

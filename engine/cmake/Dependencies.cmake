@@ -1,0 +1,46 @@
+# Finds every dependency from Debian 12's packages and gives each one an imported target.
+# Packages that only set variables (OMPL, LEMON) are wrapped here, in one place.
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Simbody 3.7 REQUIRED)
+find_package(octomap 1.9 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(Threads REQUIRED)
+
+find_package(lemon REQUIRED)
+if(NOT TARGET tauex_lemon)
+  add_library(tauex_lemon INTERFACE IMPORTED GLOBAL)
+  target_include_directories(tauex_lemon SYSTEM INTERFACE ${LEMON_INCLUDE_DIRS})
+  target_link_libraries(tauex_lemon INTERFACE ${LEMON_LIBRARIES})
+  # LEMON 1.3.1's headers use the 'register' keyword, removed in C++17.
+  target_compile_options(tauex_lemon INTERFACE -Wno-register)
+endif()
+
+find_package(ompl 1.5 QUIET)
+if(ompl_FOUND OR OMPL_FOUND)
+  add_library(tauex_ompl INTERFACE IMPORTED GLOBAL)
+  target_include_directories(tauex_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(tauex_ompl INTERFACE ${OMPL_LIBRARIES})
+  set(TAUEX_HAVE_OMPL ON)
+else()
+  message(STATUS "OMPL not found: the OMPL peer benchmark is not built")
+  set(TAUEX_HAVE_OMPL OFF)
+endif()
+
+if(NOT TARGET tauex_simbody)
+  add_library(tauex_simbody INTERFACE IMPORTED GLOBAL)
+  target_include_directories(tauex_simbody SYSTEM INTERFACE ${Simbody_INCLUDE_DIR})
+  target_link_libraries(tauex_simbody INTERFACE ${Simbody_LIBRARIES})
+endif()
+
+if(TAUEX_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+endif()
+if(TAUEX_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tauex/geometry/scene.hpp"
+
+namespace tauex::io {
+
+/// Builds a validated scene from its JSON description (format: api/schemas/scene.schema.json).
+/// Mesh files are resolved against `base_dir`; mesh obstacles must be closed triangle meshes.
+/// \throws tauex::Error (invalid_scene) naming the JSON path of the bad field.
+geometry::Scene sceneFromJson(const nlohmann::json& j, const std::string& base_dir);
+
+/// Loads a scene file; errors are prefixed with the file name.
+geometry::Scene loadScene(const std::string& path);
+
+/// The scene as JSON in the format it is read from (meshes by file name, plus their triangles
+/// under "mesh" so a browser can draw them without the file).
+nlohmann::json sceneToJson(const geometry::Scene& scene, bool include_mesh_data = true);
+
+}  // namespace tauex::io

@@ -1,0 +1,112 @@
+#include "tauex/io/catalog.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
+#include "tauex/core/error.hpp"
+#include "tauex/io/json_util.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "tauex/io/scene_io.hpp"
+
+#ifndef TAUEX_SCENES_DIR
+#define TAUEX_SCENES_DIR "scenes"
+#endif
+
+namespace tauex::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<fs::path> jsonFiles(const fs::path& dir) {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+template <typename Map>
+std::string knownIds(const Map& m) {
+  std::string s;
+  for (const auto& [id, unused] : m) s += (s.empty() ? "" : ", ") + id;
+  return s.empty() ? "none" : s;
+}
+}  // namespace
+
+std::string Catalog::defaultDir() {
+  const char* env = std::getenv("TAUEX_SCENES_DIR");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string(TAUEX_SCENES_DIR);
+}
+
+Catalog Catalog::load(const std::string& dir) {
+  TAUEX_CHECK(fs::is_directory(dir), ErrorCode::kIoError, dir, "scenes directory not found");
+  Catalog c;
+  for (const auto& f : jsonFiles(fs::path(dir) / "robots")) c.addRobot(loadRobot(f.string()));
+  for (const auto& f : jsonFiles(dir)) {
+    const std::string file = f.string();
+    geometry::Scene s = loadScene(file);
+    withFileContext(file, [&] {
+      c.addScene(std::move(s), file, true);
+      return 0;
+    });
+  }
+  return c;
+}
+
+std::shared_ptr<const robot::RobotModel> Catalog::robot(const std::string& id) const {
+  const auto it = robots_.find(id);
+  TAUEX_CHECK(it != robots_.end(), ErrorCode::kUnknownRobot, "robot",
+              "no robot '" + id + "' (known: " + knownIds(robots_) + ")");
+  return it->second;
+}
+
+const SceneEntry& Catalog::scene(const std::string& id) const {
+  const auto it = scenes_.find(id);
+  TAUEX_CHECK(it != scenes_.end(), ErrorCode::kUnknownScene, "scene",
+              "no scene '" + id + "' (known: " + knownIds(scenes_) + ")");
+  return it->second;
+}
+
+std::vector<std::shared_ptr<const robot::RobotModel>> Catalog::robots() const {
+  std::vector<std::shared_ptr<const robot::RobotModel>> out;
+  for (const auto& [id, r] : robots_) out.push_back(r);
+  return out;
+}
+
+std::vector<SceneEntry> Catalog::scenes() const {
+  std::vector<SceneEntry> out;
+  for (const auto& [id, s] : scenes_) out.push_back(s);
+  return out;
+}
+
+void Catalog::addRobot(robot::RobotModel model) {
+  const std::string id = model.id();
+  robots_[id] = std::make_shared<const robot::RobotModel>(std::move(model));
+}
+
+void Catalog::addScene(geometry::Scene scene, std::string file, bool builtin) {
+  const auto it = robots_.find(scene.robot);
+  TAUEX_CHECK(it != robots_.end(), ErrorCode::kInvalidScene, "robot",
+              "no robot '" + scene.robot + "' (known: " + knownIds(robots_) + ")");
+  checkSceneForRobot(scene, *it->second);
+  const std::string id = scene.id;
+  scenes_[id] = SceneEntry{std::make_shared<const geometry::Scene>(std::move(scene)),
+                           std::move(file), builtin};
+}
+
+void checkSceneForRobot(geometry::Scene& scene, const robot::RobotModel& model) {
+  if (scene.start.empty())
+    scene.start.assign(model.home().data(), model.home().data() + model.dof());
+  const VecX q =
+      Eigen::Map<const VecX>(scene.start.data(), static_cast<Eigen::Index>(scene.start.size()));
+  model.checkConfiguration(q, "start", ErrorCode::kInvalidScene);
+  if (scene.safe_region.radius <= 0) {
+    scene.safe_region.center = scene.X_WB.translation();
+    scene.safe_region.radius = model.safeRegionRadius();
+  }
+}
+
+}  // namespace tauex::io

@@ -1,0 +1,180 @@
+#include "tauex/io/json_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace tauex::io {
+
+using nlohmann::json;
+
+JsonReader::JsonReader(const json& value, std::string path, ErrorCode code)
+    : value_(value), path_(std::move(path)), code_(code) {
+  TAUEX_CHECK(value_.is_object(), code_, path_.empty() ? "(root)" : path_,
+              std::string("expected an object, got ") + value_.type_name());
+}
+
+std::string JsonReader::pathOf(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool JsonReader::has(const std::string& key) const {
+  return value_.contains(key) && !value_.at(key).is_null();
+}
+
+const json& JsonReader::get(const std::string& key) {
+  read_.insert(key);
+  TAUEX_CHECK(value_.contains(key), code_, pathOf(key), "is required");
+  return value_.at(key);
+}
+
+const json& JsonReader::raw(const std::string& key) {
+  return get(key);
+}
+
+namespace {
+double asNumber(const json& v, const std::string& where, ErrorCode code) {
+  TAUEX_CHECK(v.is_number(), code, where, std::string("must be a number, got ") + v.type_name());
+  const double d = v.get<double>();
+  TAUEX_CHECK(std::isfinite(d), code, where, "must be finite");
+  return d;
+}
+}  // namespace
+
+double JsonReader::number(const std::string& key) {
+  return asNumber(get(key), pathOf(key), code_);
+}
+
+double JsonReader::number(const std::string& key, double fallback) {
+  read_.insert(key);
+  return has(key) ? number(key) : fallback;
+}
+
+long long JsonReader::integer(const std::string& key) {
+  const json& v = get(key);
+  TAUEX_CHECK(
+      v.is_number_integer() || (v.is_number() && v.get<double>() == std::floor(v.get<double>())),
+      code_, pathOf(key), std::string("must be an integer, got ") + v.type_name());
+  return v.get<long long>();
+}
+
+long long JsonReader::integer(const std::string& key, long long fallback) {
+  read_.insert(key);
+  return has(key) ? integer(key) : fallback;
+}
+
+bool JsonReader::boolean(const std::string& key, bool fallback) {
+  read_.insert(key);
+  if (!has(key)) return fallback;
+  const json& v = value_.at(key);
+  TAUEX_CHECK(v.is_boolean(), code_, pathOf(key),
+              std::string("must be true or false, got ") + v.type_name());
+  return v.get<bool>();
+}
+
+std::string JsonReader::string(const std::string& key) {
+  const json& v = get(key);
+  TAUEX_CHECK(v.is_string(), code_, pathOf(key),
+              std::string("must be a string, got ") + v.type_name());
+  return v.get<std::string>();
+}
+
+std::string JsonReader::string(const std::string& key, const std::string& fallback) {
+  read_.insert(key);
+  return has(key) ? string(key) : fallback;
+}
+
+std::vector<double> JsonReader::numbers(const std::string& key) {
+  const json& v = get(key);
+  TAUEX_CHECK(v.is_array(), code_, pathOf(key),
+              std::string("must be an array of numbers, got ") + v.type_name());
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.push_back(asNumber(v[i], pathOf(key) + "[" + std::to_string(i) + "]", code_));
+  }
+  return out;
+}
+
+Vec3 JsonReader::vec3(const std::string& key) {
+  const std::vector<double> v = numbers(key);
+  TAUEX_CHECK(v.size() == 3, code_, pathOf(key),
+              "must have 3 numbers, got " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+Vec3 JsonReader::vec3(const std::string& key, const Vec3& fallback) {
+  read_.insert(key);
+  return has(key) ? vec3(key) : fallback;
+}
+
+Pose JsonReader::pose(const std::string& key) {
+  read_.insert(key);
+  if (!has(key)) return Pose::Identity();
+  JsonReader p = object(key);
+  const Vec3 xyz = p.vec3("xyz", Vec3::Zero());
+  const Vec3 rpy = p.vec3("rpy", Vec3::Zero());
+  p.finish();
+  return poseFromXyzRpy(xyz, rpy);
+}
+
+JsonReader JsonReader::object(const std::string& key) {
+  return JsonReader(get(key), pathOf(key), code_);
+}
+
+std::vector<std::pair<const json*, std::string>> JsonReader::array(const std::string& key) {
+  const json& v = get(key);
+  TAUEX_CHECK(v.is_array(), code_, pathOf(key),
+              std::string("must be an array, got ") + v.type_name());
+  std::vector<std::pair<const json*, std::string>> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out.emplace_back(&v[i], pathOf(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void JsonReader::finish() const {
+  for (const auto& [key, unused] : value_.items()) {
+    TAUEX_CHECK(read_.count(key) > 0, code_, pathOf(key), "unknown key");
+  }
+}
+
+json parseJson(const std::string& text, const std::string& where) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    std::string msg = e.what();
+    const auto pos = msg.find("] ");
+    if (pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw Error(ErrorCode::kParseError, where, "not valid JSON: " + msg);
+  }
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  TAUEX_CHECK(in.good(), ErrorCode::kIoError, path, "cannot open file for reading");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+json readJsonFile(const std::string& path) {
+  return parseJson(readTextFile(path), path);
+}
+
+void writeTextFile(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    TAUEX_CHECK(out.good(), ErrorCode::kIoError, path, "cannot open file for writing");
+    out << text;
+    out.flush();
+    TAUEX_CHECK(out.good(), ErrorCode::kIoError, path, "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, path, "cannot rename temp file: " + ec.message());
+}
+
+}  // namespace tauex::io

@@ -1,0 +1,15 @@
+# The `tauex` executable: command-line interface (and, later, the HTTP/WebSocket server).
+
+add_library(tauex_cli STATIC
+  src/cli/args.cpp
+  src/cli/commands.cpp
+  src/cli/output.cpp
+  src/cli/cmd_robots.cpp
+  src/cli/cmd_scenes.cpp)
+target_include_directories(tauex_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tauex_cli PUBLIC tauex::io)
+tauex_apply_options(tauex_cli)
+
+add_executable(tauex src/main.cpp)
+target_link_libraries(tauex PRIVATE tauex_cli)
+tauex_apply_options(tauex)

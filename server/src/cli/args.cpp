@@ -1,0 +1,60 @@
+#include "cli/args.hpp"
+
+#include <cstdlib>
+
+#include "tauex/core/error.hpp"
+
+namespace tauex::cli {
+
+Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
+           const std::set<std::string>& flags) {
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (a.size() > 2 && a.rfind("--", 0) == 0) {
+      std::string name = a.substr(2);
+      std::optional<std::string> inline_value;
+      const auto eq = name.find('=');
+      if (eq != std::string::npos) {
+        inline_value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+      }
+      if (flags.count(name) > 0 && !inline_value) {
+        flags_.insert(name);
+      } else if (value_options.count(name) > 0) {
+        if (inline_value) {
+          options_[name] = *inline_value;
+        } else {
+          TAUEX_CHECK(i + 1 < argv.size(), ErrorCode::kInvalidArgument, "--" + name,
+                      "expects a value");
+          options_[name] = argv[++i];
+        }
+      } else {
+        throw Error(ErrorCode::kInvalidArgument, "--" + name, "unknown option (see --help)");
+      }
+    } else {
+      positionals_.push_back(a);
+    }
+  }
+}
+
+std::optional<std::string> Args::option(const std::string& name) const {
+  const auto it = options_.find(name);
+  if (it == options_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Args::option(const std::string& name, const std::string& fallback) const {
+  return option(name).value_or(fallback);
+}
+
+std::optional<double> Args::number(const std::string& name) const {
+  const auto v = option(name);
+  if (!v) return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(v->c_str(), &end);
+  TAUEX_CHECK(end != v->c_str() && *end == '\0', ErrorCode::kInvalidArgument, "--" + name,
+              "'" + *v + "' is not a number");
+  return d;
+}
+
+}  // namespace tauex::cli

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace tauex::cli {
+
+/// Command-line arguments of one subcommand: positionals in order, `--name value` options and
+/// `--flag` switches. Declared options are the only ones accepted, so a typo is an error that
+/// names the option.
+class Args {
+ public:
+  /// \param argv the arguments after the subcommand name.
+  /// \param value_options options that take a value (without "--").
+  /// \param flags switches without a value (without "--").
+  /// \throws tauex::Error (invalid_argument) for an undeclared option or a missing value.
+  Args(const std::vector<std::string>& argv, const std::set<std::string>& value_options,
+       const std::set<std::string>& flags);
+
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  bool flag(const std::string& name) const { return flags_.count(name) > 0; }
+  std::optional<std::string> option(const std::string& name) const;
+  std::string option(const std::string& name, const std::string& fallback) const;
+  /// A numeric option; throws naming the option if it is not a number.
+  std::optional<double> number(const std::string& name) const;
+
+ private:
+  std::vector<std::string> positionals_;
+  std::set<std::string> flags_;
+  std::map<std::string, std::string> options_;
+};
+
+/// One subcommand of `tauex`.
+struct Command {
+  std::string name;
+  std::string summary;  ///< one line for `tauex --help`
+  std::string usage;    ///< full help text for `tauex NAME --help`
+  int (*run)(const std::vector<std::string>& argv);
+};
+
+/// All subcommands, in the order `tauex --help` lists them.
+const std::vector<Command>& commands();
+
+Command robotsCommand();
+Command scenesCommand();
+
+}  // namespace tauex::cli

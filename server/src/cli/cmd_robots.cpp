@@ -1,0 +1,103 @@
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/output.hpp"
+
+#include "tauex/core/error.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/io/robot_io.hpp"
+
+namespace tauex::cli {
+namespace {
+
+constexpr const char* kUsage = R"(usage: tauex robots list [--json] [--scenes-dir DIR]
+       tauex robots show ID [--json] [--scenes-dir DIR]
+
+List the robots tauex knows, or show one: joints with limits, links with mass, the tool
+frame and the wrist sensor.
+
+  --json            print JSON instead of a table
+  --scenes-dir DIR  where robots/ and scenes live (default: the built-in scenes directory,
+                    or $TAUEX_SCENES_DIR)
+)";
+
+void printRobot(const robot::RobotModel& m) {
+  std::cout << m.id() << " — " << m.name() << "\n";
+  if (!m.description().empty()) std::cout << m.description() << "\n";
+  std::cout << "\n"
+            << m.numJoints() << " joints, " << m.dof() << " planning degrees of freedom\n\n";
+  Table t({"joint", "link", "parent", "axis", "limits [rad]", "v_max [rad/s]", "tau_max [N·m]",
+           "mass [kg]", "fixed"});
+  for (const auto& j : m.joints()) {
+    const std::string parent =
+        j.parent < 0 ? "base" : m.joints()[static_cast<std::size_t>(j.parent)].link_name;
+    t.addRow({j.name, j.link_name, parent,
+              fixed(j.axis.x(), 0) + "," + fixed(j.axis.y(), 0) + "," + fixed(j.axis.z(), 0),
+              "[" + fixed(j.position_min, 2) + ", " + fixed(j.position_max, 2) + "]",
+              fixed(j.velocity_max, 1), fixed(j.torque_max, 1), fixed(j.inertia.mass, 2),
+              j.fixed ? "yes" : ""});
+  }
+  t.print(std::cout);
+  const auto& s = m.sensor();
+  std::cout << "\nsensor: " << s.rows << "x" << s.cols << " depth readings, fov "
+            << fixed(s.fov_horizontal, 2) << " x " << fixed(s.fov_vertical, 2) << " rad, range "
+            << fixed(s.min_range, 2) << "–" << fixed(s.max_range, 2) << " m, on link "
+            << m.joints()[static_cast<std::size_t>(s.mount.joint)].link_name << "\n";
+  std::cout << "home: [";
+  for (int i = 0; i < m.dof(); ++i) std::cout << (i ? ", " : "") << fixed(m.home()[i], 3);
+  std::cout << "] rad\n";
+}
+
+int run(const std::vector<std::string>& argv) {
+  const Args args(argv, {"scenes-dir"}, {"json", "help"});
+  if (args.flag("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const auto& pos = args.positionals();
+  TAUEX_CHECK(!pos.empty(), ErrorCode::kInvalidArgument, "robots",
+              "expected 'list' or 'show ID' (see tauex robots --help)");
+  const io::Catalog catalog =
+      io::Catalog::load(args.option("scenes-dir", io::Catalog::defaultDir()));
+  if (pos[0] == "list") {
+    if (args.flag("json")) {
+      nlohmann::json out = nlohmann::json::array();
+      for (const auto& r : catalog.robots()) {
+        out.push_back({{"id", r->id()},
+                       {"name", r->name()},
+                       {"dof", r->dof()},
+                       {"joints", r->numJoints()},
+                       {"description", r->description()}});
+      }
+      std::cout << out.dump(2) << "\n";
+      return 0;
+    }
+    Table t({"id", "dof", "joints", "name"});
+    for (const auto& r : catalog.robots()) {
+      t.addRow({r->id(), std::to_string(r->dof()), std::to_string(r->numJoints()), r->name()});
+    }
+    t.print(std::cout);
+    return 0;
+  }
+  if (pos[0] == "show") {
+    TAUEX_CHECK(pos.size() == 2, ErrorCode::kInvalidArgument, "robots show",
+                "expected one robot id");
+    const auto robot = catalog.robot(pos[1]);
+    if (args.flag("json")) {
+      std::cout << io::robotToJson(*robot).dump(2) << "\n";
+    } else {
+      printRobot(*robot);
+    }
+    return 0;
+  }
+  throw Error(ErrorCode::kInvalidArgument, "robots",
+              "unknown action '" + pos[0] + "' (list, show)");
+}
+
+}  // namespace
+
+Command robotsCommand() {
+  return {"robots", "list the robots, or show one", kUsage, &run};
+}
+
+}  // namespace tauex::cli

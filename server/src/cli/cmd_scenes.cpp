@@ -1,0 +1,214 @@
+#include <filesystem>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/output.hpp"
+
+#include "tauex/core/error.hpp"
+#include "tauex/geometry/volume.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/io/json_reader.hpp"
+#include "tauex/io/json_util.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "tauex/io/scene_io.hpp"
+
+namespace tauex::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kUsage = R"(usage: tauex scenes list [--json] [--scenes-dir DIR]
+       tauex scenes show ID [--json] [--scenes-dir DIR]
+       tauex scenes validate [FILE|DIR ...] [--json] [--scenes-dir DIR]
+
+List the scenes with their workspace and free volume, show one, or validate scene and robot
+files. `validate` checks every JSON file given (directories recursively; default: the scenes
+directory): robots (files with "joints") and scenes, each scene against its robot. Each error
+names the file and the JSON path of the bad field; the exit status is 1 if any file fails.
+
+  --json            print JSON instead of text
+  --scenes-dir DIR  where robots/ and scenes live (default: the built-in scenes directory,
+                    or $TAUEX_SCENES_DIR)
+)";
+
+nlohmann::json volumesJson(const geometry::SceneVolumes& v) {
+  return {{"workspace_m3", v.workspace},
+          {"free_m3", v.free},
+          {"occupied_m3", v.occupied},
+          {"resolution_m", v.resolution}};
+}
+
+int list(const io::Catalog& catalog, bool json) {
+  nlohmann::json out = nlohmann::json::array();
+  Table t({"id", "robot", "obstacles", "workspace [m³]", "free [m³]", "occupied [m³]", "name"});
+  for (const auto& e : catalog.scenes()) {
+    const auto& s = *e.scene;
+    const geometry::SceneVolumes v = geometry::sceneVolumes(s);
+    out.push_back({{"id", s.id},
+                   {"name", s.name},
+                   {"robot", s.robot},
+                   {"obstacles", s.obstacles.size()},
+                   {"volumes", volumesJson(v)},
+                   {"description", s.description}});
+    t.addRow({s.id, s.robot, std::to_string(s.obstacles.size()), fixed(v.workspace, 3),
+              fixed(v.free, 3), fixed(v.occupied, 3), s.name});
+  }
+  if (json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    t.print(std::cout);
+  }
+  return 0;
+}
+
+int show(const io::Catalog& catalog, const std::string& id, bool json) {
+  const auto& s = *catalog.scene(id).scene;
+  if (json) {
+    std::cout << io::sceneToJson(s, false).dump(2) << "\n";
+    return 0;
+  }
+  const geometry::SceneVolumes v = geometry::sceneVolumes(s);
+  std::cout << s.id << " — " << s.name << "\n" << s.description << "\n\n";
+  std::cout << "robot " << s.robot << ", workspace " << fixed(v.workspace, 3) << " m³, free "
+            << fixed(v.free, 3) << " m³ (grid " << v.resolution
+            << " m), safe region r = " << fixed(s.safe_region.radius, 2) << " m\n\n";
+  Table t({"#", "type", "name", "at [m]", "size"});
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const auto& o = s.obstacles[i];
+    const Vec3 p = o.X_WO.translation();
+    std::string size;
+    switch (o.type) {
+      case geometry::ShapeType::kBox:
+        size = fixed(o.size.x(), 2) + " x " + fixed(o.size.y(), 2) + " x " + fixed(o.size.z(), 2);
+        break;
+      case geometry::ShapeType::kSphere: size = "r " + fixed(o.radius, 2); break;
+      case geometry::ShapeType::kCylinder:
+      case geometry::ShapeType::kCapsule:
+        size = "r " + fixed(o.radius, 2) + ", l " + fixed(o.length, 2);
+        break;
+      case geometry::ShapeType::kMesh:
+        size = o.mesh_file + " (" + std::to_string(o.mesh.triangles.size()) + " triangles)";
+        break;
+    }
+    t.addRow({std::to_string(i), geometry::shapeTypeName(o.type), o.name,
+              fixed(p.x(), 2) + ", " + fixed(p.y(), 2) + ", " + fixed(p.z(), 2), size});
+  }
+  t.print(std::cout);
+  return 0;
+}
+
+void collect(const fs::path& p, std::vector<fs::path>& files) {
+  if (fs::is_directory(p)) {
+    for (const auto& e : fs::recursive_directory_iterator(p)) {
+      if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
+    }
+  } else {
+    files.push_back(p);
+  }
+}
+
+int validate(const std::vector<std::string>& targets, const std::string& scenes_dir, bool json) {
+  std::vector<fs::path> files;
+  for (const auto& t : targets) collect(t, files);
+  if (targets.empty()) collect(scenes_dir, files);
+  std::sort(files.begin(), files.end());
+  TAUEX_CHECK(!files.empty(), ErrorCode::kInvalidArgument, "validate", "no JSON files found");
+
+  // Robots first, so scenes can be checked against robots given alongside them.
+  io::Catalog catalog = io::Catalog::load(scenes_dir);
+  struct Outcome {
+    std::string file, kind, code, where, message;
+  };
+  std::vector<Outcome> outcomes;
+  std::vector<std::pair<fs::path, nlohmann::json>> scenes;
+  for (const auto& f : files) {
+    Outcome o{f.string(), "", "", "", ""};
+    try {
+      const nlohmann::json j = io::readJsonFile(f.string());
+      if (j.is_object() && j.contains("joints")) {
+        o.kind = "robot";
+        catalog.addRobot(io::withFileContext(f.string(), [&] {
+          return io::robotFromJson(j);
+        }));
+        outcomes.push_back(o);
+      } else {
+        scenes.emplace_back(f, j);
+      }
+    } catch (const Error& e) {
+      o.kind = "robot";
+      o.code = e.codeName();
+      o.where = e.where();
+      o.message = e.detail();
+      outcomes.push_back(o);
+    }
+  }
+  for (const auto& [f, j] : scenes) {
+    Outcome o{f.string(), "scene", "", "", ""};
+    try {
+      io::withFileContext(f.string(), [&] {
+        const std::string dir = f.parent_path().empty() ? "." : f.parent_path().string();
+        geometry::Scene s = io::sceneFromJson(j, dir);
+        catalog.addScene(std::move(s), f.string());
+        return 0;
+      });
+    } catch (const Error& e) {
+      o.code = e.codeName();
+      o.where = e.where();
+      o.message = e.detail();
+    }
+    outcomes.push_back(o);
+  }
+  int failures = 0;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& o : outcomes) {
+    const bool ok = o.code.empty();
+    failures += ok ? 0 : 1;
+    if (json) {
+      nlohmann::json r = {{"file", o.file}, {"kind", o.kind}, {"valid", ok}};
+      if (!ok) r["error"] = {{"code", o.code}, {"where", o.where}, {"message", o.message}};
+      out.push_back(r);
+    } else if (ok) {
+      std::cout << "ok    " << o.kind << "  " << o.file << "\n";
+    } else {
+      std::cerr << "FAIL  " << o.where << ": " << o.message << " [" << o.code << "]\n";
+    }
+  }
+  if (json) std::cout << out.dump(2) << "\n";
+  if (!json) {
+    std::cout << outcomes.size() - static_cast<std::size_t>(failures) << " valid, " << failures
+              << " invalid\n";
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+int run(const std::vector<std::string>& argv) {
+  const Args args(argv, {"scenes-dir"}, {"json", "help"});
+  if (args.flag("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const auto& pos = args.positionals();
+  TAUEX_CHECK(!pos.empty(), ErrorCode::kInvalidArgument, "scenes",
+              "expected 'list', 'show ID' or 'validate [FILE|DIR ...]' (see tauex scenes --help)");
+  const std::string dir = args.option("scenes-dir", io::Catalog::defaultDir());
+  if (pos[0] == "validate") {
+    return validate(std::vector<std::string>(pos.begin() + 1, pos.end()), dir, args.flag("json"));
+  }
+  const io::Catalog catalog = io::Catalog::load(dir);
+  if (pos[0] == "list") return list(catalog, args.flag("json"));
+  if (pos[0] == "show") {
+    TAUEX_CHECK(pos.size() == 2, ErrorCode::kInvalidArgument, "scenes show",
+                "expected one scene id");
+    return show(catalog, pos[1], args.flag("json"));
+  }
+  throw Error(ErrorCode::kInvalidArgument, "scenes",
+              "unknown action '" + pos[0] + "' (list, show, validate)");
+}
+
+}  // namespace
+
+Command scenesCommand() {
+  return {"scenes", "list, show or validate scenes and robot files", kUsage, &run};
+}
+
+}  // namespace tauex::cli

@@ -1,0 +1,10 @@
+#include "cli/args.hpp"
+
+namespace tauex::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {robotsCommand(), scenesCommand()};
+  return all;
+}
+
+}  // namespace tauex::cli

@@ -1,0 +1,53 @@
+# Tests mirror the engine: tests/unit/<module>/<file>_test.cpp tests
+# engine/include/tauex/<module>/<file>.hpp. Labels: unit, lint, contract, e2e.
+
+include(GoogleTest)
+
+add_library(tauex_testing INTERFACE)
+target_include_directories(tauex_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tauex_testing INTERFACE
+  TAUEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAUEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# tauex_add_unit_test(NAME SOURCES ... LIBS ...): one GoogleTest binary in bin/, its cases
+# registered with CTest under the label `unit`.
+function(tauex_add_unit_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} tauex_testing GTest::gtest GTest::gtest_main)
+  tauex_apply_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tauex_add_unit_test(core_test
+  SOURCES unit/core/random_test.cpp unit/core/params_test.cpp unit/core/types_test.cpp
+  LIBS tauex::core)
+
+tauex_add_unit_test(robot_model_test
+  SOURCES unit/robot/robot_model_test.cpp unit/robot/kinematics_test.cpp
+  LIBS tauex::io)
+
+tauex_add_unit_test(io_test
+  SOURCES unit/io/catalog_test.cpp unit/io/examples_test.cpp unit/io/json_reader_test.cpp
+  LIBS tauex::io)
+
+tauex_add_unit_test(geometry_scene_test
+  SOURCES unit/geometry/volume_test.cpp
+  LIBS tauex::io)
+
+add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
+  -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
+set_tests_properties(cli_smoke PROPERTIES LABELS unit)
+
+# Formatting: every tracked C++ file must be clang-format-14 clean.
+find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh
+                                     ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(format_check PROPERTIES LABELS lint)
+endif()
+
+if(TAUEX_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# Benchmarks: Google Benchmark binaries in bin/, run by hand or by `tests/bench/run_all.sh`,
+# never as part of the default test suite.
+
+function(tauex_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  tauex_apply_options(${name})
+endfunction()
+
+tauex_add_benchmark(bench_core SOURCES bench_core.cpp LIBS tauex::io)

@@ -1,0 +1,75 @@
+#include "tauex/robot/kinematics.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tauex/core/random.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::robot {
+namespace {
+
+class KinematicsTest : public ::testing::Test {
+ protected:
+  RobotModel model_ = io::loadRobot(testing::scenesDir() + "/robots/arm6.json");
+
+  VecX randomConfiguration(Rng& rng) const {
+    VecX q(model_.dof());
+    for (int i = 0; i < model_.dof(); ++i) {
+      q[i] = rng.uniform(model_.lowerLimits()[i], model_.upperLimits()[i]);
+    }
+    return q;
+  }
+};
+
+TEST_F(KinematicsTest, ZeroConfigurationHangsStraightDown) {
+  const VecX q = VecX::Zero(6);
+  const Pose X_BT = toolPose(model_, q);
+  // Upper arm 0.30 + forearm 0.28 + hand 0.12 below the shoulder.
+  EXPECT_TRUE(testing::matricesNear(X_BT.translation(), Vec3(0, 0, -0.70), 1e-12));
+  // The sensor looks along the arm, down.
+  const Pose X_BS = sensorPose(model_, q);
+  EXPECT_TRUE(testing::matricesNear(X_BS.linear() * Vec3::UnitZ(), Vec3(0, 0, -1), 1e-12));
+}
+
+TEST_F(KinematicsTest, ElbowFlexionMovesHandForward) {
+  VecX q = VecX::Zero(6);
+  q[3] = M_PI / 2;  // forearm horizontal
+  const Pose X_BT = toolPose(model_, q);
+  EXPECT_TRUE(testing::matricesNear(X_BT.translation(), Vec3(0.40, 0, -0.30), 1e-12));
+}
+
+TEST_F(KinematicsTest, LinkDistancesAreRigid) {
+  Rng rng(1);
+  for (int k = 0; k < 200; ++k) {
+    const auto X = linkPoses(model_, randomConfiguration(rng));
+    EXPECT_NEAR((X[3].translation() - X[2].translation()).norm(), 0.30, 1e-12);
+    EXPECT_NEAR((X[4].translation() - X[3].translation()).norm(), 0.28, 1e-12);
+    EXPECT_NEAR(X[5].linear().determinant(), 1.0, 1e-12);
+  }
+}
+
+TEST_F(KinematicsTest, SensorJacobianMatchesFiniteDifferences) {
+  Rng rng(2);
+  constexpr double kH = 1e-6;
+  for (int k = 0; k < 50; ++k) {
+    const VecX q = randomConfiguration(rng);
+    const MatX jac = sensorJacobian(model_, q);
+    const Pose X0 = sensorPose(model_, q);
+    for (int i = 0; i < model_.dof(); ++i) {
+      VecX qp = q, qm = q;
+      qp[i] += kH;
+      qm[i] -= kH;
+      const Pose Xp = sensorPose(model_, qp), Xm = sensorPose(model_, qm);
+      const Vec3 v = (Xp.translation() - Xm.translation()) / (2 * kH);
+      const Eigen::AngleAxisd d(Xp.linear() * Xm.linear().transpose());
+      const Vec3 w = d.axis() * d.angle() / (2 * kH);
+      EXPECT_TRUE(testing::matricesNear(Vec3(jac.block<3, 1>(3, i)), v, 1e-6));
+      EXPECT_TRUE(testing::matricesNear(Vec3(jac.block<3, 1>(0, i)), w, 1e-6));
+    }
+    (void)X0;
+  }
+}
+
+}  // namespace
+}  // namespace tauex::robot
