@@ -23,6 +23,10 @@ tauex_add_module(robot
   SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp
   DEPENDS tauex::core)
 
+tauex_add_module(cost
+  SOURCES src/cost/cost.cpp
+  DEPENDS tauex::robot)
+
 tauex_add_module(geometry
   SOURCES src/geometry/scene.cpp src/geometry/mesh_io.cpp src/geometry/volume.cpp
   DEPENDS tauex::core

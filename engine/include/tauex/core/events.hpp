@@ -1,0 +1,86 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "tauex/core/types.hpp"
+
+namespace tauex {
+
+/// State of one map voxel as the stream reports it.
+enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+/// One voxel whose state changed: its octree key (OctoMap's 16-bit key per axis at the map's
+/// finest depth) and its new state.
+struct VoxelChange {
+  std::uint16_t key[3] = {0, 0, 0};
+  VoxelState state = VoxelState::kUnknown;
+};
+
+/// Volumes of the map at one instant [m³]. unknown + free + occupied = workspace;
+/// explored = initially unknown volume that is no longer unknown.
+struct MapVolumes {
+  double unknown = 0.0;
+  double free = 0.0;
+  double occupied = 0.0;
+  double explored = 0.0;
+};
+
+/// A sensor scan was integrated into the map.
+struct ScanApplied {
+  int step = 0;
+  double t = 0.0;  ///< simulated time [s]
+  std::vector<VoxelChange> changes;
+  MapVolumes volumes;
+  double predicted_gain = 0.0;  ///< gain predicted for this pose [m³] (0 if none)
+  double obtained_gain = 0.0;   ///< newly explored volume [m³]
+};
+
+/// The robot moved: joint samples with their simulated times.
+struct RobotMoved {
+  int step = 0;
+  std::vector<double> t;  ///< [s]
+  std::vector<VecX> q;    ///< planning configurations [rad]
+};
+
+/// Energy spent so far (true ∫τᵀτ dt of the simulated execution) [J-like units, N²·m²·s].
+struct EnergySpent {
+  int step = 0;
+  double t = 0.0;
+  double energy = 0.0;
+};
+
+/// The planner chose the next path.
+struct PlanChosen {
+  int step = 0;
+  std::vector<VecX> path;
+  double predicted_gain = 0.0;  ///< v_k [m³]
+  double predicted_cost = 0.0;  ///< c_k (ISTA or ED of the path)
+  double utility = 0.0;         ///< U = v^α c^(α−1)
+  int tree_size = 0;
+};
+
+/// The run ended.
+struct Finished {
+  std::string reason;  ///< no_informative_configuration, energy_budget, time_budget, canceled,
+                       ///< no_valid_start, completed, failed
+  int steps = 0;
+  double t = 0.0;
+  double energy = 0.0;
+  MapVolumes volumes;
+  std::string message;  ///< detail for "failed"
+};
+
+using Event = std::variant<ScanApplied, RobotMoved, EnergySpent, PlanChosen, Finished>;
+
+/// Receives a run's events, in order, on the run's thread. The engine never knows who listens
+/// (the CLI writes files, the server streams and stores).
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  virtual void onEvent(const Event& event) = 0;
+};
+
+}  // namespace tauex

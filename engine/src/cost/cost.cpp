@@ -1,0 +1,1 @@
+#include "tauex/cost/cost.hpp"
