@@ -20,7 +20,7 @@ tauex_add_module(core
 target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
 tauex_add_module(robot
-  SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp
+  SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp src/robot/collision_geometry.cpp
   DEPENDS tauex::core)
 
 tauex_add_module(cost
