@@ -11,11 +11,20 @@
 
 namespace tauex::cli {
 
+namespace {
+// Display width of UTF-8 text: code points, not bytes ("N·m" is three columns).
+std::size_t displayWidth(const std::string& s) {
+  std::size_t n = 0;
+  for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U ? 1 : 0;
+  return n;
+}
+}  // namespace
+
 void Table::print(std::ostream& os) const {
   std::vector<std::size_t> width(header_.size(), 0);
   auto grow = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size() && i < width.size(); ++i) {
-      width[i] = std::max(width[i], row[i].size());
+      width[i] = std::max(width[i], displayWidth(row[i]));
     }
   };
   grow(header_);
@@ -23,7 +32,7 @@ void Table::print(std::ostream& os) const {
   auto line = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       os << row[i];
-      if (i + 1 < row.size()) os << std::string(width[i] - row[i].size() + 2, ' ');
+      if (i + 1 < row.size()) os << std::string(width[i] - displayWidth(row[i]) + 2, ' ');
     }
     os << '\n';
   };
