@@ -1,0 +1,83 @@
+#include "tauex/io/event_json.hpp"
+
+#include "tauex/io/json_util.hpp"
+
+namespace tauex::io {
+
+using nlohmann::json;
+
+json toJson(const MapVolumes& v) {
+  return {
+      {"unknown", v.unknown}, {"free", v.free}, {"occupied", v.occupied}, {"explored", v.explored}};
+}
+
+namespace {
+
+json pathJson(const std::vector<VecX>& path) {
+  json a = json::array();
+  for (const auto& q : path) a.push_back(toJson(q));
+  return a;
+}
+
+struct Encoder {
+  bool include_voxels;
+
+  json operator()(const ScanApplied& e) const {
+    json j = {{"type", "scan_applied"},
+              {"step", e.step},
+              {"t", e.t},
+              {"volumes", toJson(e.volumes)},
+              {"changed", e.changes.size()},
+              {"predicted_gain", e.predicted_gain},
+              {"obtained_gain", e.obtained_gain}};
+    if (include_voxels) {
+      json v = json::array();
+      for (const auto& c : e.changes) {
+        v.push_back({c.key[0], c.key[1], c.key[2], static_cast<int>(c.state)});
+      }
+      j["voxels"] = std::move(v);
+    }
+    return j;
+  }
+  json operator()(const RobotMoved& e) const {
+    return {{"type", "robot_moved"}, {"step", e.step}, {"t", e.t}, {"q", pathJson(e.q)}};
+  }
+  json operator()(const EnergySpent& e) const {
+    return {{"type", "energy_spent"}, {"step", e.step}, {"t", e.t}, {"energy", e.energy}};
+  }
+  json operator()(const PlanChosen& e) const {
+    return {{"type", "plan_chosen"},
+            {"step", e.step},
+            {"path", pathJson(e.path)},
+            {"predicted_gain", e.predicted_gain},
+            {"predicted_cost", e.predicted_cost},
+            {"utility", e.utility},
+            {"tree_size", e.tree_size}};
+  }
+  json operator()(const Finished& e) const {
+    json j = {{"type", "finished"}, {"reason", e.reason}, {"steps", e.steps},
+              {"t", e.t},           {"energy", e.energy}, {"volumes", toJson(e.volumes)}};
+    if (!e.message.empty()) j["message"] = e.message;
+    return j;
+  }
+};
+
+struct Namer {
+  const char* operator()(const ScanApplied&) const { return "scan_applied"; }
+  const char* operator()(const RobotMoved&) const { return "robot_moved"; }
+  const char* operator()(const EnergySpent&) const { return "energy_spent"; }
+  const char* operator()(const PlanChosen&) const { return "plan_chosen"; }
+  const char* operator()(const Finished&) const { return "finished"; }
+};
+
+}  // namespace
+
+json eventToJson(const Event& event, bool include_voxels) {
+  return std::visit(Encoder{include_voxels}, event);
+}
+
+const char* eventTypeName(const Event& event) {
+  return std::visit(Namer{}, event);
+}
+
+}  // namespace tauex::io
