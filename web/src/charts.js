@@ -1,0 +1,112 @@
+// Charts drawn with uPlot: live curves fed point by point (redrawn at most once per animation
+// frame) and overlays of several runs' curves on one x axis.
+
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+const kPalette = ['#2f6fdb', '#c0392b', '#2e7d32', '#8e44ad', '#d08c1e', '#00838f', '#6d4c41', '#ad1457'];
+
+function sizeOf(el) {
+  return { width: Math.max(240, el.clientWidth - 4), height: 170 };
+}
+
+function frame(parent, title) {
+  const box = document.createElement('div');
+  box.className = 'chart';
+  const h = document.createElement('h4');
+  h.textContent = title;
+  const plot = document.createElement('div');
+  box.append(h, plot);
+  parent.append(box);
+  return { box, plot };
+}
+
+/** A chart whose series grow as points arrive: push(x, y1, y2, ...). */
+export class LiveChart {
+  constructor(parent, { title, x, series }) {
+    const { box, plot } = frame(parent, title);
+    this.box = box;
+    this.data = [[], ...series.map(() => [])];
+    this.plot = new uPlot({
+      ...sizeOf(box),
+      scales: { x: { time: false } },
+      axes: [{ label: x }, { label: series.length === 1 ? series[0].label : '' }],
+      series: [{ label: x }, ...series.map((s, i) => ({ label: s.label, stroke: s.color || kPalette[i], width: 1.5,
+                                                        points: { show: Boolean(s.points) } }))],
+    }, this.data, plot);
+    this.queued = false;
+    new ResizeObserver(() => this.plot.setSize(sizeOf(box))).observe(box);
+  }
+
+  /** Number of points so far. */
+  get length() {
+    return this.data[0].length;
+  }
+
+  /** Last x, or -Infinity. */
+  lastX() {
+    const xs = this.data[0];
+    return xs.length ? xs[xs.length - 1] : -Infinity;
+  }
+
+  push(x, ...ys) {
+    if (x === null || x === undefined || x < this.lastX()) return;
+    this.data[0].push(x);
+    ys.forEach((y, i) => this.data[i + 1].push(y ?? null));
+    this.redraw();
+  }
+
+  clear() {
+    for (const d of this.data) d.length = 0;
+    this.redraw();
+  }
+
+  redraw() {
+    if (this.queued) return;
+    this.queued = true;
+    requestAnimationFrame(() => {
+      this.queued = false;
+      this.plot.setData(this.data);
+    });
+  }
+
+  destroy() {
+    this.plot.destroy();
+    this.box.remove();
+  }
+}
+
+/** Several runs' curves {label, x: [...], y: [...]} on a shared x axis. */
+export class OverlayChart {
+  constructor(parent, { title, x, y }) {
+    const { box, plot } = frame(parent, title);
+    this.box = box;
+    this.plotEl = plot;
+    this.xLabel = x;
+    this.yLabel = y;
+    this.plot = null;
+    this.set([]);
+    new ResizeObserver(() => this.plot && this.plot.setSize(sizeOf(box))).observe(box);
+  }
+
+  set(curves) {
+    if (this.plot) this.plot.destroy();
+    const tables = curves.map((c) => {
+      const pts = c.x.map((x, i) => [x, c.y[i]]).filter(([a, b]) => a !== null && b !== null).sort((a, b) => a[0] - b[0]);
+      return [pts.map((p) => p[0]), pts.map((p) => p[1])];
+    });
+    const data = tables.length ? uPlot.join(tables) : [[]];
+    this.plot = new uPlot({
+      ...sizeOf(this.box),
+      scales: { x: { time: false } },
+      axes: [{ label: this.xLabel }, { label: this.yLabel }],
+      series: [{ label: this.xLabel },
+               ...curves.map((c, i) => ({ label: c.label, stroke: kPalette[i % kPalette.length], width: 1.5, spanGaps: true }))],
+    }, data, this.plotEl);
+  }
+
+  destroy() {
+    this.plot.destroy();
+    this.box.remove();
+  }
+}

@@ -1,0 +1,199 @@
+// A run in the 3-D view and the charts: the arm animated from the stream's joint samples, the
+// octree from voxel change frames, the sensor frustum, the chosen path, the metrics curves and
+// the stop reason. Reconnects rebuild the map from the snapshot that follows `hello`/`resync`.
+
+import * as api from './api.js';
+import { LiveChart } from './charts.js';
+import { StreamClient } from './stream_client.js';
+import { kTerminal } from './shapes.js';
+import { VoxelState } from './stream_decoder.js';
+import { fmt } from './ui.js';
+import { ArmView, FrustumView, toolPathLine } from './viewer.js';
+import { VoxelView } from './voxel_view.js';
+
+/** Joint samples played back in real time behind the newest sample. */
+class Playback {
+  constructor() {
+    this.samples = [];
+    this.offset = null;  // display time = now − offset [s]
+  }
+
+  push(samples) {
+    for (const s of samples) {
+      if (this.samples.length && s.t < this.samples[this.samples.length - 1].t) this.samples.length = 0;
+      this.samples.push(s);
+    }
+    if (this.samples.length > 4000) this.samples.splice(0, this.samples.length - 2000);
+  }
+
+  /** q at wall time now [s], or null before the first sample. */
+  at(now) {
+    const n = this.samples.length;
+    if (!n) return null;
+    const last = this.samples[n - 1].t;
+    if (this.offset === null || now - this.offset > last + 0.5 || now - this.offset < this.samples[0].t - 2) {
+      this.offset = now - Math.max(this.samples[0].t, last - 2);
+    }
+    const t = Math.min(now - this.offset, last);
+    let i = 0;
+    while (i + 1 < n && this.samples[i + 1].t <= t) ++i;
+    if (i + 1 >= n) return this.samples[n - 1].q;
+    const a = this.samples[i], b = this.samples[i + 1];
+    const w = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1;
+    return a.q.map((v, j) => v + w * (b.q[j] - v));
+  }
+}
+
+export class LiveRun {
+  /**
+   * @param app the App
+   * @param run a run summary (shapes.run) with robot and scene ids
+   * @param onChange called with (status, info) when the run's status or stop reason changes
+   */
+  constructor(app, run, onChange = () => {}) {
+    this.app = app;
+    this.run = run;
+    this.onChange = onChange;
+    this.objects = [];
+    this.closed = false;
+  }
+
+  async open() {
+    const app = this.app;
+    const [robot, scene] = await Promise.all([app.robot(this.run.robot), app.scene(this.run.scene)]);
+    if (this.closed) return;
+    this.k = robot.kinematics;
+    this.base = scene.base;
+    app.stage(() => this.close());
+    app.viewer.showScene(scene.json, robot.json);
+    const v = app.viewer;
+    this.arm = new ArmView(this.k, this.base);
+    this.frustum = new FrustumView(this.k, this.base);
+    this.voxels = new VoxelView();
+    this.start = scene.json.start || this.k.limits().map(() => 0);
+    this.arm.setPose(this.start);
+    this.frustum.setPose(this.start);
+    this.objects.push(v.add(this.arm.group), v.add(this.frustum.object), v.add(this.voxels.group));
+    this.playback = new Playback();
+    this.removeHook = v.onFrame((nowMs) => {
+      const q = this.playback.at(nowMs / 1000);
+      if (q && q.length === this.k.dof()) {
+        this.arm.setPose(q);
+        this.frustum.setPose(q);
+      }
+    });
+    app.setToggles([
+      { label: 'obstacles', checked: true, onchange: (c) => v.setObstaclesVisible(c) },
+      { label: 'occupied', checked: true, onchange: (c) => this.voxels.setVisible(VoxelState.kOccupied, c) },
+      { label: 'free', checked: false, onchange: (c) => this.voxels.setVisible(VoxelState.kFree, c) },
+      { label: 'unknown', checked: false, onchange: (c) => this.voxels.setVisible(VoxelState.kUnknown, c) },
+      { label: 'frustum', checked: true, onchange: (c) => { this.frustum.object.visible = c; } },
+      { label: 'path', checked: true, onchange: (c) => { this.pathVisible = c; if (this.path) this.path.visible = c; } },
+    ]);
+    this.energyChart = new LiveChart(app.charts, { title: 'Energy spent against time', x: 't [s]',
+                                                   series: [{ label: 'energy [J]' }] });
+    this.volumeChart = new LiveChart(app.charts, { title: 'Explored volume against energy', x: 'energy [J]',
+                                                   series: [{ label: 'explored [m³]', color: '#c0392b' }] });
+    this.gainChart = new LiveChart(app.charts, { title: 'Predicted vs obtained gain per step', x: 'step',
+                                                 series: [{ label: 'predicted [m³]', color: '#8e44ad', points: true },
+                                                          { label: 'obtained [m³]', color: '#2e7d32', points: true }] });
+    app.note('run', `run ${this.run.id}: ${this.run.algorithm || ''} on ${this.run.scene}`);
+    if (kTerminal.has(this.run.status)) await this.loadTrace();
+    this.client = new StreamClient(api.streamEndpoint(this.run.id), {
+      onEvent: (e) => this.onEvent(e),
+      onVoxels: (f) => this.onVoxels(f),
+      onState: (s, detail) => this.onStreamState(s, detail),
+    });
+  }
+
+  /** Fills the charts from GET /runs/{id}/trace (finished runs, or after a reconnect). */
+  async loadTrace() {
+    let tr;
+    try {
+      tr = await api.trace(this.run.id);
+    } catch (e) {
+      this.app.note('trace', e.message, 'bad');
+      return;
+    }
+    for (let i = 0; i < tr.t.length; ++i) this.addMetrics({ t: tr.t[i], energy: tr.energy[i], explored: tr.explored[i] });
+  }
+
+  addMetrics(m) {
+    if (m.t !== null && m.energy !== null) this.energyChart.push(m.t, m.energy);
+    if (m.energy !== null && m.explored !== null) this.volumeChart.push(m.energy, m.explored);
+    if (m.step !== null && m.step !== undefined && (m.predictedGain !== null || m.obtainedGain !== null)) {
+      this.gainChart.push(m.step, m.predictedGain, m.obtainedGain);
+    }
+    this.last = { ...this.last, ...Object.fromEntries(Object.entries(m).filter(([, x]) => x !== null && x !== undefined)) };
+    this.showProgress();
+  }
+
+  showProgress() {
+    const c = this.voxels.counts();
+    const m = this.last || {};
+    this.app.note('progress', `energy ${fmt(m.energy)} J · explored ${fmt(m.explored)} m³ · step ${m.step ?? '–'} · ` +
+                  `voxels: ${c.occupied} occupied, ${c.free} free`);
+  }
+
+  onEvent(e) {
+    switch (e.type) {
+      case 'hello':
+        this.voxels.reset(e.resolution);  // a snapshot follows
+        this.app.note('stream', '');
+        break;
+      case 'resync':
+        this.voxels.reset();
+        this.app.note('stream', 'fell behind: rebuilding from a fresh snapshot');
+        break;
+      case 'status':
+        this.run.status = e.status;
+        this.onChange(e.status, this.run);
+        break;
+      case 'robot':
+        this.playback.push(e.samples);
+        break;
+      case 'metrics':
+        this.addMetrics(e.metrics);
+        break;
+      case 'plan':
+        this.showPath(e.path);
+        break;
+      case 'finished':
+        this.run.stopReason = e.reason;
+        if (e.status) this.run.status = e.status;
+        this.addMetrics(e.metrics);
+        this.app.note('finished', `finished: ${e.reason || e.status || 'done'}`, 'done');
+        this.onChange(this.run.status, this.run);
+        break;
+      default:
+        break;
+    }
+  }
+
+  onVoxels(frame) {
+    this.voxels.applyFrame(frame);
+    this.showProgress();
+  }
+
+  onStreamState(state, detail) {
+    if (state === 'open' || state === 'connecting' || state === 'closed') this.app.note('stream', '');
+    else this.app.note('stream', detail || state, 'bad');
+  }
+
+  showPath(path) {
+    if (this.path) this.app.viewer.remove(this.path);
+    this.path = null;
+    if (!path || path.length < 2 || path[0].length !== this.k.dof()) return;
+    this.path = this.app.viewer.add(toolPathLine(this.k, this.base, path));
+    this.path.visible = this.pathVisible !== false;
+  }
+
+  close() {
+    this.closed = true;
+    if (this.client) this.client.close();
+    if (this.removeHook) this.removeHook();
+    for (const o of this.objects) this.app.viewer.remove(o);
+    if (this.path) this.app.viewer.remove(this.path);
+    this.objects = [];
+  }
+}

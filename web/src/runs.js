@@ -1,0 +1,76 @@
+// The runs list: status, algorithm, scene, energy, volume; open a run in the view; select
+// several and overlay their explored-volume-against-energy curves; download links.
+
+import * as api from './api.js';
+import { OverlayChart } from './charts.js';
+import { el, fmt, message } from './ui.js';
+
+export class RunsPanel {
+  constructor(app, root, { onOpen }) {
+    this.app = app;
+    this.root = root;
+    this.onOpen = onOpen;
+    this.selected = new Set();
+  }
+
+  async refresh() {
+    this.msg = this.msg || message('bad');
+    const body = el('tbody');
+    const table = el('table', { class: 'runs' },
+      el('thead', {}, el('tr', {}, el('th'), el('th', {}, 'status'), el('th', {}, 'algorithm'), el('th', {}, 'scene'),
+                                  el('th', {}, 'energy [J]'), el('th', {}, 'volume [m³]'))), body);
+    const compare = el('button', { class: 'primary', onclick: () => this.compare() }, 'Compare selected');
+    this.links = el('div', { class: 'links' });
+    this.root.replaceChildren(el('h3', {}, 'Runs'),
+      el('button', { class: 'small', onclick: () => this.refresh() }, 'Refresh'), this.msg, table,
+      el('p', { class: 'doc' }, 'Click a row to open the run; tick several to compare their curves.'), compare, this.links);
+    let list;
+    try {
+      list = (await api.runs({ limit: 100 })).runs;
+    } catch (e) {
+      this.msg.show(e.message);
+      return;
+    }
+    this.msg.show('');
+    this.runs = new Map(list.map((r) => [r.id, r]));
+    if (!list.length) body.append(el('tr', {}, el('td', { colspan: '6' }, 'No runs yet: start one in Explore.')));
+    for (const r of list) {
+      const box = el('input', { type: 'checkbox', checked: this.selected.has(r.id), onclick: (e) => e.stopPropagation(),
+                                onchange: (e) => (e.target.checked ? this.selected.add(r.id) : this.selected.delete(r.id)) });
+      body.append(el('tr', { 'data-run': r.id, title: r.label || r.id, onclick: () => this.open(r) },
+        el('td', {}, box), el('td', {}, r.status), el('td', {}, r.algorithm), el('td', {}, r.scene),
+        el('td', {}, fmt(r.metrics.energy)), el('td', {}, fmt(r.metrics.explored))));
+    }
+  }
+
+  open(r) {
+    for (const tr of this.root.querySelectorAll('tr[data-run]')) tr.classList.toggle('open', tr.dataset.run === r.id);
+    this.links.replaceChildren(el('strong', {}, `${r.id}: `),
+      ...api.downloads(r.id).map((d) => el('a', { href: d.href, download: d.file }, d.label)));
+    this.onOpen(r);
+  }
+
+  async compare() {
+    const ids = [...this.selected];
+    if (ids.length < 1) {
+      this.msg.show('Tick at least one run to compare.', 'info');
+      return;
+    }
+    let traces;
+    try {
+      traces = await Promise.all(ids.map((id) => api.trace(id)));
+    } catch (e) {
+      this.msg.show(e.message);
+      return;
+    }
+    this.msg.show('');
+    this.app.charts.replaceChildren();
+    const chart = new OverlayChart(this.app.charts, { title: 'Explored volume against energy', x: 'energy [J]', y: 'explored [m³]' });
+    chart.set(ids.map((id, i) => {
+      const r = this.runs.get(id);
+      return { label: `${r.label || id} (${r.algorithm}, ${r.scene})`, x: traces[i].energy, y: traces[i].explored };
+    }));
+    const time = new OverlayChart(this.app.charts, { title: 'Energy spent against time', x: 't [s]', y: 'energy [J]' });
+    time.set(ids.map((id, i) => ({ label: this.runs.get(id).label || id, x: traces[i].t, y: traces[i].energy })));
+  }
+}
