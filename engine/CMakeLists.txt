@@ -21,11 +21,17 @@ target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
 tauex_add_module(robot
   SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp src/robot/collision_geometry.cpp
+          src/robot/rnea.cpp
+  DEPENDS tauex::core)
+
+tauex_add_module(trajectory
+  SOURCES src/trajectory/quintic.cpp src/trajectory/cubic_spline.cpp
   DEPENDS tauex::core)
 
 tauex_add_module(cost
-  SOURCES src/cost/cost.cpp
-  DEPENDS tauex::robot)
+  SOURCES src/cost/cost.cpp src/cost/ista.cpp src/cost/factory.cpp
+  DEPENDS tauex::robot tauex::trajectory)
+
 
 tauex_add_module(geometry
   SOURCES src/geometry/scene.cpp src/geometry/mesh_io.cpp src/geometry/volume.cpp

@@ -27,6 +27,18 @@ tauex_add_unit_test(robot_model_test
   SOURCES unit/robot/robot_model_test.cpp unit/robot/kinematics_test.cpp
   LIBS tauex::io)
 
+tauex_add_unit_test(dynamics_test
+  SOURCES unit/robot/rnea_test.cpp
+  LIBS tauex::io)
+
+tauex_add_unit_test(trajectory_test
+  SOURCES unit/trajectory/quintic_test.cpp unit/trajectory/cubic_spline_test.cpp
+  LIBS tauex::trajectory)
+
+tauex_add_unit_test(cost_test
+  SOURCES unit/cost/ista_test.cpp unit/cost/factory_test.cpp
+  LIBS tauex::cost tauex::io)
+
 tauex_add_unit_test(io_test
   SOURCES unit/io/catalog_test.cpp unit/io/examples_test.cpp unit/io/json_reader_test.cpp
   LIBS tauex::io)
@@ -34,6 +46,16 @@ tauex_add_unit_test(io_test
 tauex_add_unit_test(geometry_scene_test
   SOURCES unit/geometry/volume_test.cpp
   LIBS tauex::io)
+
+tauex_add_unit_test(geometry_collision_test
+  SOURCES unit/geometry/collision_test.cpp
+  LIBS tauex::io fcl)
+
+tauex_add_unit_test(planning_test
+  SOURCES unit/planning/nearest_neighbors_test.cpp unit/planning/search_tree_test.cpp
+          unit/planning/scene_validity_checker_test.cpp unit/planning/rrt_test.cpp
+          unit/planning/prm_test.cpp unit/planning/planner_test.cpp
+  LIBS tauex::planning tauex::io)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
