@@ -78,6 +78,13 @@ export const run = (id) => get(`run ${id}`, `/runs/${enc(id)}`).then(shapes.run)
 export const cancelRun = (id) => call(`cancel run ${id}`, 'POST', `/runs/${enc(id)}/cancel`, {});
 export const trace = (id) => get(`trace of run ${id}`, `/runs/${enc(id)}/trace`).then(shapes.trace);
 
+/** Executed joint samples [{t [s], q [rad]}] of a run. */
+export const trajectory = (id) =>
+  get(`trajectory of run ${id}`, `/runs/${enc(id)}/trajectory`).then((b) => shapes.jointSamples(b || {}));
+
+/** The run's current map as {resolution [m], frame} (frame as decodeVoxelFrame returns it). */
+export const mapVoxels = (id) => get(`map of run ${id}`, `/runs/${enc(id)}/map?format=voxels`).then(shapes.voxelList);
+
 /** One motion plan (synchronous): see shapes.planResult for the answer. */
 export const plan = (request) => call('plan', 'POST', '/plans', request).then((r) => shapes.planResult(r.body || {}));
 

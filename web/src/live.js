@@ -16,6 +16,7 @@ class Playback {
   constructor() {
     this.samples = [];
     this.offset = null;  // display time = now − offset [s]
+    this.replay = false;  // true: play from the first sample instead of following the newest
   }
 
   push(samples) {
@@ -31,7 +32,9 @@ class Playback {
     const n = this.samples.length;
     if (!n) return null;
     const last = this.samples[n - 1].t;
-    if (this.offset === null || now - this.offset > last + 0.5 || now - this.offset < this.samples[0].t - 2) {
+    if (this.replay) {
+      if (this.offset === null || now - this.offset > last + 2) this.offset = now - this.samples[0].t;
+    } else if (this.offset === null || now - this.offset > last + 0.5 || now - this.offset < this.samples[0].t - 2) {
       this.offset = now - Math.max(this.samples[0].t, last - 2);
     }
     const t = Math.min(now - this.offset, last);
@@ -98,7 +101,10 @@ export class LiveRun {
                                                  series: [{ label: 'predicted [m³]', color: '#8e44ad', points: true },
                                                           { label: 'obtained [m³]', color: '#2e7d32', points: true }] });
     app.note('run', `run ${this.run.id}: ${this.run.algorithm || ''} on ${this.run.scene}`);
-    if (kTerminal.has(this.run.status)) await this.loadTrace();
+    if (kTerminal.has(this.run.status)) {
+      await this.loadFinished();
+      return;
+    }
     this.client = new StreamClient(api.streamEndpoint(this.run.id), {
       onEvent: (e) => this.onEvent(e),
       onVoxels: (f) => this.onVoxels(f),
@@ -106,7 +112,28 @@ export class LiveRun {
     });
   }
 
-  /** Fills the charts from GET /runs/{id}/trace (finished runs, or after a reconnect). */
+  /** A finished run: trace into the charts, the final map, the executed trajectory replayed. */
+  async loadFinished() {
+    await this.loadTrace();
+    try {
+      const map = await api.mapVoxels(this.run.id);
+      this.voxels.reset(map.resolution);
+      this.voxels.applyFrame(map.frame);
+    } catch (e) {
+      this.app.note('map', e.message, 'bad');
+    }
+    try {
+      const samples = await api.trajectory(this.run.id);
+      this.playback.replay = true;
+      this.playback.push(samples);
+    } catch (e) {
+      this.app.note('trajectory', e.message, 'bad');
+    }
+    this.showProgress();
+    this.app.note('finished', `finished: ${this.run.stopReason || this.run.status} (replaying the executed trajectory)`, 'done');
+  }
+
+  /** Fills the charts from GET /runs/{id}/trace. */
   async loadTrace() {
     let tr;
     try {
@@ -119,8 +146,10 @@ export class LiveRun {
   }
 
   addMetrics(m) {
-    if (m.t !== null && m.energy !== null) this.energyChart.push(m.t, m.energy);
-    if (m.energy !== null && m.explored !== null) this.volumeChart.push(m.energy, m.explored);
+    // Energy and volumes may come in separate frames: volumes are drawn at the last energy.
+    if (m.energy !== null && m.energy !== undefined) this.lastEnergy = m.energy;
+    if (m.t !== null && m.energy !== null && m.energy !== undefined) this.energyChart.push(m.t, m.energy);
+    if (m.explored !== null && m.explored !== undefined) this.volumeChart.push(this.lastEnergy ?? 0, m.explored);
     if (m.step !== null && m.step !== undefined && (m.predictedGain !== null || m.obtainedGain !== null)) {
       this.gainChart.push(m.step, m.predictedGain, m.obtainedGain);
     }
@@ -145,6 +174,15 @@ export class LiveRun {
         this.voxels.reset();
         this.app.note('stream', 'fell behind: rebuilding from a fresh snapshot');
         break;
+      case 'snapshot':
+        if (e.status) {
+          this.run.status = e.status;
+          this.onChange(e.status, this.run);
+        }
+        this.playback.push(e.samples);
+        this.addMetrics(e.metrics);
+        if (e.finished) this.showFinished(e.finished.reason, e.finished.message);
+        break;
       case 'status':
         this.run.status = e.status;
         this.onChange(e.status, this.run);
@@ -162,12 +200,17 @@ export class LiveRun {
         this.run.stopReason = e.reason;
         if (e.status) this.run.status = e.status;
         this.addMetrics(e.metrics);
-        this.app.note('finished', `finished: ${e.reason || e.status || 'done'}`, 'done');
-        this.onChange(this.run.status, this.run);
+        this.showFinished(e.reason || e.status, e.message);
         break;
       default:
         break;
     }
+  }
+
+  showFinished(reason, detail) {
+    this.run.stopReason = reason || this.run.stopReason;
+    this.app.note('finished', `finished: ${this.run.stopReason || 'done'}${detail ? ` — ${detail}` : ''}`, 'done');
+    this.onChange(this.run.status, this.run);
   }
 
   onVoxels(frame) {

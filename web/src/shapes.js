@@ -52,7 +52,7 @@ export function algorithm(a) {
     name: a.name || a.id,
     kind: a.kind || a.category || 'exploration',
     title: a.title || a.label || a.name || a.id,
-    doc: a.doc || a.description || '',
+    doc: a.doc || a.summary || a.description || '',
     params: (a.params || a.parameters || []).map(param),
   };
 }
@@ -82,17 +82,23 @@ function num(x) {
   return typeof x === 'number' && Number.isFinite(x) ? x : null;
 }
 
-/** Metrics of a run or a stream `metrics` frame: energy [J], volumes [m³], time [s]. */
+/**
+ * Metrics of a run, a trace sample or a stream `metrics`/`finished` frame: time t [s], step,
+ * energy [J], explored and unknown volume [m³] (top level or under `volumes`, with or without
+ * the `_m3` suffix), predicted and obtained gain of the step [m³]. Missing values are null: the
+ * stream sends energy and volumes in separate `metrics` frames.
+ */
 export function metrics(m) {
   const s = m || {};
+  const v = s.volumes || {};
   return {
     t: num(s.t ?? s.time ?? s.wall_time),
     step: num(s.step ?? s.steps),
     energy: num(s.energy ?? s.energy_spent ?? s.energy_J),
-    explored: num(s.explored_volume ?? s.explored ?? s.volume),
-    unknown: num(s.unknown_volume ?? s.unknown),
-    predictedGain: num(s.predicted_gain ?? (s.gain && s.gain.predicted)),
-    obtainedGain: num(s.obtained_gain ?? (s.gain && s.gain.obtained)),
+    explored: num(s.explored_m3 ?? s.explored_volume ?? s.explored ?? v.explored_m3 ?? v.explored),
+    unknown: num(s.unknown_m3 ?? s.unknown_volume ?? s.unknown ?? v.unknown_m3 ?? v.unknown),
+    predictedGain: num(s.predicted_gain_m3 ?? s.predicted_gain ?? (s.gain && s.gain.predicted)),
+    obtainedGain: num(s.obtained_gain_m3 ?? s.obtained_gain ?? (s.gain && s.gain.obtained)),
   };
 }
 
@@ -144,6 +150,24 @@ export function trace(body) {
   return out;
 }
 
+/**
+ * GET /runs/{id}/map?format=voxels {resolution_m, voxels: [[x, y, z, state]...]} as
+ * {resolution, frame} with the frame in decodeVoxelFrame's form.
+ */
+export function voxelList(body) {
+  const list = (body && body.voxels) || [];
+  const keys = new Uint16Array(3 * list.length);
+  const states = new Uint8Array(list.length);
+  list.forEach((v, i) => {
+    keys[3 * i] = v[0];
+    keys[3 * i + 1] = v[1];
+    keys[3 * i + 2] = v[2];
+    states[i] = v[3];
+  });
+  return { resolution: body.resolution_m ?? body.resolution ?? 0.05,
+           frame: { kind: 2, seq: 0, count: list.length, keys, states } };
+}
+
 /** Joint samples [{t [s], q [rad]}] of a `robot` frame ({samples}, or {t, q} arrays). */
 export function jointSamples(f) {
   if (Array.isArray(f.samples)) {
@@ -157,7 +181,8 @@ export function jointSamples(f) {
 /**
  * One text frame of the stream as {type, seq, ...}: hello {runId, robot, scene, resolution,
  * bounds}, status {status}, robot {samples}, metrics {metrics}, plan {path: [q...]},
- * finished {reason, metrics}, resync {}; anything else is {type: 'unknown'}.
+ * finished {reason, metrics}, snapshot {status, metrics, samples, finished}, resync {};
+ * anything else is {type: 'unknown'}.
  */
 export function streamEvent(text) {
   let f;
@@ -179,7 +204,7 @@ export function streamEvent(text) {
         session: data.session_id ?? data.session ?? null,
         robot: data.robot || '',
         scene: data.scene || '',
-        resolution: map.resolution ?? data.resolution ?? 0.05,
+        resolution: map.resolution_m ?? map.resolution ?? data.resolution ?? 0.05,
         bounds: map.bounds || (map.min && { min: map.min, max: map.max }) || null,
       };
     }
@@ -193,7 +218,14 @@ export function streamEvent(text) {
       return { type, seq, path: data.path || data.waypoints || [] };
     case 'finished':
       return { type, seq, reason: data.reason || data.stop_reason || '', status: data.status || '',
-               metrics: metrics(data.metrics || {}) };
+               message: data.message || '', metrics: metrics(data.metrics || data) };
+    case 'snapshot': {
+      // The state so far, sent after hello/resync and before the snapshot's voxel frame.
+      const fin = data.finished && typeof data.finished === 'object' ? data.finished : null;
+      return { type, seq, status: data.status || '', metrics: metrics(data.metrics || {}),
+               samples: data.robot ? jointSamples(data.robot) : [],
+               finished: fin && { reason: fin.reason || '', message: fin.message || '' } };
+    }
     case 'resync':
       return { type, seq };
     default:

@@ -7,11 +7,11 @@
 //   offset 1  u32  seq     the stream's sequence number, shared with the text frames
 //   offset 5  u32  count   number of voxel records that follow
 //   offset 9  count × 7 bytes: u16 key_x, u16 key_y, u16 key_z (OctoMap OcTreeKey), u8 state
-// States: 0 = unknown, 1 = free, 2 = occupied, 3 = removed (the key left the map).
+// States: 0 = unknown, 1 = free, 2 = occupied (tauex::VoxelState).
 // A frame is exactly 9 + 7·count bytes long.
 
 export const FrameKind = Object.freeze({ kChanges: 1, kSnapshot: 2 });
-export const VoxelState = Object.freeze({ kUnknown: 0, kFree: 1, kOccupied: 2, kRemoved: 3 });
+export const VoxelState = Object.freeze({ kUnknown: 0, kFree: 1, kOccupied: 2 });
 
 export const kHeaderBytes = 9;
 export const kRecordBytes = 7;
@@ -65,7 +65,7 @@ export function decodeVoxelFrame(data) {
     keys[3 * i + 1] = view.getUint16(o + 2, true);
     keys[3 * i + 2] = view.getUint16(o + 4, true);
     const s = view.getUint8(o + 6);
-    if (s > VoxelState.kRemoved) {
+    if (s > VoxelState.kOccupied) {
       throw new StreamDecodeError('unknown_state', `voxel ${i} has unknown state ${s}`);
     }
     states[i] = s;

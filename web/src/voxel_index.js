@@ -91,8 +91,8 @@ export class VoxelIndex {
   }
 
   /**
-   * Applies one decoded change set (see decodeVoxelFrame): packedKeys[i] takes states[i];
-   * kRemoved drops the key. Returns the number of voxels whose state changed.
+   * Applies one decoded change set (see decodeVoxelFrame): packedKeys[i] takes states[i].
+   * Returns the number of voxels whose state changed.
    */
   apply(packedKeys, states) {
     let changed = 0;
@@ -100,14 +100,10 @@ export class VoxelIndex {
       const key = packedKeys[i];
       const next = states[i];
       const prev = this.stateOf.get(key);
-      if (prev === next || (prev === undefined && next === VoxelState.kRemoved)) continue;
+      if (prev === next) continue;
       if (prev !== undefined) this.layers.get(prev).remove(key);
-      if (next === VoxelState.kRemoved) {
-        this.stateOf.delete(key);
-      } else {
-        this.stateOf.set(key, next);
-        this.layers.get(next).add(key);
-      }
+      this.stateOf.set(key, next);
+      this.layers.get(next).add(key);
       ++changed;
     }
     return changed;

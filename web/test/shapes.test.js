@@ -79,3 +79,42 @@ test('reconnect backoff doubles from 0.5 s and stops at 10 s', async () => {
   const { backoffDelay } = await import('../src/stream_client.js');
   assert.deepEqual([0, 1, 2, 3, 4, 5, 9].map((n) => backoffDelay(n)), [500, 1000, 2000, 4000, 8000, 10000, 10000]);
 });
+
+test('server frames: volumes under `volumes` with _m3, gains with _m3, hello resolution_m', () => {
+  const scan = shapes.streamEvent(JSON.stringify({ type: 'metrics', seq: 9, step: 2, t: 1.5,
+    volumes: { unknown_m3: 10, free_m3: 1, occupied_m3: 0.2, explored_m3: 1.2 },
+    predicted_gain_m3: 0.3, obtained_gain_m3: 0.25 }));
+  assert.equal(scan.metrics.explored, 1.2);
+  assert.equal(scan.metrics.unknown, 10);
+  assert.equal(scan.metrics.energy, null);
+  assert.equal(scan.metrics.predictedGain, 0.3);
+  const hello = shapes.streamEvent('{"type":"hello","seq":0,"run_id":"r","map":{"resolution_m":0.04,"min":[0,0,0],"max":[1,1,1]}}');
+  assert.equal(hello.resolution, 0.04);
+  assert.deepEqual(hello.bounds, { min: [0, 0, 0], max: [1, 1, 1] });
+  const robot = shapes.streamEvent('{"type":"robot","seq":3,"t":[0.1,0.2],"q":[[1,2],[3,4]]}');
+  assert.deepEqual(robot.samples, [{ t: 0.1, q: [1, 2] }, { t: 0.2, q: [3, 4] }]);
+  const snap = shapes.streamEvent(JSON.stringify({ type: 'snapshot', seq: 5, status: 'succeeded',
+    robot: { t: 3, q: [0, 1] }, metrics: { energy: 4, volumes: { explored_m3: 0.5 } },
+    finished: { reason: 'energy_budget', message: '' } }));
+  assert.equal(snap.status, 'succeeded');
+  assert.deepEqual(snap.samples, [{ t: 3, q: [0, 1] }]);
+  assert.equal(snap.metrics.energy, 4);
+  assert.equal(snap.metrics.explored, 0.5);
+  assert.equal(snap.finished.reason, 'energy_budget');
+  const fin = shapes.streamEvent('{"type":"finished","reason":"time_budget","energy":7,"volumes":{"explored_m3":0.9}}');
+  assert.equal(fin.metrics.energy, 7);
+  assert.equal(fin.metrics.explored, 0.9);
+});
+
+test('stored trace and voxel list shapes of the server', () => {
+  const tr = shapes.trace({ run_id: 'r', samples: [{ step: 0, t: 0, energy: 0, explored_m3: 0, unknown_m3: 5 },
+                                                    { step: 1, t: 2, energy: 3, explored_m3: 0.4, unknown_m3: 4.6 }] });
+  assert.deepEqual(tr.explored, [0, 0.4]);
+  assert.deepEqual(tr.unknown, [5, 4.6]);
+  const m = shapes.voxelList({ resolution_m: 0.04, voxels: [[1, 2, 3, 2], [4, 5, 6, 1]] });
+  assert.equal(m.resolution, 0.04);
+  assert.deepEqual([...m.frame.keys], [1, 2, 3, 4, 5, 6]);
+  assert.deepEqual([...m.frame.states], [2, 1]);
+  const a = shapes.algorithm({ name: 'rf', kind: 'exploration', summary: 'random frontier', params: [] });
+  assert.equal(a.doc, 'random frontier');
+});

@@ -52,9 +52,10 @@ test('VoxelIndex moves a voxel between state layers and counts changes', () => {
   assert.equal(v.count(VoxelState.kFree), 0);
   assert.equal(v.count(VoxelState.kOccupied), 2);
   assert.equal(v.apply([a], [VoxelState.kOccupied]), 0);  // no change
-  assert.equal(v.apply([b, packKey(9, 9, 9)], [VoxelState.kRemoved, VoxelState.kRemoved]), 1);
+  assert.equal(v.apply([b, packKey(9, 9, 9)], [VoxelState.kUnknown, VoxelState.kUnknown]), 2);
   assert.equal(v.count(VoxelState.kOccupied), 1);
-  assert.equal(v.stateOf.size, 1);
+  assert.equal(v.count(VoxelState.kUnknown), 2);
+  assert.equal(v.stateOf.size, 3);
   v.clear();
   assert.equal(v.count(VoxelState.kOccupied), 0);
 });
@@ -67,11 +68,10 @@ test('VoxelIndex after random change sets matches the last state written per key
     const keys = [], states = [];
     for (let i = 0; i < 100; ++i) {
       const k = packKey(rng.int(8), rng.int(8), rng.int(8));
-      const s = rng.int(4);
+      const s = rng.int(3);
       keys.push(k);
       states.push(s);
-      if (s === VoxelState.kRemoved) truth.delete(k);
-      else truth.set(k, s);
+      truth.set(k, s);
     }
     v.apply(keys, states);
   }

@@ -2,7 +2,7 @@
 """Writes the binary stream fixtures and expected.json from the documented frame layout.
 
 Layout (little-endian): u8 kind (1 changes, 2 snapshot chunk), u32 seq, u32 count, then per
-voxel u16 key_x, u16 key_y, u16 key_z, u8 state (0 unknown, 1 free, 2 occupied, 3 removed).
+voxel u16 key_x, u16 key_y, u16 key_z, u8 state (0 unknown, 1 free, 2 occupied).
 The client's decoder (web/src/stream_decoder.js) and the server's encoder are both tested
 against these files. Run from this directory: python3 make_fixtures.py
 """
@@ -23,7 +23,7 @@ valid = [
      [(32768, 32768, 32768, 2), (32769, 32767, 32790, 1), (0, 65535, 1, 0)]),
     ('snapshot_empty.bin', 2, 0, []),
     ('changes_byte_order.bin', 1, 0xFFFFFFFF,
-     [(0x1234, 0xABCD, 0x00FF, 3), (0x8000, 0x7FFF, 0xFF00, 2)]),
+     [(0x1234, 0xABCD, 0x00FF, 1), (0x8000, 0x7FFF, 0xFF00, 2)]),
     ('snapshot_chunk.bin', 2, 0x01020304,
      [(32760 + i, 32770 - i, 32768 + (i % 3), i % 3) for i in range(16)]),
 ]
@@ -32,7 +32,8 @@ invalid = [
     ('invalid_length_mismatch.bin', frame(1, 3, [(1, 2, 3, 1)], count=2), 'length_mismatch'),
     ('invalid_trailing_bytes.bin', frame(1, 3, [(1, 2, 3, 1)]) + b'\x00', 'length_mismatch'),
     ('invalid_unknown_kind.bin', frame(9, 1, [(1, 2, 3, 1)]), 'unknown_kind'),
-    ('invalid_unknown_state.bin', frame(1, 1, [(1, 2, 3, 7)]), 'unknown_state'),
+    ('invalid_unknown_state.bin', frame(1, 1, [(1, 2, 3, 3)]), 'unknown_state'),
+    ('invalid_state_255.bin', frame(2, 1, [(1, 2, 3, 1), (4, 5, 6, 255)]), 'unknown_state'),
 ]
 
 expected = {'valid': [], 'invalid': []}
