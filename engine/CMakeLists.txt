@@ -16,6 +16,7 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/tauex/core/v
 
 tauex_add_module(core
   SOURCES src/core/types.cpp src/core/error.cpp src/core/random.cpp src/core/params.cpp
+          src/core/algorithm_info.cpp
   DEPENDS Eigen3::Eigen Threads::Threads)
 target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
@@ -40,6 +41,6 @@ tauex_add_module(geometry
 
 tauex_add_module(io
   SOURCES src/io/json_reader.cpp src/io/json_util.cpp src/io/robot_io.cpp src/io/scene_io.cpp
-          src/io/catalog.cpp src/io/event_json.cpp
+          src/io/catalog.cpp src/io/event_json.cpp src/io/run_request_io.cpp
   DEPENDS tauex::robot tauex::geometry nlohmann_json::nlohmann_json)
 target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
