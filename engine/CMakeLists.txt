@@ -22,8 +22,8 @@ target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
 tauex_add_module(robot
   SOURCES src/robot/robot_model.cpp src/robot/kinematics.cpp src/robot/collision_geometry.cpp
-          src/robot/rnea.cpp
-  DEPENDS tauex::core)
+          src/robot/rnea.cpp src/robot/simbody_model.cpp
+  DEPENDS tauex::core tauex_simbody)
 
 tauex_add_module(trajectory
   SOURCES src/trajectory/quintic.cpp src/trajectory/cubic_spline.cpp

@@ -28,7 +28,7 @@ tauex_add_unit_test(robot_model_test
   LIBS tauex::io)
 
 tauex_add_unit_test(dynamics_test
-  SOURCES unit/robot/rnea_test.cpp
+  SOURCES unit/robot/rnea_test.cpp unit/robot/simbody_model_test.cpp
   LIBS tauex::io)
 
 tauex_add_unit_test(trajectory_test

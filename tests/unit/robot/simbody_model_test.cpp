@@ -1,0 +1,87 @@
+#include "tauex/robot/simbody_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tauex/core/random.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "tauex/robot/rnea.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::robot {
+namespace {
+
+VecX randomIn(Rng& rng, const VecX& lo, const VecX& hi) {
+  VecX q(lo.size());
+  for (Eigen::Index i = 0; i < lo.size(); ++i) q[i] = rng.uniform(lo[i], hi[i]);
+  return q;
+}
+
+// |a − b| ≤ tol · max(1, |b|), with a readable message.
+::testing::AssertionResult relativelyNear(const MatX& a, const MatX& b, double tol) {
+  const double scale = std::max(1.0, b.norm());
+  const double err = (a - b).norm();
+  if (err <= tol * scale) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "relative error " << err / scale << " > " << tol
+                                       << "\na = " << a.transpose() << "\nb = " << b.transpose();
+}
+
+class SimbodyModelTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  RobotModel model_ = io::loadRobot(GetParam());
+};
+
+TEST_P(SimbodyModelTest, FastKernelEqualsSimbodyOnRandomStates) {
+  SimbodyModel sim(model_);
+  const Rnea rnea(model_);
+  ASSERT_EQ(sim.dof(), model_.dof());
+  Rng rng(2024);
+  const int n = model_.dof();
+  const VecX vmax = VecX::Constant(n, 3.0), amax = VecX::Constant(n, 20.0);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const VecX q = randomIn(rng, model_.lowerLimits(), model_.upperLimits());
+    const VecX qd = randomIn(rng, -vmax, vmax);
+    const VecX qdd = randomIn(rng, -amax, amax);
+    ASSERT_TRUE(
+        relativelyNear(rnea.inverseDynamics(q, qd, qdd), sim.inverseDynamics(q, qd, qdd), 1e-9))
+        << "trial " << trial;
+    if (trial % 10 == 0) {
+      ASSERT_TRUE(relativelyNear(rnea.gravity(q), sim.gravity(q), 1e-9));
+      ASSERT_TRUE(relativelyNear(rnea.massMatrix(q), sim.massMatrix(q), 1e-9));
+      ASSERT_NEAR(rnea.kineticEnergy(q, qd), sim.kineticEnergy(q, qd),
+                  1e-9 * std::max(1.0, sim.kineticEnergy(q, qd)));
+      ASSERT_NEAR(rnea.potentialEnergy(q), sim.potentialEnergy(q),
+                  1e-9 * std::max(1.0, std::abs(sim.potentialEnergy(q))));
+    }
+  }
+}
+
+TEST_P(SimbodyModelTest, ForwardDynamicsInvertsInverseDynamics) {
+  SimbodyModel sim(model_);
+  Rng rng(5);
+  const int n = model_.dof();
+  for (int trial = 0; trial < 50; ++trial) {
+    const VecX q = randomIn(rng, model_.lowerLimits(), model_.upperLimits());
+    const VecX qd = randomIn(rng, VecX::Constant(n, -2.0), VecX::Constant(n, 2.0));
+    const VecX qdd = randomIn(rng, VecX::Constant(n, -5.0), VecX::Constant(n, 5.0));
+    const VecX tau = sim.inverseDynamics(q, qd, qdd);
+    EXPECT_TRUE(relativelyNear(sim.forwardDynamics(q, qd, tau), qdd, 1e-9));
+  }
+}
+
+TEST_P(SimbodyModelTest, WrongSizesAreRejected) {
+  SimbodyModel sim(model_);
+  const VecX q = model_.home();
+  const VecX bad = VecX::Zero(model_.dof() + 1);
+  TAUEX_EXPECT_ERROR(sim.inverseDynamics(bad, q * 0, q * 0), ErrorCode::kInvalidArgument, "q");
+  TAUEX_EXPECT_ERROR(sim.inverseDynamics(q, q * 0, bad), ErrorCode::kInvalidArgument, "qdd");
+  TAUEX_EXPECT_ERROR(sim.forwardDynamics(q, q * 0, bad), ErrorCode::kInvalidArgument, "tau");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Robots, SimbodyModelTest,
+    ::testing::Values(testing::scenesDir() + "/robots/arm6.json",
+                      std::string(TAUEX_SOURCE_DIR) + "/api/examples/valid/robot_pendulum.json",
+                      std::string(TAUEX_SOURCE_DIR) + "/api/examples/valid/robot_planar2.json"));
+
+}  // namespace
+}  // namespace tauex::robot
