@@ -95,8 +95,8 @@ export class ExplorePanel {
       }
       input.name = `params.${p.name}`;
       this.inputs[p.name] = input;
-      const range = p.min !== null || p.max !== null ? ` Range ${p.min ?? '−∞'} … ${p.max ?? '∞'}.` : '';
-      this.paramBox.append(field(p.name, input, { path: `params.${p.name}`, help: `${p.doc}${range}`, unit: p.unit }));
+      const range = p.min !== null || p.max !== null ? `range ${p.min ?? '−∞'} … ${p.max ?? '∞'}` : '';
+      this.paramBox.append(field(p.name, input, { path: `params.${p.name}`, help: [p.doc, range].filter(Boolean).join('; '), unit: p.unit }));
     }
   }
 

@@ -151,7 +151,7 @@ export class Viewer {
       this.sceneGroup.add(floor);
       const c = [(ws.min[0] + ws.max[0]) / 2, (ws.min[1] + ws.max[1]) / 2, (ws.min[2] + ws.max[2]) / 2];
       const span = Math.max(...ws.max.map((v, i) => v - ws.min[i]));
-      this.lookAt([c[0] + 1.3 * span, c[1] - 1.2 * span, c[2] + 0.9 * span], c);
+      this.lookAt([c[0] + 1.6 * span, c[1] - 1.5 * span, c[2] + 0.9 * span], c);
     }
     const safe = safeRegion(scene, robot);
     if (safe && safe.radius > 0) {

@@ -72,6 +72,7 @@ export class VoxelView {
         const old = mesh;
         this.group.remove(old);
         old.dispose();
+        old.material.dispose();
         mesh = this.makeMesh(s, Math.max(2 * old.instanceMatrix.count, slots.size));
         mesh.visible = old.visible;
         this.meshes.set(s, mesh);
@@ -85,8 +86,9 @@ export class VoxelView {
       }
       mesh.count = slots.size;
       if (lo <= hi) {
+        // Several syncs may happen before the next upload: add ranges, three.js clears them
+        // once uploaded.
         const attr = mesh.instanceMatrix;
-        attr.clearUpdateRanges();
         attr.addUpdateRange(lo * 16, (hi - lo + 1) * 16);
         attr.needsUpdate = true;
       }
