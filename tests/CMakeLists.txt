@@ -61,6 +61,14 @@ if(CLANG_FORMAT)
   set_tests_properties(format_check PROPERTIES LABELS lint)
 endif()
 
+# Browser client unit tests (web/test, Node's built-in runner; they need no npm packages).
+find_program(NPM_EXECUTABLE npm)
+if(NPM_EXECUTABLE)
+  add_test(NAME web_unit COMMAND ${NPM_EXECUTABLE} test --silent
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+  set_tests_properties(web_unit PROPERTIES LABELS unit)
+endif()
+
 if(TAUEX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
