@@ -60,7 +60,9 @@ export class PlanPanel {
     const k = robot.kinematics;
     const limits = k.limits();
     const start = (scene.json.start || robot.json.home || limits.map(() => 0)).slice();
-    const goal = start.map((v, i) => Math.min(limits[i][1], Math.max(limits[i][0], v + (i === 0 ? 0.9 : i === 1 ? -0.4 : 0))));
+    // A default goal reaching forward over the table, within the joint limits.
+    const reach = [0.2, 1.3, 0.0, 1.0, 0.0, 0.0];
+    const goal = start.map((v, i) => Math.min(limits[i][1], Math.max(limits[i][0], reach[i] ?? v)));
     this.q = { start, goal };
     this.arms = { start: new ArmView(k, scene.base, { color: 0x1e88e5, opacity: 0.55 }),
                   goal: new ArmView(k, scene.base, { color: 0x43a047, opacity: 0.55 }) };

@@ -10,7 +10,8 @@ export class InstanceSlots {
   constructor() {
     this.keys = [];           // slot → packed key
     this.slotOf = new Map();  // packed key → slot
-    this.dirtyLo = Infinity;  // smallest slot written since the last takeDirty()
+    this.dirty = [];          // slots written since the last takeDirty() (may repeat)
+    this.dirtyLo = Infinity;  // smallest such slot
     this.dirtyHi = -1;        // largest such slot
   }
 
@@ -23,6 +24,7 @@ export class InstanceSlots {
   }
 
   markDirty(slot) {
+    this.dirty.push(slot);
     if (slot < this.dirtyLo) this.dirtyLo = slot;
     if (slot > this.dirtyHi) this.dirtyHi = slot;
   }
@@ -57,13 +59,20 @@ export class InstanceSlots {
   clear() {
     this.keys.length = 0;
     this.slotOf.clear();
+    this.dirty = [];
     this.dirtyLo = Infinity;
     this.dirtyHi = -1;
   }
 
-  /** The range [lo, hi] of slots written since the last call (lo > hi when none), then resets. */
+  /**
+   * The slots written since the last call, still in use, and their range [lo, hi] (lo > hi
+   * when none); then resets.
+   */
   takeDirty() {
-    const range = { lo: this.dirtyLo, hi: Math.min(this.dirtyHi, this.keys.length - 1) };
+    const n = this.keys.length;
+    const slots = [...new Set(this.dirty)].filter((s) => s < n);
+    const range = { lo: this.dirtyLo, hi: Math.min(this.dirtyHi, n - 1), slots };
+    this.dirty = [];
     this.dirtyLo = Infinity;
     this.dirtyHi = -1;
     return range;

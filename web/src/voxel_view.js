@@ -67,7 +67,7 @@ export class VoxelView {
     for (const s of kDrawnStates) {
       const slots = this.index.layers.get(s);
       let mesh = this.meshes.get(s);
-      let { lo, hi } = slots.takeDirty();
+      let { lo, hi, slots: dirty } = slots.takeDirty();
       if (slots.size > mesh.instanceMatrix.count) {
         const old = mesh;
         this.group.remove(old);
@@ -78,8 +78,9 @@ export class VoxelView {
         this.meshes.set(s, mesh);
         lo = 0;
         hi = slots.size - 1;
+        dirty = slots.keys.map((_, i) => i);
       }
-      for (let i = lo; i <= hi; ++i) {
+      for (const i of dirty) {
         const [x, y, z] = unpackKey(slots.keys[i]);
         m4.makeScale(r, r, r).setPosition(keyToCoord(x, r), keyToCoord(y, r), keyToCoord(z, r));
         mesh.setMatrixAt(i, m4);

@@ -13,14 +13,15 @@ function checkInvariants(slots) {
 test('swap-remove keeps slots dense and the inverse map exact', () => {
   const s = new InstanceSlots();
   for (const k of [10, 11, 12, 13]) s.add(k);
-  assert.deepEqual(s.takeDirty(), { lo: 0, hi: 3 });
+  assert.deepEqual(s.takeDirty(), { lo: 0, hi: 3, slots: [0, 1, 2, 3] });
   assert.ok(s.remove(11));
   assert.deepEqual(s.keys, [10, 13, 12]);
-  assert.deepEqual(s.takeDirty(), { lo: 1, hi: 1 });
+  assert.deepEqual(s.takeDirty(), { lo: 1, hi: 1, slots: [1] });
   assert.ok(!s.remove(11));
   assert.ok(s.remove(12));  // the last one: no move, nothing to upload
   const d = s.takeDirty();
   assert.ok(d.lo > d.hi);
+  assert.deepEqual(d.slots, []);
   assert.equal(s.add(10), 0);  // already present
   checkInvariants(s);
 });
