@@ -30,7 +30,7 @@ tauex_add_module(trajectory
   DEPENDS tauex::core)
 
 tauex_add_module(cost
-  SOURCES src/cost/cost.cpp src/cost/ista.cpp src/cost/factory.cpp
+  SOURCES src/cost/cost.cpp src/cost/ista.cpp src/cost/factory.cpp src/cost/energy.cpp
   DEPENDS tauex::robot tauex::trajectory)
 
 

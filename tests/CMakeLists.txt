@@ -36,7 +36,7 @@ tauex_add_unit_test(trajectory_test
   LIBS tauex::trajectory)
 
 tauex_add_unit_test(cost_test
-  SOURCES unit/cost/ista_test.cpp unit/cost/factory_test.cpp
+  SOURCES unit/cost/ista_test.cpp unit/cost/factory_test.cpp unit/cost/energy_test.cpp
   LIBS tauex::cost tauex::io)
 
 tauex_add_unit_test(io_test

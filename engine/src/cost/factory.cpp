@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "tauex/core/error.hpp"
+#include "tauex/cost/energy.hpp"
 #include "tauex/cost/ista.hpp"
 
 namespace tauex::cost {
@@ -46,6 +47,12 @@ std::vector<ParamSpec> costParams(const std::string& name) {
             ParamSpec::real("epsilon", 0.0, 0.0, 1e6, "Cost of the empty path, ĉ₀ (eq. 5.14)",
                             "N²·m²·s")};
   }
+  if (name == "energy") {
+    return {ParamSpec::real("speed", 0.8, 0.01, 10.0,
+                            "Average joint speed of the executed cubic-spline motion", "rad/s"),
+            ParamSpec::real("control_rate", 1000.0, 10.0, 100000.0,
+                            "Sample rate of the computed-torque/PID controller", "Hz")};
+  }
   throw Error(ErrorCode::kUnknownAlgorithm, "cost",
               "unknown cost '" + name + "'; known: " + knownList());
 }
@@ -56,6 +63,12 @@ std::unique_ptr<EdgeCost> makeCost(const std::string& name,
   costParams(name);  // unknown names throw here
   TAUEX_CHECK(model != nullptr, ErrorCode::kInvalidArgument, "robot", "no robot model");
   if (name == "ed") return std::make_unique<EuclideanCost>();
+  if (name == "energy") {
+    ExecutionOptions options;
+    options.speed = checkedNumber(params, name, "speed");
+    options.control_rate = checkedNumber(params, name, "control_rate");
+    return std::make_unique<EnergyCost>(std::move(model), options);
+  }
   IstaOptions options;
   options.samples = static_cast<int>(checkedNumber(params, name, "m"));
   options.dt = checkedNumber(params, name, "dt");
