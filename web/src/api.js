@@ -102,5 +102,5 @@ export function downloads(id) {
 export function streamEndpoint(id) {
   const proto = window.location.protocol === 'https:' ? 'wss:' : 'ws:';
   const t = token();
-  return { url: `${proto}//${window.location.host}${kBase}/runs/${enc(id)}/stream`, protocols: t ? [t] : undefined };
+  return { url: `${proto}//${window.location.host}${kBase}/runs/${enc(id)}/stream`, protocols: t ? ['bearer', t] : undefined };
 }
