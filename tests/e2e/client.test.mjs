@@ -7,7 +7,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -17,13 +17,18 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 const artifacts = process.env.TAUEX_E2E_ARTIFACTS || join(root, 'build/e2e-artifacts');
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 
+/** Whether `bin serve --help` works (older builds have no server). */
+function serves(bin) {
+  return existsSync(bin) && spawnSync(bin, ['serve', '--help'], { stdio: 'ignore', timeout: 10000 }).status === 0;
+}
+
 function findServer() {
   if (process.env.TAUEX_BIN) return process.env.TAUEX_BIN;
   const buildDir = join(root, 'build');
   if (!existsSync(buildDir)) return null;
   for (const preset of ['ci', 'release', ...readdirSync(buildDir)]) {
     const p = join(buildDir, preset, 'bin/tauex');
-    if (existsSync(p)) return p;
+    if (serves(p)) return p;
   }
   return null;
 }
