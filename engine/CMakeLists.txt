@@ -36,11 +36,19 @@ tauex_add_module(cost
 
 tauex_add_module(geometry
   SOURCES src/geometry/scene.cpp src/geometry/mesh_io.cpp src/geometry/volume.cpp
-  DEPENDS tauex::core
-  PRIVATE_DEPENDS CGAL::CGAL)
+          src/geometry/collision.cpp
+  DEPENDS tauex::core tauex::robot
+  PRIVATE_DEPENDS CGAL::CGAL fcl)
 
 tauex_add_module(io
   SOURCES src/io/json_reader.cpp src/io/json_util.cpp src/io/robot_io.cpp src/io/scene_io.cpp
           src/io/catalog.cpp src/io/event_json.cpp src/io/run_request_io.cpp
   DEPENDS tauex::robot tauex::geometry nlohmann_json::nlohmann_json)
 target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+tauex_add_module(planning
+  SOURCES src/planning/scene_validity_checker.cpp src/planning/nearest_neighbors.cpp
+          src/planning/planner.cpp src/planning/search_tree.cpp src/planning/rrt.cpp
+          src/planning/prm.cpp
+  DEPENDS tauex::cost tauex::geometry
+  PRIVATE_DEPENDS nanoflann::nanoflann)

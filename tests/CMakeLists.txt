@@ -48,6 +48,16 @@ tauex_add_unit_test(geometry_scene_test
   SOURCES unit/geometry/volume_test.cpp
   LIBS tauex::io)
 
+tauex_add_unit_test(geometry_collision_test
+  SOURCES unit/geometry/collision_test.cpp
+  LIBS tauex::io fcl)
+
+tauex_add_unit_test(planning_test
+  SOURCES unit/planning/nearest_neighbors_test.cpp unit/planning/search_tree_test.cpp
+          unit/planning/scene_validity_checker_test.cpp unit/planning/rrt_test.cpp
+          unit/planning/prm_test.cpp unit/planning/planner_test.cpp
+  LIBS tauex::planning tauex::io)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)

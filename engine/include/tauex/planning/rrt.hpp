@@ -1,0 +1,104 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tauex/planning/nearest_neighbors.hpp"
+#include "tauex/planning/planner.hpp"
+#include "tauex/planning/search_tree.hpp"
+
+namespace tauex::planning {
+
+/// How a goal-less growth (TreePlanner::grow) ended.
+enum class GrowStatus {
+  kGrown,        ///< all iterations ran (or the time limit was reached)
+  kInvalidRoot,  ///< the root configuration is not valid
+  kCanceled,     ///< the cancel token was set
+};
+
+/// A planner that grows a tree from the start: the shared loop of RRT and RRT* (sample with goal
+/// bias, nearest node, steer by the fixed step, check the motion, extend). After solve or grow
+/// the whole tree stays readable: nodes, parents, cumulative costs, paths to any node — the
+/// exploration algorithm grows τ-RRT* without a goal and scores every node.
+class TreePlanner : public Planner {
+ public:
+  using Planner::Planner;
+
+  /// Grows the tree from `root` for settings().iterations iterations without a goal (uniform
+  /// samples only), replacing any previous tree.
+  /// \throws tauex::Error (invalid_argument) if root has the wrong size.
+  GrowStatus grow(const VecX& root, Rng& rng, const CancelToken* cancel = nullptr);
+
+  const SearchTree& tree() const { return tree_; }
+  /// Tree nodes inside the goal region after solve.
+  const std::vector<int>& goalNodes() const { return goal_nodes_; }
+  /// The goal node of least cumulative cost, or -1.
+  int bestGoalNode() const;
+
+ protected:
+  void doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,
+               PlanResult& result) override;
+
+  /// Extends the tree toward `sample`; returns the new node or -1 if none was added.
+  virtual int extend(const VecX& sample) = 0;
+  /// Whether the search stops at the first path.
+  virtual bool stopsAtFirstSolution() const = 0;
+
+  void resetTree(const VecX& root);
+  /// Adds a node to the tree and the nearest-neighbour index.
+  int addNode(const VecX& q, int parent, double edge_cost);
+
+  SearchTree tree_;
+  std::unique_ptr<NearestNeighbors> nn_;
+  std::vector<int> goal_nodes_;
+};
+
+/// RRT (LaValle): each new node joins the nearest tree node; stops at the first path.
+class Rrt final : public TreePlanner {
+ public:
+  using TreePlanner::TreePlanner;
+  std::string name() const override { return "rrt"; }
+
+ protected:
+  int extend(const VecX& sample) override;
+  bool stopsAtFirstSolution() const override { return true; }
+};
+
+/// RRT* (Karaman & Frazzoli 2011) with the r-disc neighbourhood
+/// r(n) = min(step, γ·(ln n / n)^(1/d)), γ = rewire_factor·(2(1 + 1/d)·μ(X)/ζ_d)^(1/d) (the
+/// bound OMPL 1.5.2 uses). The parent of a new node minimises cost(nbr) + c(nbr→new) over
+/// collision-free neighbours (costs sorted first, motions checked lazily in that order); a
+/// neighbour is rewired through the new node when cost(new) + c(new→nbr) is lower — the two
+/// directions differ for asymmetric costs such as ISTA — and the change of cost is carried to all
+/// its descendants. With ISTA this is τ-RRT*, with ED d-RRT*.
+class RrtStar final : public TreePlanner {
+ public:
+  RrtStar(std::shared_ptr<const ValidityChecker> checker,
+          std::shared_ptr<const cost::EdgeCost> cost, VecX lower, VecX upper,
+          PlannerSettings settings);
+  std::string name() const override { return "rrt_star"; }
+
+  /// γ of the r-disc radius [rad].
+  double gamma() const { return gamma_; }
+  /// Neighbourhood radius [rad] when the tree has n nodes.
+  double neighborhoodRadius(std::size_t n) const;
+
+ protected:
+  int extend(const VecX& sample) override;
+  bool stopsAtFirstSolution() const override { return settings_.stop_at_first; }
+
+ private:
+  double gamma_;
+  std::vector<std::pair<std::size_t, double>> nbrs_;
+  struct Candidate {
+    int node;
+    double edge_cost;  // c(nbr → new)
+    double total;      // cost(nbr) + c(nbr → new)
+    int valid;         // -1 unknown, 0 invalid, 1 valid motion
+  };
+  std::vector<Candidate> candidates_;
+};
+
+}  // namespace tauex::planning

@@ -1,0 +1,183 @@
+#include "tauex/planning/rrt.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "tauex/core/error.hpp"
+
+namespace tauex::planning {
+
+// ---- TreePlanner ------------------------------------------------------------------------------
+
+void TreePlanner::resetTree(const VecX& root) {
+  tree_.reset(root, cost_->initialCost());
+  if (!nn_ || nn_->dimension() != dimension()) {
+    nn_ = std::make_unique<NearestNeighbors>(dimension());
+  } else {
+    nn_->clear();
+  }
+  nn_->add(root);
+  goal_nodes_.clear();
+}
+
+int TreePlanner::addNode(const VecX& q, int parent, double edge_cost) {
+  const int i = tree_.add(q, parent, edge_cost);
+  const std::size_t k = nn_->add(q);
+  assert(k == static_cast<std::size_t>(i));
+  (void)k;
+  return i;
+}
+
+int TreePlanner::bestGoalNode() const {
+  int best = -1;
+  for (int g : goal_nodes_) {
+    if (best < 0 || tree_.node(g).cost < tree_.node(best).cost) best = g;
+  }
+  return best;
+}
+
+GrowStatus TreePlanner::grow(const VecX& root, Rng& rng, const CancelToken* cancel) {
+  TAUEX_CHECK(root.size() == dimension(), ErrorCode::kInvalidArgument, "root",
+              "expected " + std::to_string(dimension()) + " joint values");
+  markStart();
+  resetTree(root);
+  if (!checker_->isValid(root)) return GrowStatus::kInvalidRoot;
+  long long it = 0;
+  for (; !shouldStop(it, cancel); ++it) {
+    extend(sampleUniform(rng));
+    reportProgress(it + 1, std::numeric_limits<double>::infinity());
+  }
+  return cancel != nullptr && cancel->canceled() && it < settings_.iterations
+             ? GrowStatus::kCanceled
+             : GrowStatus::kGrown;
+}
+
+void TreePlanner::doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,
+                          PlanResult& result) {
+  resetTree(start);
+  const double r_goal = settings_.goal_radius;
+  if ((start - goal).norm() <= r_goal) goal_nodes_.push_back(0);
+  long long it = 0;
+  double best = goal_nodes_.empty() ? std::numeric_limits<double>::infinity() : tree_.node(0).cost;
+  while (!(best < std::numeric_limits<double>::infinity() && stopsAtFirstSolution()) &&
+         !shouldStop(it, cancel)) {
+    const bool toward_goal = rng.uniform01() < settings_.goal_bias;
+    const int n = extend(toward_goal ? goal : sampleUniform(rng));
+    ++it;
+    if (n >= 0 && (tree_.node(n).q - goal).norm() <= r_goal) goal_nodes_.push_back(n);
+    const int g = bestGoalNode();
+    if (g >= 0) best = tree_.node(g).cost;
+    reportProgress(it, best);
+  }
+  result.iterations = it;
+  result.tree_size = tree_.size();
+  const int g = bestGoalNode();
+  if (g >= 0) {
+    result.status = PlanStatus::kSolved;
+    result.path = tree_.pathTo(g);
+    result.cost = tree_.node(g).cost;
+  } else {
+    result.status =
+        cancel != nullptr && cancel->canceled() ? PlanStatus::kCanceled : PlanStatus::kNoPath;
+  }
+}
+
+// ---- RRT --------------------------------------------------------------------------------------
+
+int Rrt::extend(const VecX& sample) {
+  const int near = static_cast<int>(nn_->nearest(sample));
+  const VecX& q_near = tree_.node(near).q;
+  VecX q_new = steer(q_near, sample);
+  if ((q_new - q_near).squaredNorm() < 1e-24) return -1;
+  if (!checker_->isMotionValid(q_near, q_new)) return -1;
+  const double c = cost_->edgeCost(q_near, q_new);
+  return addNode(q_new, near, c);
+}
+
+// ---- RRT* -------------------------------------------------------------------------------------
+
+namespace {
+
+// Volume of the unit ball in d dimensions, ζ_d = π^(d/2) / Γ(d/2 + 1).
+double unitBallVolume(int d) {
+  return std::pow(M_PI, d / 2.0) / std::tgamma(d / 2.0 + 1.0);
+}
+
+}  // namespace
+
+RrtStar::RrtStar(std::shared_ptr<const ValidityChecker> checker,
+                 std::shared_ptr<const cost::EdgeCost> cost, VecX lower, VecX upper,
+                 PlannerSettings settings)
+    : TreePlanner(std::move(checker), std::move(cost), std::move(lower), std::move(upper),
+                  settings) {
+  const double d = dimension();
+  const double measure = (upper_ - lower_).prod();
+  gamma_ = settings_.rewire_factor *
+           std::pow(2.0 * (1.0 + 1.0 / d) * (measure / unitBallVolume(dimension())), 1.0 / d);
+}
+
+double RrtStar::neighborhoodRadius(std::size_t n) const {
+  const double card = static_cast<double>(n);
+  if (card <= 1.0) return settings_.step;
+  return std::min(settings_.step, gamma_ * std::pow(std::log(card) / card, 1.0 / dimension()));
+}
+
+int RrtStar::extend(const VecX& sample) {
+  const int near = static_cast<int>(nn_->nearest(sample));
+  const VecX q_new = steer(tree_.node(near).q, sample);
+  if ((q_new - tree_.node(near).q).squaredNorm() < 1e-24) return -1;
+  if (!checker_->isMotionValid(tree_.node(near).q, q_new)) return -1;
+
+  // Parent choice: least cost(nbr) + c(nbr → new) over neighbours with a valid motion. The
+  // nearest node is always a candidate and its motion is known valid.
+  nn_->withinRadius(q_new, neighborhoodRadius(tree_.size() + 1), nbrs_);
+  candidates_.clear();
+  bool near_seen = false;
+  for (const auto& [idx, dist] : nbrs_) {
+    const int i = static_cast<int>(idx);
+    const double c = cost_->edgeCost(tree_.node(i).q, q_new);
+    const bool is_near = i == near;
+    near_seen = near_seen || is_near;
+    candidates_.push_back({i, c, tree_.node(i).cost + c, is_near ? 1 : -1});
+  }
+  if (!near_seen) {
+    const double c = cost_->edgeCost(tree_.node(near).q, q_new);
+    candidates_.push_back({near, c, tree_.node(near).cost + c, 1});
+  }
+  std::vector<std::size_t> order(candidates_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return candidates_[a].total < candidates_[b].total ||
+           (candidates_[a].total == candidates_[b].total &&
+            candidates_[a].node < candidates_[b].node);
+  });
+  const Candidate* parent = nullptr;
+  for (std::size_t k : order) {
+    Candidate& cand = candidates_[k];
+    if (cand.valid < 0)
+      cand.valid = checker_->isMotionValid(tree_.node(cand.node).q, q_new) ? 1 : 0;
+    if (cand.valid == 1) {
+      parent = &cand;
+      break;
+    }
+  }
+  assert(parent != nullptr);  // the nearest node is valid
+  const int parent_node = parent->node;
+  const int n = addNode(q_new, parent_node, parent->edge_cost);
+
+  // Rewiring: a neighbour moves under the new node if cost(new) + c(new → nbr) is lower.
+  const bool symmetric = cost_->symmetric();
+  for (Candidate& cand : candidates_) {
+    if (cand.node == parent_node) continue;
+    const TreeNode& nbr = tree_.node(cand.node);
+    const double c = symmetric ? cand.edge_cost : cost_->edgeCost(q_new, nbr.q);
+    const double through_new = tree_.node(n).cost + c;
+    if (!(through_new < nbr.cost - 1e-12 * std::max(1.0, std::abs(nbr.cost)))) continue;
+    if (cand.valid < 0) cand.valid = checker_->isMotionValid(q_new, nbr.q) ? 1 : 0;
+    if (cand.valid == 1) tree_.reparent(cand.node, n, c);
+  }
+  return n;
+}
+
+}  // namespace tauex::planning

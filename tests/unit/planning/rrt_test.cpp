@@ -1,0 +1,251 @@
+#include "tauex/planning/rrt.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "tauex/core/random.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "tauex/io/scene_io.hpp"
+#include "tauex/planning/scene_validity_checker.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::planning {
+namespace {
+
+// A 2-D joint space [-1, 1]² with a wall at |x| < 0.05 that has a gap |y| < gap/2, and
+// optionally a closed ring 0.2 < |q − c| < 0.3 around c = (0.6, 0.6).
+class WallChecker final : public ValidityChecker {
+ public:
+  WallChecker(double gap, bool ring) : gap_(gap), ring_(ring) { setResolution(0.005); }
+  bool isValid(const VecX& q) const override {
+    if ((q.array().abs() > 1.0).any()) return false;
+    if (std::abs(q[0]) < 0.05 && std::abs(q[1]) >= 0.5 * gap_) return false;
+    if (ring_) {
+      const double r = (q - Eigen::Vector2d(0.6, 0.6)).norm();
+      if (r > 0.2 && r < 0.3) return false;
+    }
+    return true;
+  }
+
+ private:
+  double gap_;
+  bool ring_;
+};
+
+// An asymmetric cost: climbing in q[1] costs extra and every edge pays a fixed charge, as ISTA
+// does for holding against gravity.
+class ClimbCost final : public cost::EdgeCost {
+ public:
+  std::string name() const override { return "climb"; }
+  double edgeCost(const VecX& a, const VecX& b) const override {
+    return (b - a).norm() + 0.5 * std::max(0.0, b[1] - a[1]) + 0.01;
+  }
+  bool symmetric() const override { return false; }
+};
+
+PlannerSettings settings2d(long long iterations) {
+  PlannerSettings s;
+  s.step = 0.1;
+  s.goal_radius = 0.05;
+  s.iterations = iterations;
+  return s;
+}
+
+// Every node's cumulative cost is its parent's plus the recomputed edge cost parent → node, the
+// child lists mirror the parent links, and every node reaches the root.
+void expectConsistentTree(const SearchTree& t, const cost::EdgeCost& c, double step) {
+  ASSERT_FALSE(t.empty());
+  EXPECT_EQ(t.node(0).parent, -1);
+  EXPECT_DOUBLE_EQ(t.node(0).cost, c.initialCost());
+  std::size_t child_links = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const TreeNode& n = t.node(static_cast<int>(i));
+    ASSERT_GE(n.parent, 0);
+    const TreeNode& p = t.node(n.parent);
+    EXPECT_NEAR(n.edge_cost, c.edgeCost(p.q, n.q), 1e-12);
+    EXPECT_NEAR(n.cost, p.cost + n.edge_cost, 1e-9 * std::max(1.0, n.cost));
+    EXPECT_LE((n.q - p.q).norm(), step + 1e-9);
+    EXPECT_EQ(std::count(p.children.begin(), p.children.end(), static_cast<int>(i)), 1);
+    const auto path = t.nodePathTo(static_cast<int>(i));
+    EXPECT_EQ(path.front(), 0);
+    EXPECT_LE(path.size(), t.size());
+  }
+  for (const auto& n : t.nodes()) child_links += n.children.size();
+  EXPECT_EQ(child_links, t.size() - 1);
+}
+
+TEST(RrtStarTest, NarrowPassageIsSolved) {
+  auto checker = std::make_shared<WallChecker>(0.06, false);
+  auto cost = std::make_shared<cost::EuclideanCost>();
+  RrtStar planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(4000));
+  Rng rng(1);
+  const PlanResult r = planner.solve(Eigen::Vector2d(-0.8, 0.7), Eigen::Vector2d(0.8, -0.7), rng);
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
+  // Through the gap: the path crosses x = 0 within it.
+  bool crossed = false;
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    if (r.path[i - 1][0] < 0 && r.path[i][0] >= 0) crossed = std::abs(r.path[i][1]) < 0.1;
+  }
+  EXPECT_TRUE(crossed);
+  EXPECT_LE((r.path.back() - Eigen::Vector2d(0.8, -0.7)).norm(), 0.05);
+  // Close to the shortest path through the gap (≈ 2.13).
+  EXPECT_LT(r.cost, 2.6);
+  EXPECT_GT(r.cost, 2.12);
+}
+
+TEST(RrtStarTest, AsymmetricCostKeepsTreeConsistentAfterRewiring) {
+  auto checker = std::make_shared<WallChecker>(0.3, false);
+  auto cost = std::make_shared<ClimbCost>();
+  RrtStar planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(2000));
+  Rng rng(3);
+  std::vector<double> best;
+  planner.setProgressCallback([&](long long, double b) {
+    best.push_back(b);
+  });
+  const PlanResult r = planner.solve(Eigen::Vector2d(-0.8, -0.8), Eigen::Vector2d(0.8, 0.8), rng);
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
+  expectConsistentTree(planner.tree(), *cost, 0.1);
+  double sum = cost->initialCost();
+  for (std::size_t i = 1; i < r.path.size(); ++i) sum += cost->edgeCost(r.path[i - 1], r.path[i]);
+  EXPECT_NEAR(sum, r.cost, 1e-9);
+  for (std::size_t i = 1; i < best.size(); ++i) EXPECT_LE(best[i], best[i - 1]);
+  // Rewiring happened: some node is no longer under the parent it first got, which shows as
+  // a best cost that dropped after the first solution.
+  const auto first = std::find_if(best.begin(), best.end(), [](double b) {
+    return std::isfinite(b);
+  });
+  ASSERT_NE(first, best.end());
+  EXPECT_LT(best.back(), *first);
+}
+
+TEST(RrtStarTest, ImpossibleGoalReturnsNoPathAtTheIterationLimit) {
+  auto checker = std::make_shared<WallChecker>(0.3, true);
+  auto cost = std::make_shared<cost::EuclideanCost>();
+  RrtStar planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(1500));
+  Rng rng(5);
+  const PlanResult r = planner.solve(Eigen::Vector2d(-0.8, -0.8), Eigen::Vector2d(0.6, 0.6), rng);
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_EQ(r.iterations, 1500);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_FALSE(std::isfinite(r.cost));
+}
+
+TEST(RrtStarTest, InvalidEndsAndCancellation) {
+  auto checker = std::make_shared<WallChecker>(0.3, false);
+  auto cost = std::make_shared<cost::EuclideanCost>();
+  RrtStar planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(100));
+  Rng rng(1);
+  EXPECT_EQ(planner.solve(Eigen::Vector2d(0, 0.9), Eigen::Vector2d(0.5, 0), rng).status,
+            PlanStatus::kInvalidStart);
+  EXPECT_EQ(planner.solve(Eigen::Vector2d(0.5, 0), Eigen::Vector2d(0, 0.9), rng).status,
+            PlanStatus::kInvalidGoal);
+  CancelToken cancel;
+  cancel.cancel();
+  const PlanResult r =
+      planner.solve(Eigen::Vector2d(-0.5, 0.5), Eigen::Vector2d(0.5, 0.5), rng, &cancel);
+  EXPECT_EQ(r.status, PlanStatus::kCanceled);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_STREQ(planStatusName(r.status), "canceled");
+  TAUEX_EXPECT_ERROR(planner.solve(VecX::Zero(3), VecX::Zero(2), rng), ErrorCode::kInvalidArgument,
+                     "start");
+}
+
+TEST(RrtStarTest, GoallessGrowthExposesTheWholeTree) {
+  auto checker = std::make_shared<WallChecker>(0.3, false);
+  auto cost = std::make_shared<ClimbCost>();
+  RrtStar planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(800));
+  Rng rng(8);
+  EXPECT_EQ(planner.grow(Eigen::Vector2d(-0.5, 0.0), rng), GrowStatus::kGrown);
+  EXPECT_GT(planner.tree().size(), 400u);
+  expectConsistentTree(planner.tree(), *cost, 0.1);
+  for (std::size_t i = 0; i < planner.tree().size(); i += 50) {
+    const auto path = planner.tree().pathTo(static_cast<int>(i));
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      EXPECT_TRUE(checker->isMotionValid(path[k - 1], path[k]));
+    }
+  }
+  EXPECT_EQ(planner.grow(Eigen::Vector2d(0.0, 0.9), rng), GrowStatus::kInvalidRoot);
+}
+
+TEST(RrtTest, StopsAtTheFirstPathWithFixedSteps) {
+  auto checker = std::make_shared<WallChecker>(0.2, false);
+  auto cost = std::make_shared<cost::EuclideanCost>();
+  Rrt planner(checker, cost, VecX::Constant(2, -1), VecX::Constant(2, 1), settings2d(20000));
+  Rng rng(2);
+  const PlanResult r = planner.solve(Eigen::Vector2d(-0.8, 0.0), Eigen::Vector2d(0.8, 0.0), rng);
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
+  EXPECT_LT(r.iterations, 20000);
+  expectConsistentTree(planner.tree(), *cost, 0.1);
+  EXPECT_EQ(planner.name(), "rrt");
+}
+
+// The arm in the four-spheres scene: RRT* with ED (d-RRT*).
+class ArmPlanningTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = std::make_shared<robot::RobotModel>(
+        io::loadRobot(testing::scenesDir() + "/robots/arm6.json"));
+    scene_ = std::make_shared<geometry::Scene>(
+        io::loadScene(testing::scenesDir() + "/four_spheres.json"));
+    checker_ = std::make_shared<SceneValidityChecker>(model_, scene_);
+    start_ = Eigen::Map<const VecX>(scene_->start.data(), 6);
+    goal_ = start_;
+    goal_ << 1.2, 1.6, 0.5, 0.6, 0.4, 0.2;
+  }
+
+  PlanResult plan(std::uint64_t seed, long long iterations, std::vector<double>* best = nullptr) {
+    PlannerSettings s;
+    s.iterations = iterations;
+    RrtStar planner(checker_, cost_, model_->lowerLimits(), model_->upperLimits(), s);
+    if (best != nullptr)
+      planner.setProgressCallback([best](long long, double b) {
+        best->push_back(b);
+      });
+    Rng rng(seed);
+    PlanResult r = planner.solve(start_, goal_, rng);
+    if (r.found()) expectConsistentTree(planner.tree(), *cost_, s.step);
+    return r;
+  }
+
+  std::shared_ptr<robot::RobotModel> model_;
+  std::shared_ptr<geometry::Scene> scene_;
+  std::shared_ptr<SceneValidityChecker> checker_;
+  std::shared_ptr<cost::EuclideanCost> cost_ = std::make_shared<cost::EuclideanCost>();
+  VecX start_, goal_;
+};
+
+TEST_F(ArmPlanningTest, BestCostNeverIncreasesAndPathIsFreeAtFinerResolution) {
+  ASSERT_TRUE(checker_->isValid(start_));
+  ASSERT_TRUE(checker_->isValid(goal_));
+  std::vector<double> best;
+  const PlanResult r = plan(1, 1500, &best);
+  ASSERT_EQ(r.status, PlanStatus::kSolved);
+  ASSERT_EQ(best.size(), 1500u);
+  for (std::size_t i = 1; i < best.size(); ++i) EXPECT_LE(best[i], best[i - 1]);
+  EXPECT_DOUBLE_EQ(best.back(), r.cost);
+  EXPECT_GE(r.cost, (goal_ - start_).norm() - 0.2);
+
+  SceneValidityChecker fine(model_, scene_);
+  fine.setResolution(0.002);
+  EXPECT_TRUE(testing::matricesNear(r.path.front(), start_, 0.0));
+  EXPECT_LE((r.path.back() - goal_).norm(), 0.2);
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    EXPECT_TRUE(fine.isMotionValid(r.path[i - 1], r.path[i])) << "edge " << i;
+  }
+}
+
+TEST_F(ArmPlanningTest, SameSeedSamePath) {
+  const PlanResult a = plan(7, 600);
+  const PlanResult b = plan(7, 600);
+  const PlanResult c = plan(8, 600);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+  EXPECT_EQ(a.tree_size, b.tree_size);
+  EXPECT_NE(a.tree_size, c.tree_size);
+}
+
+}  // namespace
+}  // namespace tauex::planning
