@@ -46,6 +46,12 @@ tauex_add_module(io
   DEPENDS tauex::robot tauex::geometry nlohmann_json::nlohmann_json)
 target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+tauex_add_module(coverage
+  SOURCES src/coverage/set_cover.cpp src/coverage/tsp.cpp src/coverage/tour_improvement.cpp
+          src/coverage/held_karp.cpp src/coverage/christofides.cpp
+  DEPENDS tauex::core
+  PRIVATE_DEPENDS tauex_lemon)
+
 tauex_add_module(planning
   SOURCES src/planning/scene_validity_checker.cpp src/planning/nearest_neighbors.cpp
           src/planning/planner.cpp src/planning/search_tree.cpp src/planning/rrt.cpp

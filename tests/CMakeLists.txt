@@ -58,6 +58,11 @@ tauex_add_unit_test(planning_test
           unit/planning/prm_test.cpp unit/planning/planner_test.cpp
   LIBS tauex::planning tauex::io)
 
+tauex_add_unit_test(coverage_test
+  SOURCES unit/coverage/set_cover_test.cpp unit/coverage/tsp_test.cpp
+          unit/coverage/tour_improvement_test.cpp
+  LIBS tauex::coverage)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
