@@ -49,6 +49,7 @@ target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_D
 tauex_add_module(coverage
   SOURCES src/coverage/set_cover.cpp src/coverage/tsp.cpp src/coverage/tour_improvement.cpp
           src/coverage/held_karp.cpp src/coverage/christofides.cpp
+          src/coverage/assignment_patching.cpp
   DEPENDS tauex::core
   PRIVATE_DEPENDS tauex_lemon)
 

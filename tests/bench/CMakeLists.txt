@@ -9,3 +9,4 @@ function(tauex_add_benchmark name)
 endfunction()
 
 tauex_add_benchmark(bench_core SOURCES bench_core.cpp LIBS tauex::io)
+tauex_add_benchmark(bench_coverage SOURCES bench_coverage.cpp LIBS tauex::coverage)

@@ -76,22 +76,31 @@ double tourCost(const MatX& w, const std::vector<std::size_t>& order, TourKind k
 Tour asymmetricTour(const MatX& w, TourKind kind) {
   validateCostMatrix(w);
   const auto n = static_cast<std::size_t>(w.rows());
-  Tour tour;
-  tour.method = TspMethod::kAsymmetric;
-  tour.cost = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> nearest;
+  double nearest_cost = std::numeric_limits<double>::infinity();
   for (std::size_t start = 0; start < n; ++start) {
     std::vector<std::size_t> candidate = nearestNeighbourTour(w, start);
     const double cost = tourCost(w, candidate, kind);
-    if (cost < tour.cost) {
-      tour.cost = cost;
-      tour.order = std::move(candidate);
+    if (cost < nearest_cost) {
+      nearest_cost = cost;
+      nearest = std::move(candidate);
     }
   }
+  Tour tour;
+  tour.method = TspMethod::kAsymmetric;
+  tour.cost = std::numeric_limits<double>::infinity();
   tour.construction_cost = tour.cost;
-  // Or-3opt contains Or-opt; the cheap Or-opt pass first leaves fewer moves to the O(n³) one.
-  improveOrOpt(w, tour.order, kind);
-  improveOrThreeOpt(w, tour.order, kind);
-  tour.cost = tourCost(w, tour.order, kind);
+  for (std::vector<std::size_t> order : {nearest, patchedAssignmentTour(w, kind)}) {
+    tour.construction_cost = std::min(tour.construction_cost, tourCost(w, order, kind));
+    // Or-3opt contains Or-opt; the cheap Or-opt pass leaves fewer moves to the O(n³) one.
+    improveOrOpt(w, order, kind);
+    improveOrThreeOpt(w, order, kind);
+    const double cost = tourCost(w, order, kind);
+    if (cost < tour.cost) {
+      tour.cost = cost;
+      tour.order = std::move(order);
+    }
+  }
   return tour;
 }
 

@@ -175,5 +175,35 @@ TEST(ImproveOrOpt, MovesANodeToTheEndOfAnOpenPath) {
   EXPECT_EQ(order, (std::vector<std::size_t>{0, 2, 1}));
 }
 
+TEST(PatchedAssignmentTour, FindsAHiddenDirectedCycle) {
+  // Arcs along a hidden cycle cost 1, all others 10: the minimum assignment is that cycle.
+  Rng rng(8);
+  for (const std::size_t n : {3u, 7u, 25u}) {
+    const std::vector<std::size_t> hidden = shuffledTour(rng, n);
+    MatX w = MatX::Constant(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n), 10.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      w(static_cast<Eigen::Index>(hidden[i]), static_cast<Eigen::Index>(hidden[(i + 1) % n])) = 1.0;
+    }
+    const auto closed = patchedAssignmentTour(w, TourKind::kClosed);
+    EXPECT_EQ(closed, hidden);
+    EXPECT_DOUBLE_EQ(tourCost(w, closed, TourKind::kClosed), static_cast<double>(n));
+    EXPECT_EQ(patchedAssignmentTour(w, TourKind::kOpen), hidden);
+  }
+}
+
+TEST(PatchedAssignmentTour, GivesValidToursOfEverySize) {
+  Rng rng(9);
+  for (std::size_t n = 1; n <= 40; ++n) {
+    const MatX w = asymmetricInstance(rng, n);
+    for (const TourKind kind : {TourKind::kOpen, TourKind::kClosed}) {
+      auto order = patchedAssignmentTour(w, kind);
+      ASSERT_EQ(order.size(), n);
+      EXPECT_EQ(order[0], 0u);
+      std::sort(order.begin(), order.end());
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(order[i], i);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tauex::coverage

@@ -250,8 +250,9 @@ TEST(AsymmetricTour, NeverWorseThanItsConstructionAndCloseToTheOptimum) {
                 << (kind == TourKind::kOpen ? " open" : " closed") << ": mean ratio "
                 << sum_ratio / kInstances << ", worst " << worst_ratio << ", optimal " << optimal
                 << "/" << kInstances << "\n";
-      EXPECT_LE(sum_ratio / kInstances, 1.3);
-      EXPECT_LE(worst_ratio, 2.0);
+      // Measured: mean ≤ 1.006, worst ≤ 1.34 (uniform closed); the bounds leave room.
+      EXPECT_LE(sum_ratio / kInstances, 1.1);
+      EXPECT_LE(worst_ratio, 1.5);
     }
   }
 }

@@ -18,6 +18,13 @@ namespace tauex::coverage {
 /// O(n²).
 std::vector<std::size_t> nearestNeighbourTour(const MatX& w, std::size_t start);
 
+/// Assignment-based construction for asymmetric w: the minimum-cost assignment (Hungarian
+/// method, a cycle cover of the nodes) patched into one tour by Karp's rule (merge the largest
+/// cycle with another through the cheapest exchange of two arcs), for an open tour over the
+/// nodes plus the virtual end node. Often within a few per cent of the optimum on asymmetric
+/// instances, where nearest neighbour is not. O(n³).
+std::vector<std::size_t> patchedAssignmentTour(const MatX& w, TourKind kind);
+
 /// 2-opt (segment reversal) to a local optimum, first improvement. Only for symmetric w: a
 /// reversed segment is costed with the same arcs backwards. Never increases the cost.
 /// \return the number of improving moves applied.

@@ -86,12 +86,13 @@ Tour heldKarpTour(const MatX& w, TourKind kind);
 /// \throws tauex::Error (invalid_argument) for a bad or asymmetric matrix.
 Tour christofidesTour(const MatX& w, TourKind kind);
 
-/// Asymmetric TSP heuristic that never reverses a segment, so it is valid for any w: the best
-/// nearest-neighbour tour over every start node (rotated to start at 0, and for an open path
-/// also the plain nearest-neighbour path from 0), then Or-opt (segments of 1–3 nodes moved
-/// forward or backward, orientation kept) and or-3opt (two adjacent segments of any length
-/// swapped) until a local optimum. The result is never dearer than its construction.
-/// O(n³) per construction and per or-3opt pass.
+/// Asymmetric TSP heuristic that never reverses a segment, so it is valid for any w. Two
+/// constructions: the best nearest-neighbour tour over every start node (rotated to start at
+/// 0), and the minimum assignment patched into one tour (patchedAssignmentTour); each is
+/// improved by Or-opt (segments of 1–3 nodes moved forward or backward, orientation kept) and
+/// or-3opt (two adjacent segments of any length swapped) to a local optimum, and the cheaper
+/// result is returned. `construction_cost` is the cheaper construction; the result is never
+/// dearer. O(n³) per construction and per or-3opt pass.
 /// \throws tauex::Error (invalid_argument) for a bad matrix.
 Tour asymmetricTour(const MatX& w, TourKind kind);
 
