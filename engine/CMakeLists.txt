@@ -45,6 +45,7 @@ tauex_add_module(io
           src/io/catalog.cpp src/io/event_json.cpp src/io/run_request_io.cpp
   DEPENDS tauex::robot tauex::geometry nlohmann_json::nlohmann_json)
 target_compile_definitions(tauex_io PRIVATE TAUEX_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_sources(tauex_io PRIVATE src/io/path_io.cpp)
 
 tauex_add_module(coverage
   SOURCES src/coverage/set_cover.cpp src/coverage/tsp.cpp src/coverage/tour_improvement.cpp

@@ -9,6 +9,8 @@ add_library(tauex_cli STATIC
 target_include_directories(tauex_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tauex_cli PUBLIC tauex::io)
 tauex_apply_options(tauex_cli)
+target_sources(tauex_cli PRIVATE src/cli/cmd_energy.cpp)
+target_link_libraries(tauex_cli PUBLIC tauex::cost)
 
 add_executable(tauex src/main.cpp)
 target_link_libraries(tauex PRIVATE tauex_cli)

@@ -44,6 +44,10 @@ tauex_add_unit_test(io_test
           unit/io/run_request_io_test.cpp
   LIBS tauex::io)
 
+tauex_add_unit_test(path_io_test
+  SOURCES unit/io/path_io_test.cpp
+  LIBS tauex::io)
+
 tauex_add_unit_test(geometry_scene_test
   SOURCES unit/geometry/volume_test.cpp
   LIBS tauex::io)

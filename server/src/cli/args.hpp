@@ -46,5 +46,6 @@ const std::vector<Command>& commands();
 
 Command robotsCommand();
 Command scenesCommand();
+Command energyCommand();
 
 }  // namespace tauex::cli

@@ -3,7 +3,7 @@
 namespace tauex::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {robotsCommand(), scenesCommand()};
+  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), energyCommand()};
   return all;
 }
 

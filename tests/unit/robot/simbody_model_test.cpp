@@ -77,6 +77,35 @@ TEST_P(SimbodyModelTest, WrongSizesAreRejected) {
   TAUEX_EXPECT_ERROR(sim.forwardDynamics(q, q * 0, bad), ErrorCode::kInvalidArgument, "tau");
 }
 
+TEST_P(SimbodyModelTest, UncontrolledUndampedMotionConservesEnergy) {
+  SimbodyModel sim(model_);
+  Rng rng(9);
+  const int n = model_.dof();
+  const VecX q = randomIn(rng, model_.lowerLimits(), model_.upperLimits());
+  const VecX qd = randomIn(rng, VecX::Constant(n, -1.5), VecX::Constant(n, 1.5));
+  const double kinetic = sim.kineticEnergy(q, qd), potential = sim.potentialEnergy(q);
+  const double scale = 1.0 + kinetic + std::abs(potential);
+  SimTK::State s = sim.state();  // a copy: the methods above reuse sim.state()
+  sim.setState(s, q, qd);
+  sim.system().realize(s, SimTK::Stage::Velocity);
+  const double e0 = sim.system().calcEnergy(s);
+  // Same zero of potential energy as the fast kernel.
+  EXPECT_NEAR(e0, kinetic + potential, 1e-9 * scale);
+  SimTK::RungeKuttaMersonIntegrator integrator(sim.system());
+  integrator.setAccuracy(1e-8);
+  SimTK::TimeStepper stepper(sim.system(), integrator);
+  stepper.initialize(s);
+  double max_drift = 0.0;
+  for (int k = 1; k <= 10; ++k) {
+    stepper.stepTo(0.1 * k);
+    max_drift = std::max(max_drift, std::abs(sim.system().calcEnergy(integrator.getState()) - e0));
+  }
+  EXPECT_LT(max_drift, 1e-6 * scale);
+  VecX q1, qd1;
+  sim.getState(integrator.getState(), q1, qd1);
+  EXPECT_GT((q1 - q).norm(), 1e-3);  // it did move
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Robots, SimbodyModelTest,
     ::testing::Values(testing::scenesDir() + "/robots/arm6.json",
