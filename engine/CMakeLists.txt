@@ -36,7 +36,7 @@ tauex_add_module(cost
 
 tauex_add_module(geometry
   SOURCES src/geometry/scene.cpp src/geometry/mesh_io.cpp src/geometry/volume.cpp
-          src/geometry/collision.cpp
+          src/geometry/collision.cpp src/geometry/tessellate.cpp
   DEPENDS tauex::core tauex::robot
   PRIVATE_DEPENDS CGAL::CGAL fcl)
 
@@ -60,3 +60,17 @@ tauex_add_module(planning
           src/planning/prm.cpp
   DEPENDS tauex::cost tauex::geometry
   PRIVATE_DEPENDS nanoflann::nanoflann)
+
+tauex_add_module(map
+  SOURCES src/map/dense_grid.cpp src/map/occupancy_map.cpp
+  DEPENDS tauex::core octomap)
+
+tauex_add_module(sensor
+  SOURCES src/sensor/sensor_rays.cpp src/sensor/scene_ray_caster.cpp src/sensor/range_sensor.cpp
+          src/sensor/gain_predictor.cpp
+  DEPENDS tauex::geometry tauex::map tauex::robot
+  PRIVATE_DEPENDS CGAL::CGAL)
+
+tauex_add_module(exploration
+  SOURCES src/exploration/map_validity_checker.cpp
+  DEPENDS tauex::map tauex::sensor)

@@ -52,6 +52,23 @@ tauex_add_unit_test(geometry_scene_test
   SOURCES unit/geometry/volume_test.cpp
   LIBS tauex::io)
 
+tauex_add_unit_test(geometry_tessellate_test
+  SOURCES unit/geometry/tessellate_test.cpp
+  LIBS tauex::io)
+
+tauex_add_unit_test(map_test
+  SOURCES unit/map/dense_grid_test.cpp unit/map/occupancy_map_test.cpp
+  LIBS tauex::map)
+
+tauex_add_unit_test(sensor_test
+  SOURCES unit/sensor/sensor_rays_test.cpp unit/sensor/scene_ray_caster_test.cpp
+          unit/sensor/range_sensor_test.cpp unit/sensor/gain_predictor_test.cpp
+  LIBS tauex::sensor tauex::io)
+
+tauex_add_unit_test(exploration_map_validity_test
+  SOURCES unit/exploration/map_validity_checker_test.cpp
+  LIBS tauex::exploration tauex::io)
+
 tauex_add_unit_test(geometry_collision_test
   SOURCES unit/geometry/collision_test.cpp
   LIBS tauex::io fcl)

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "tauex/map/dense_grid.hpp"
+#include "tauex/robot/collision_geometry.hpp"
+#include "tauex/robot/robot_model.hpp"
+#include "tauex/sensor/sensor_rays.hpp"
+
+namespace tauex::sensor {
+
+/// Parameters of gain prediction.
+struct GainOptions {
+  int pattern_rows = 16;  ///< rays of the prediction pattern over the field of view, vertically
+  int pattern_cols = 16;  ///< and horizontally (the sensor's own grid is rows × cols)
+};
+
+/// Predicted gain v_k of a configuration (the dissertation's Fig. 5.1, region IV): the unknown
+/// volume [m³] in the sensor's field of view (depths 0 to max_range) that is hidden neither by
+/// the robot's own links nor by known occupied cells.
+///
+/// The frustum is split into pattern_rows × pattern_cols pyramidal sectors (RayPattern); each
+/// sector's visible unknown volume is measured along its central ray by DDA over the map's dense
+/// grid: the ray stops at the first occupied cell, at a robot capsule, at max range or where it
+/// leaves the grid, and every unknown cell it crosses between depths z_in and z_out adds
+/// pixel_area·(z_out³ − z_in³)/3, the sector's volume over that depth interval. So every point
+/// of the field of view is counted once however the rays cross the cells, and an unobstructed
+/// view of unknown space yields the frustum volume. Unknown cells do not block the prediction
+/// (they may be free; treating them as blocking would make every view behind the first unknown
+/// layer worthless). Immutable; predict() is thread-safe while the grid is not written.
+class GainPredictor {
+ public:
+  /// \param X_WB robot base pose in W
+  /// \throws tauex::Error (invalid_argument) if model is null, (invalid_parameter) for a bad
+  ///         pattern size.
+  GainPredictor(std::shared_ptr<const robot::RobotModel> model, const Pose& X_WB,
+                const GainOptions& options = {});
+
+  /// v_k [m³] at planning configuration q [rad].
+  /// \throws tauex::Error (invalid_argument) if q has the wrong size.
+  double predict(const map::DenseGrid& grid, const VecX& q) const;
+
+  /// v_k [m³] for a sensor pose X_WS and the robot's capsules in W at that configuration.
+  double predict(const map::DenseGrid& grid, const Pose& X_WS,
+                 const std::vector<robot::WorldCapsule>& capsules) const;
+
+  /// The largest possible gain: the frustum volume up to max range [m³].
+  double maxGain() const;
+  const RayPattern& pattern() const { return pattern_; }
+  const GainOptions& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const robot::RobotModel> model_;
+  Pose X_WB_;
+  GainOptions options_;
+  RayPattern pattern_;
+};
+
+}  // namespace tauex::sensor

@@ -1,0 +1,285 @@
+#include "tauex/map/occupancy_map.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <fstream>
+
+#include <octomap/AbstractOcTree.h>
+
+#include "tauex/core/error.hpp"
+
+namespace tauex::map {
+namespace {
+
+void checkProbability(double p, double lo, double hi, const char* field) {
+  TAUEX_CHECK(std::isfinite(p) && p > lo && p < hi, ErrorCode::kInvalidParameter, field,
+              "must lie in (" + std::to_string(lo) + ", " + std::to_string(hi) + ")");
+}
+
+void checkConfig(const MapConfig& c) {
+  TAUEX_CHECK(std::isfinite(c.resolution) && c.resolution >= 1e-3 && c.resolution <= 1.0,
+              ErrorCode::kInvalidParameter, "resolution", "must lie in [0.001, 1] m");
+  TAUEX_CHECK(c.workspace_min.allFinite() && c.workspace_max.allFinite() &&
+                  (c.workspace_max.array() > c.workspace_min.array()).all(),
+              ErrorCode::kInvalidParameter, "workspace", "needs finite min < max on every axis");
+  TAUEX_CHECK(((c.workspace_max - c.workspace_min) / c.resolution).maxCoeff() <= 1024.0,
+              ErrorCode::kInvalidParameter, "workspace",
+              "spans more than 1024 cells on an axis at this resolution");
+  TAUEX_CHECK(c.workspace_min.cwiseAbs().maxCoeff() < 30000 * c.resolution &&
+                  c.workspace_max.cwiseAbs().maxCoeff() < 30000 * c.resolution,
+              ErrorCode::kInvalidParameter, "workspace", "lies outside the octree's key range");
+  TAUEX_CHECK(std::isfinite(c.safe_radius) && c.safe_radius >= 0 && c.safe_center.allFinite(),
+              ErrorCode::kInvalidParameter, "safe_radius", "must be finite and >= 0");
+  checkProbability(c.prob_hit, 0.5, 1.0, "prob_hit");
+  checkProbability(c.prob_miss, 0.0, 0.5, "prob_miss");
+  checkProbability(c.clamping_min, 0.0, 0.5, "clamping_min");
+  checkProbability(c.clamping_max, 0.5, 1.0, "clamping_max");
+}
+
+std::string extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  return dot == std::string::npos ? "" : path.substr(dot);
+}
+
+}  // namespace
+
+OccupancyMap::OccupancyMap(const MapConfig& config) : config_(config) {
+  checkConfig(config_);
+  tree_ = std::make_unique<octomap::OcTree>(config_.resolution);
+  tree_->setProbHit(config_.prob_hit);
+  tree_->setProbMiss(config_.prob_miss);
+  tree_->setClampingThresMin(config_.clamping_min);
+  tree_->setClampingThresMax(config_.clamping_max);
+  tree_->setOccupancyThres(0.5);
+  tree_->enableChangeDetection(true);
+
+  // The grid spans the keys of the cells that meet the box (half-open at the top).
+  const double res = config_.resolution;
+  std::array<std::uint16_t, 3> key_min{};
+  std::array<int, 3> size{};
+  for (int a = 0; a < 3; ++a) {
+    // In double: OctoMap's float coordToKey may be off by one at exact cell boundaries.
+    const double lo = std::floor(config_.workspace_min[a] / res + 1e-9);
+    const double hi = std::ceil(config_.workspace_max[a] / res - 1e-9);
+    key_min[static_cast<std::size_t>(a)] = static_cast<std::uint16_t>(lo + 32768.0);
+    size[static_cast<std::size_t>(a)] = static_cast<int>(hi - lo);
+  }
+  grid_ = DenseGrid(key_min, size, res, config_.workspace_min, config_.workspace_max);
+  mark_.assign(static_cast<std::size_t>(grid_.numCells()), 0);
+
+  if (config_.safe_radius > 0) {
+    const float free_value = tree_->getClampingThresMinLog();
+    for (int i = 0; i < grid_.numCells(); ++i) {
+      const CellIndex c = grid_.unravel(i);
+      if ((grid_.cellCenter(c) - config_.safe_center).norm() > config_.safe_radius) continue;
+      const auto k = grid_.key(c);
+      tree_->setNodeValue(octomap::OcTreeKey(k[0], k[1], k[2]), free_value, true);
+    }
+    tree_->updateInnerOccupancy();
+    collectChanges();
+  }
+  initial_unknown_ = grid_.volume(VoxelState::kUnknown);
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
+OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
+
+VoxelState OccupancyMap::nodeState(const octomap::OcTreeNode* node) const {
+  if (node == nullptr) return VoxelState::kUnknown;
+  return tree_->isNodeOccupied(node) ? VoxelState::kOccupied : VoxelState::kFree;
+}
+
+VoxelState OccupancyMap::octreeState(const std::uint16_t key[3]) const {
+  return nodeState(tree_->search(octomap::OcTreeKey(key[0], key[1], key[2])));
+}
+
+std::vector<VoxelChange> OccupancyMap::collectChanges() {
+  std::vector<VoxelChange> changes;
+  for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {
+    const octomap::OcTreeKey& k = it->first;
+    const std::uint16_t key[3] = {k[0], k[1], k[2]};
+    CellIndex c;
+    if (!grid_.cellOfKey(key, c)) continue;
+    const int li = grid_.linear(c.x, c.y, c.z);
+    const VoxelState s = nodeState(tree_->search(k));
+    if (s == grid_.state(li)) continue;
+    grid_.set(li, s);
+    VoxelChange ch;
+    ch.key[0] = key[0];
+    ch.key[1] = key[1];
+    ch.key[2] = key[2];
+    ch.state = s;
+    changes.push_back(ch);
+  }
+  tree_->resetChangeDetection();
+  std::sort(changes.begin(), changes.end(), [](const VoxelChange& a, const VoxelChange& b) {
+    return std::make_tuple(a.key[2], a.key[1], a.key[0]) <
+           std::make_tuple(b.key[2], b.key[1], b.key[0]);
+  });
+  return changes;
+}
+
+std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan) {
+  TAUEX_CHECK(scan.endpoints.size() == scan.outcomes.size(), ErrorCode::kInvalidArgument,
+              "scan.outcomes", "needs one outcome per endpoint");
+  TAUEX_CHECK(scan.origin.allFinite(), ErrorCode::kInvalidArgument, "scan.origin",
+              "must be finite");
+  touched_.clear();
+  for (std::size_t r = 0; r < scan.endpoints.size(); ++r) {
+    const RayOutcome outcome = scan.outcomes[r];
+    if (outcome == RayOutcome::kNoReturn) continue;
+    const Vec3& end = scan.endpoints[r];
+    TAUEX_CHECK(end.allFinite(), ErrorCode::kInvalidArgument,
+                "scan.endpoints[" + std::to_string(r) + "]", "must be finite");
+    const Vec3 d = end - scan.origin;
+    const bool hit = outcome == RayOutcome::kHit;
+    CellIndex end_cell;
+    const int end_linear =
+        grid_.cellOf(end, end_cell) ? grid_.linear(end_cell.x, end_cell.y, end_cell.z) : -1;
+    grid_.traverse(scan.origin, d, 0.0, 1.0, [&](int li, double, double) {
+      if (li == end_linear) return false;  // the endpoint's cell is not crossed
+      auto& m = mark_[static_cast<std::size_t>(li)];
+      if (m == 0) {
+        m = 1;
+        touched_.push_back(li);
+      }
+      return true;
+    });
+    if (hit && end_linear >= 0) {
+      auto& m = mark_[static_cast<std::size_t>(end_linear)];
+      if (m == 0) touched_.push_back(end_linear);
+      m = 2;
+    }
+  }
+  for (const int li : touched_) {
+    const auto k = grid_.key(grid_.unravel(li));
+    tree_->updateNode(octomap::OcTreeKey(k[0], k[1], k[2]),
+                      mark_[static_cast<std::size_t>(li)] == 2, true);
+    mark_[static_cast<std::size_t>(li)] = 0;
+  }
+  tree_->updateInnerOccupancy();
+  return collectChanges();
+}
+
+std::vector<VoxelChange> OccupancyMap::applyChanges(const std::vector<VoxelChange>& changes) {
+  for (const VoxelChange& ch : changes) {
+    CellIndex c;
+    TAUEX_CHECK(grid_.cellOfKey(ch.key, c), ErrorCode::kInvalidArgument, "changes.key",
+                "lies outside the workspace grid");
+    if (ch.state == VoxelState::kUnknown) continue;
+    const float value = ch.state == VoxelState::kOccupied ? tree_->getClampingThresMaxLog()
+                                                          : tree_->getClampingThresMinLog();
+    tree_->setNodeValue(octomap::OcTreeKey(ch.key[0], ch.key[1], ch.key[2]), value, true);
+  }
+  tree_->updateInnerOccupancy();
+  return collectChanges();
+}
+
+std::vector<VoxelChange> OccupancyMap::snapshot() const {
+  std::vector<VoxelChange> out;
+  for (int i = 0; i < grid_.numCells(); ++i) {
+    const VoxelState s = grid_.state(i);
+    if (s == VoxelState::kUnknown) continue;
+    const auto k = grid_.key(grid_.unravel(i));
+    VoxelChange ch;
+    ch.key[0] = k[0];
+    ch.key[1] = k[1];
+    ch.key[2] = k[2];
+    ch.state = s;
+    out.push_back(ch);
+  }
+  return out;
+}
+
+double OccupancyMap::workspaceVolume() const {
+  return (config_.workspace_max - config_.workspace_min).prod();
+}
+
+MapVolumes OccupancyMap::volumes() const {
+  MapVolumes v;
+  v.free = grid_.volume(VoxelState::kFree);
+  v.occupied = grid_.volume(VoxelState::kOccupied);
+  v.unknown = workspaceVolume() - v.free - v.occupied;
+  v.explored = initial_unknown_ - v.unknown;
+  return v;
+}
+
+MapVolumes OccupancyMap::octreeVolumes() const {
+  MapVolumes v;
+  const Vec3& lo = config_.workspace_min;
+  const Vec3& hi = config_.workspace_max;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    // Leaf box from its key and depth, in double (coordinates are floats in OctoMap).
+    const int level = static_cast<int>(tree_->getTreeDepth()) - static_cast<int>(it.getDepth());
+    const double size = config_.resolution * static_cast<double>(1 << level);
+    const octomap::OcTreeKey k = it.getIndexKey();
+    double vol = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double c0 =
+          (static_cast<double>(k[static_cast<unsigned>(a)]) - 32768.0) * config_.resolution;
+      vol *= std::max(0.0, std::min(c0 + size, hi[a]) - std::max(c0, lo[a]));
+    }
+    if (tree_->isNodeOccupied(*it)) {
+      v.occupied += vol;
+    } else {
+      v.free += vol;
+    }
+  }
+  v.unknown = workspaceVolume() - v.free - v.occupied;
+  v.explored = initial_unknown_ - v.unknown;
+  return v;
+}
+
+void OccupancyMap::rebuildGridFromTree() {
+  for (int i = 0; i < grid_.numCells(); ++i) {
+    const auto k = grid_.key(grid_.unravel(i));
+    grid_.set(i, nodeState(tree_->search(octomap::OcTreeKey(k[0], k[1], k[2]))));
+  }
+}
+
+void OccupancyMap::writeBinary(const std::string& path) const {
+  TAUEX_CHECK(tree_->writeBinaryConst(path), ErrorCode::kIoError, path,
+              "cannot write the .bt file");
+}
+
+void OccupancyMap::writeFull(const std::string& path) const {
+  TAUEX_CHECK(tree_->write(path), ErrorCode::kIoError, path, "cannot write the .ot file");
+}
+
+OccupancyMap OccupancyMap::read(const std::string& path, const MapConfig& config) {
+  OccupancyMap map(config);
+  TAUEX_CHECK(std::ifstream(path).good(), ErrorCode::kIoError, path, "cannot open the file");
+  std::unique_ptr<octomap::OcTree> tree;
+  const std::string ext = extension(path);
+  if (ext == ".bt") {
+    tree = std::make_unique<octomap::OcTree>(config.resolution);
+    TAUEX_CHECK(tree->readBinary(path), ErrorCode::kParseError, path, "not an OctoMap .bt file");
+  } else if (ext == ".ot") {
+    std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(path));
+    TAUEX_CHECK(any != nullptr, ErrorCode::kParseError, path, "not an OctoMap .ot file");
+    auto* as_octree = dynamic_cast<octomap::OcTree*>(any.get());
+    TAUEX_CHECK(as_octree != nullptr, ErrorCode::kParseError, path,
+                "holds a " + any->getTreeType() + ", not an OcTree");
+    any.release();
+    tree.reset(as_octree);
+  } else {
+    throw Error(ErrorCode::kInvalidArgument, path, "needs the extension .bt or .ot");
+  }
+  TAUEX_CHECK(std::abs(tree->getResolution() - config.resolution) < 1e-9,
+              ErrorCode::kInvalidArgument, "resolution",
+              "the file's resolution " + std::to_string(tree->getResolution()) +
+                  " m differs from the configured " + std::to_string(config.resolution) + " m");
+  tree->setProbHit(config.prob_hit);
+  tree->setProbMiss(config.prob_miss);
+  tree->setClampingThresMin(config.clamping_min);
+  tree->setClampingThresMax(config.clamping_max);
+  tree->setOccupancyThres(0.5);
+  tree->enableChangeDetection(true);
+  map.tree_ = std::move(tree);
+  map.rebuildGridFromTree();
+  return map;
+}
+
+}  // namespace tauex::map

@@ -1,0 +1,61 @@
+#include "tauex/sensor/gain_predictor.hpp"
+
+#include <limits>
+
+#include "tauex/core/error.hpp"
+#include "tauex/robot/kinematics.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+
+namespace tauex::sensor {
+
+GainPredictor::GainPredictor(std::shared_ptr<const robot::RobotModel> model, const Pose& X_WB,
+                             const GainOptions& options)
+    : model_(std::move(model)), X_WB_(X_WB), options_(options) {
+  TAUEX_CHECK(model_ != nullptr, ErrorCode::kInvalidArgument, "model", "is null");
+  pattern_ = rayPattern(model_->sensor(), options_.pattern_rows, options_.pattern_cols);
+}
+
+double GainPredictor::maxGain() const {
+  return frustumVolume(model_->sensor(), 0.0, model_->sensor().max_range);
+}
+
+double GainPredictor::predict(const map::DenseGrid& grid, const VecX& q) const {
+  thread_local std::vector<robot::WorldCapsule> capsules;
+  robot::worldCapsules(*model_, X_WB_, q, capsules);
+  return predict(grid, X_WB_ * robot::sensorPose(*model_, q), capsules);
+}
+
+double GainPredictor::predict(const map::DenseGrid& grid, const Pose& X_WS,
+                              const std::vector<robot::WorldCapsule>& capsules) const {
+  const Vec3 o = X_WS.translation();
+  const double max_range = model_->sensor().max_range;
+  // Capsules that can hide something: not containing the origin, not wholly behind the sensor.
+  thread_local std::vector<robot::WorldCapsule> occluders;
+  occludingCapsules(capsules, o, occluders);
+  const Vec3 forward = X_WS.linear().col(2);
+  std::size_t n = 0;
+  for (const auto& c : occluders) {
+    if (forward.dot(c.p0 - o) > -c.radius || forward.dot(c.p1 - o) > -c.radius) {
+      occluders[n++] = c;
+    }
+  }
+  occluders.resize(n);
+
+  double sum = 0.0;  // Σ (z_out³ − z_in³) over visible unknown cells
+  for (const Vec3& dir_S : pattern_.directions) {
+    const Vec3 d = X_WS.linear() * dir_S;
+    double z_end = max_range;
+    for (const auto& c : occluders) {
+      z_end = std::min(z_end, rayCapsuleEntry(o, d, c.p0, c.p1, c.radius));
+    }
+    grid.traverse(o, d, 0.0, z_end, [&](int li, double z_in, double z_out) {
+      const VoxelState s = grid.state(li);
+      if (s == VoxelState::kOccupied) return false;
+      if (s == VoxelState::kUnknown) sum += z_out * z_out * z_out - z_in * z_in * z_in;
+      return true;
+    });
+  }
+  return pattern_.pixel_area * sum / 3.0;
+}
+
+}  // namespace tauex::sensor

@@ -1,0 +1,156 @@
+#include "tauex/exploration/map_validity_checker.hpp"
+
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "tauex/core/random.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/map/occupancy_map.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::exploration {
+namespace {
+
+/// Reference distance: golden-section search of the convex function t ↦ |p(t) − box|².
+double referenceSegmentBox(const Vec3& p0, const Vec3& p1, const Vec3& lo, const Vec3& hi) {
+  auto f = [&](double t) {
+    const Vec3 p = p0 + t * (p1 - p0);
+    return (p - p.cwiseMax(lo).cwiseMin(hi)).squaredNorm();
+  };
+  double a = 0, b = 1;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 200; ++i) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (f(c) < f(d)) {
+      b = d;
+    } else {
+      a = c;
+    }
+  }
+  return std::min({f(0.5 * (a + b)), f(0), f(1)});
+}
+
+VecX randomQ(const robot::RobotModel& model, Rng& rng) {
+  VecX q(model.dof());
+  for (int j = 0; j < model.dof(); ++j) {
+    q[j] = rng.uniform(model.lowerLimits()[j], model.upperLimits()[j]);
+  }
+  return q;
+}
+
+class MapValidityCheckerTest : public ::testing::Test {
+ protected:
+  io::Catalog catalog_ = io::Catalog::load(testing::scenesDir());
+  std::shared_ptr<const robot::RobotModel> model_ = catalog_.robot("arm6");
+  const geometry::Scene& scene_ = *catalog_.scene("E1").scene;
+};
+
+TEST(SegmentBoxDistanceTest, MatchesAConvexSearch) {
+  Rng rng(1);
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 lo(rng.uniform(-1, 0), rng.uniform(-1, 0), rng.uniform(-1, 0));
+    const Vec3 hi = lo + Vec3(rng.uniform(0.01, 1), rng.uniform(0.01, 1), rng.uniform(0.01, 1));
+    const Vec3 p0(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+    Vec3 p1(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+    if (i % 7 == 0) p1 = p0 + Vec3(0, 0, rng.uniform(-1, 1));  // axis-parallel
+    if (i % 11 == 0) p1 = p0;                                  // a point
+    EXPECT_NEAR(segmentBoxDistanceSquared(p0, p1, lo, hi), referenceSegmentBox(p0, p1, lo, hi),
+                1e-10)
+        << i;
+  }
+  EXPECT_EQ(
+      segmentBoxDistanceSquared(Vec3(-1, 0.5, 0.5), Vec3(2, 0.5, 0.5), Vec3::Zero(), Vec3::Ones()),
+      0.0);
+}
+
+TEST_F(MapValidityCheckerTest, UnknownSpaceBlocks) {
+  map::MapConfig c = sensor::mapConfigFor(scene_);
+  c.safe_radius = 0;
+  const map::OccupancyMap unknown(c);
+  const MapValidityChecker checker(model_, scene_.X_WB, unknown.grid());
+  Rng rng(2);
+  for (int i = 0; i < 50; ++i) EXPECT_FALSE(checker.isValid(randomQ(*model_, rng)));
+  EXPECT_FALSE(checker.isValid(model_->home()));
+}
+
+TEST_F(MapValidityCheckerTest, ConfigurationsInsideTheSafeRegionAreValid) {
+  map::MapConfig c = sensor::mapConfigFor(scene_);
+  c.safe_radius = 0.75;  // reaches past the hand
+  const map::OccupancyMap m(c);
+  const MapValidityChecker checker(model_, scene_.X_WB, m.grid());
+  EXPECT_TRUE(checker.isValid(model_->home()));
+  // Limits and self-collision still apply.
+  VecX q = model_->home();
+  q[0] = model_->upperLimits()[0] + 0.1;
+  EXPECT_FALSE(checker.isValid(q));
+  TAUEX_EXPECT_ERROR(checker.isValid(VecX::Zero(3)), ErrorCode::kInvalidArgument, "q");
+}
+
+TEST_F(MapValidityCheckerTest, SelfCollisionIsDetected) {
+  const map::OccupancyMap m(sensor::mapConfigFor(scene_));
+  const MapValidityChecker checker(model_, scene_.X_WB, m.grid());
+  std::vector<robot::WorldCapsule> caps = {{2, Vec3(0, 0, 0), Vec3(0, 0, -0.3), 0.05},
+                                           {5, Vec3(0.08, 0, -0.1), Vec3(0.2, 0, -0.1), 0.04}};
+  EXPECT_TRUE(checker.inSelfCollision(caps));
+  caps[1].p0.x() = 0.095;
+  EXPECT_FALSE(checker.inSelfCollision(caps));
+  caps[1].joint = 3;  // upper arm and forearm are parent and child: ignored
+  caps[1].p0.x() = 0.0;
+  EXPECT_FALSE(checker.inSelfCollision(caps));
+}
+
+TEST_F(MapValidityCheckerTest, AgreesWithABruteForceCapsuleCellTest) {
+  // A partly explored E1 map at 0.06 m (to keep the brute force small).
+  map::MapConfig c = sensor::mapConfigFor(scene_, 0.06);
+  c.safe_radius = 0.6;
+  map::OccupancyMap m(c);
+  const auto caster = std::make_shared<sensor::SceneRayCaster>(scene_);
+  const sensor::RangeSensor sensor(model_, caster, scene_.X_WB);
+  Rng rng(3);
+  for (int i = 0; i < 6; ++i) m.integrateScan(sensor.scan(randomQ(*model_, rng)));
+  const map::DenseGrid& g = m.grid();
+  const MapValidityChecker checker(model_, scene_.X_WB, g);
+  const Vec3 grid_hi = g.extent();
+  int blocked_caps = 0, free_caps = 0;
+  std::vector<robot::WorldCapsule> caps;
+  for (int trial = 0; trial < 150; ++trial) {
+    // Random configurations, and ones near home to reach the free region often.
+    VecX q = randomQ(*model_, rng);
+    if (trial % 2 == 0) {
+      q = (model_->home() + 0.3 * (q - model_->home())).eval();
+    }
+    robot::worldCapsules(*model_, scene_.X_WB, q, caps);
+    bool any_blocked = false;
+    for (const auto& cap : caps) {
+      bool reference = (cap.p0.cwiseMin(cap.p1).array() - cap.radius < g.origin().array()).any() ||
+                       (cap.p0.cwiseMax(cap.p1).array() + cap.radius > grid_hi.array()).any();
+      double closest = INFINITY;
+      for (int i = 0; i < g.numCells() && !reference; ++i) {
+        if (g.state(i) == VoxelState::kFree) continue;
+        const Vec3 center = g.cellCenter(g.unravel(i));
+        // Cells whose centre is farther than r + half a diagonal cannot meet the capsule.
+        if (robot::pointSegmentDistanceSquared(center, cap.p0, cap.p1) >
+            std::pow(cap.radius + 0.06, 2)) {
+          continue;
+        }
+        const Vec3 lo = center - Vec3::Constant(0.03);
+        const double d2 = referenceSegmentBox(cap.p0, cap.p1, lo, lo + Vec3::Constant(0.06));
+        closest = std::min(closest, std::sqrt(d2));
+        if (d2 <= cap.radius * cap.radius) reference = true;
+      }
+      if (!reference && closest - cap.radius < 1e-9) continue;  // on the boundary: either
+      EXPECT_EQ(checker.capsuleBlocked(cap), reference) << trial;
+      (reference ? blocked_caps : free_caps) += 1;
+      any_blocked |= reference;
+    }
+    const bool expected = model_->withinLimits(q) && !any_blocked && !checker.inSelfCollision(caps);
+    EXPECT_EQ(checker.isValid(q), expected) << trial;
+  }
+  EXPECT_GT(blocked_caps, 20);
+  EXPECT_GT(free_caps, 20);
+}
+
+}  // namespace
+}  // namespace tauex::exploration
