@@ -179,6 +179,8 @@ TEST(Christofides, WithinThreeHalvesOfTheOptimumOnMetricInstances) {
   double worst_ratio = 1.0;
   double sum_open = 0.0;
   double worst_open = 1.0;
+  double sum_construction = 0.0;
+  double worst_construction = 1.0;
   constexpr int kInstances = 200;
   for (int instance = 0; instance < kInstances; ++instance) {
     const std::size_t n = 4 + rng.below(9);
@@ -193,6 +195,8 @@ TEST(Christofides, WithinThreeHalvesOfTheOptimumOnMetricInstances) {
     EXPECT_LE(closed.construction_cost, 1.5 * optimum + 1e-12) << instance;
     EXPECT_LE(closed.cost, closed.construction_cost + 1e-12);
     EXPECT_GE(closed.cost, optimum - 1e-12);
+    sum_construction += closed.construction_cost / optimum;
+    worst_construction = std::max(worst_construction, closed.construction_cost / optimum);
     sum_ratio += closed.cost / optimum;
     worst_ratio = std::max(worst_ratio, closed.cost / optimum);
 
@@ -204,6 +208,8 @@ TEST(Christofides, WithinThreeHalvesOfTheOptimumOnMetricInstances) {
     sum_open += open.cost / open_optimum;
     worst_open = std::max(worst_open, open.cost / open_optimum);
   }
+  std::cout << "christofides alone, closed: mean ratio " << sum_construction / kInstances
+            << ", worst " << worst_construction << "\n";
   std::cout << "christofides + 2-opt, closed: mean ratio " << sum_ratio / kInstances << ", worst "
             << worst_ratio << "; open: mean " << sum_open / kInstances << ", worst " << worst_open
             << "\n";
