@@ -10,9 +10,9 @@
 
 namespace tauex::coverage {
 
-Tour christofidesTour(const MatX& w, TourKind kind) {
+Tour christofidesTour(const MatX& w, TourKind kind, double symmetry_tolerance) {
   validateCostMatrix(w);
-  TAUEX_CHECK(isSymmetric(w), ErrorCode::kInvalidArgument, "w",
+  TAUEX_CHECK(isSymmetric(w, symmetry_tolerance), ErrorCode::kInvalidArgument, "w",
               "Christofides needs a symmetric cost matrix (w_ij == w_ji)");
   const auto n = static_cast<std::size_t>(w.rows());
   Tour tour;

@@ -60,6 +60,7 @@ SetCoverResult greedySetCover(std::size_t universe_size,
     set.erase(std::unique(set.begin(), set.end()), set.end());
   }
   const auto gain_of = [&](std::size_t k) {
+    ++result.gain_evaluations;
     std::size_t gain = 0;
     for (const ElementId e : sets[k]) gain += covered[e] ? 0 : 1;
     return gain;

@@ -110,6 +110,8 @@ Tour solveTsp(const MatX& w, const TspOptions& options) {
               "exact_max_nodes",
               "at most " + std::to_string(kHeldKarpMaxNodes) +
                   " nodes can be solved exactly, got " + std::to_string(options.exact_max_nodes));
+  TAUEX_CHECK(options.symmetry_tolerance >= 0.0, ErrorCode::kInvalidParameter, "symmetry_tolerance",
+              "must be a non-negative number, got " + std::to_string(options.symmetry_tolerance));
   const auto n = static_cast<std::size_t>(w.rows());
   TspMethod method = options.method;
   if (method == TspMethod::kAuto) {
@@ -130,7 +132,7 @@ Tour solveTsp(const MatX& w, const TspOptions& options) {
     case TspMethod::kChristofides:
       TAUEX_CHECK(isSymmetric(w, options.symmetry_tolerance), ErrorCode::kInvalidParameter,
                   "method", "christofides needs symmetric costs; use asymmetric or auto");
-      return christofidesTour(w, options.kind);
+      return christofidesTour(w, options.kind, options.symmetry_tolerance);
     case TspMethod::kAsymmetric:
     case TspMethod::kAuto: break;
   }

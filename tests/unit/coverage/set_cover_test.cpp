@@ -158,6 +158,20 @@ TEST(GreedySetCover, LazyEvaluationChoosesExactlyWhatNaiveGreedyChooses) {
   }
 }
 
+TEST(GreedySetCover, LazyEvaluationCountsFarFewerGainsThanNaiveGreedy) {
+  Rng rng(9);
+  const std::size_t universe = 5000;
+  const std::size_t count = 2000;
+  const Sets candidates = randomSets(rng, universe, count, 60);
+  const SetCoverResult result = greedySetCover(universe, candidates);
+  ASSERT_EQ(result.chosen, naiveGreedy(universe, candidates, {}));
+  const std::size_t naive = count * (result.chosen.size() + 1);
+  std::cout << "lazy greedy: " << result.chosen.size() << " picks, " << result.gain_evaluations
+            << " gain evaluations (naive: " << naive << ")\n";
+  EXPECT_GE(result.gain_evaluations, count + result.chosen.size());
+  EXPECT_LT(result.gain_evaluations * 10, naive);
+}
+
 TEST(GreedySetCover, WithinTheHarmonicBoundOfTheBruteForceOptimum) {
   Rng rng(7);
   int equal = 0;

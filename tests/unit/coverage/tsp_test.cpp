@@ -288,6 +288,24 @@ TEST(SolveTsp, ChoosesTheMethodBySizeAndSymmetry) {
   EXPECT_STREQ(tspMethodName(TspMethod::kHeldKarp), "held_karp");
 }
 
+TEST(SolveTsp, SymmetryToleranceReachesChristofides) {
+  Rng rng(42);
+  MatX w = metricInstance(rng, 14, 6);
+  w(3, 5) *= 1.0 + 1e-6;
+  TspOptions options;
+  EXPECT_EQ(solveTsp(w, options).method, TspMethod::kAsymmetric);
+  options.symmetry_tolerance = 1e-4;
+  const Tour tour = solveTsp(w, options);
+  EXPECT_EQ(tour.method, TspMethod::kChristofides);
+  EXPECT_NEAR(tour.cost, tourCost(w, tour.order, TourKind::kOpen), 1e-12);
+  options.method = TspMethod::kChristofides;
+  EXPECT_NO_THROW(solveTsp(w, options));
+  options.symmetry_tolerance = -1.0;
+  TAUEX_EXPECT_ERROR(solveTsp(w, options), ErrorCode::kInvalidParameter, "symmetry_tolerance");
+  options.symmetry_tolerance = std::numeric_limits<double>::quiet_NaN();
+  TAUEX_EXPECT_ERROR(solveTsp(w, options), ErrorCode::kInvalidParameter, "symmetry_tolerance");
+}
+
 TEST(SolveTsp, TinyInstancesWithEveryMethod) {
   for (const TspMethod method :
        {TspMethod::kHeldKarp, TspMethod::kChristofides, TspMethod::kAsymmetric, TspMethod::kAuto}) {

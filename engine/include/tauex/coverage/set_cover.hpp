@@ -19,6 +19,9 @@ struct SetCoverResult {
   std::size_t covered_count = 0;
   /// Elements that neither the initial set nor any candidate covers, ascending.
   std::vector<ElementId> uncoverable;
+  /// How many times a candidate's gain was counted (K for the initial queue plus the lazy
+  /// re-evaluations); the naive greedy would count K per pick.
+  std::size_t gain_evaluations = 0;
 
   /// Whether every element of the universe is covered.
   bool complete() const { return uncoverable.empty(); }

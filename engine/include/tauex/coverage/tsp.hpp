@@ -70,7 +70,8 @@ double tourCost(const MatX& w, const std::vector<std::size_t>& order, TourKind k
 /// (Algorithm 4) uses TourKind::kOpen: the path starts at q_init and need not come back.
 /// \throws tauex::Error (invalid_argument) for a bad matrix (validateCostMatrix), or
 ///         (invalid_parameter) "method" for Christofides on asymmetric costs or Held–Karp with
-///         n > kHeldKarpMaxNodes, "exact_max_nodes" when above kHeldKarpMaxNodes.
+///         n > kHeldKarpMaxNodes, "exact_max_nodes" when above kHeldKarpMaxNodes,
+///         "symmetry_tolerance" when negative or NaN.
 Tour solveTsp(const MatX& w, const TspOptions& options = {});
 
 /// Exact Held–Karp dynamic programme, symmetric or asymmetric w, n ≤ kHeldKarpMaxNodes.
@@ -83,8 +84,10 @@ Tour heldKarpTour(const MatX& w, TourKind kind);
 /// neither improves. For a closed tour with metric w the result is ≤ 1.5 × optimum. For an
 /// open path the closed tour is cut at the dearer of node 0's two edges before improving (no
 /// 1.5 guarantee for paths). `construction_cost` is the cost right after LEMON / the cut.
+/// LEMON sees the symmetrised cost (w_ij + w_ji)/2; the tour is costed with w itself.
+/// \param symmetry_tolerance relative tolerance of the symmetry check (see TspOptions).
 /// \throws tauex::Error (invalid_argument) for a bad or asymmetric matrix.
-Tour christofidesTour(const MatX& w, TourKind kind);
+Tour christofidesTour(const MatX& w, TourKind kind, double symmetry_tolerance = 1e-9);
 
 /// Asymmetric TSP heuristic that never reverses a segment, so it is valid for any w. Two
 /// constructions: the best nearest-neighbour tour over every start node (rotated to start at
