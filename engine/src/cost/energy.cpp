@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -149,8 +150,15 @@ ExecutionResult executePath(const robot::RobotModel& model, const std::vector<Ve
 
   const double T = reference.duration();
   if (T > 0.0 && !loop.stop) {
-    SimTK::RungeKuttaMersonIntegrator integrator(sim.system());
+    std::unique_ptr<SimTK::Integrator> integrator_ptr;
+    if (options.integrator == ExecutionOptions::Integrator::kRungeKuttaMerson) {
+      integrator_ptr = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(sim.system());
+    } else {
+      integrator_ptr = std::make_unique<SimTK::RungeKutta3Integrator>(sim.system());
+    }
+    SimTK::Integrator& integrator = *integrator_ptr;
     integrator.setAccuracy(options.accuracy);
+    integrator.setInitialStepSize(loop.h);
     SimTK::TimeStepper stepper(sim.system(), integrator);
     stepper.initialize(s);
     stepper.stepTo(T);

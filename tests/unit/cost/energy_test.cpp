@@ -103,6 +103,17 @@ TEST_F(EnergyTest, TorquesAboveTheLimitsMakeTheMotionInadmissible) {
   EXPECT_TRUE(testing::matricesNear(w.max_torque, r.max_torque, 1e-9));
 }
 
+TEST_F(EnergyTest, IntegratorsAgree) {
+  const auto path = twoVertexPath();
+  ExecutionOptions options;
+  options.speed = 1.0;
+  options.record_every = 0;
+  const double rk3 = executePath(*model_, path, options).energy;
+  options.integrator = ExecutionOptions::Integrator::kRungeKuttaMerson;
+  const double merson = executePath(*model_, path, options).energy;
+  EXPECT_NEAR(rk3, merson, 1e-7 * merson);
+}
+
 TEST_F(EnergyTest, BadInputIsRejected) {
   auto path = twoVertexPath();
   ExecutionOptions options;

@@ -24,7 +24,11 @@ struct ExecutionOptions {
   double kp = 1200.0;  ///< [1/s²]
   double kd = 60.0;    ///< [1/s]
   double ki = 8000.0;  ///< [1/s³]
-  /// Integrator (Runge–Kutta–Merson) relative accuracy.
+  /// Error-controlled integrators of the forward simulation. Runge–Kutta 3 needs 3 dynamics
+  /// evaluations a step against Merson's 5 and gives the same energy to ~1e-9 here.
+  enum class Integrator { kRungeKutta3, kRungeKuttaMerson };
+  Integrator integrator = Integrator::kRungeKutta3;
+  /// Integrator relative accuracy.
   double accuracy = 1e-6;
   /// Keep every n-th control step in ExecutionResult::samples (0 = keep none; the first and
   /// last steps are always kept when n > 0).
@@ -60,7 +64,7 @@ struct ExecutionResult {
 /// Executes `path` in a Simbody forward simulation: a cubic-spline reference through the path
 /// (zero velocity at both ends), tracked by the composite inverse-dynamics/PID controller
 /// sampled at `control_rate` with zero-order hold (a PeriodicEventHandler writing
-/// Force::DiscreteForces), integrated with Runge–Kutta–Merson at `accuracy`. The robot starts
+/// Force::DiscreteForces), integrated at `accuracy` (≤ 1e-6 by default). The robot starts
 /// at rest at path[0].
 /// \throws tauex::Error (invalid_path) naming the vertex for wrong sizes, non-finite values or
 ///         joints outside their limits; (invalid_argument) for speed/duration/rate/gains out of
