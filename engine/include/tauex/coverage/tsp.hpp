@@ -25,7 +25,8 @@ enum class TspMethod {
 /// The stable name of a method, e.g. "held_karp".
 const char* tspMethodName(TspMethod method);
 
-/// Largest n that heldKarp() accepts (O(2ⁿ·n²) time, O(2ⁿ·n) memory: 16 nodes ≈ 8 MB, ~0.1 s).
+/// Largest n that heldKarpTour() accepts (O(2ⁿ·n²) time, O(2ⁿ·n) memory: 16 nodes ≈ 4.5 MB and
+/// ~15 ms CPU in a Release build).
 constexpr std::size_t kHeldKarpMaxNodes = 16;
 
 /// A tour over the nodes 0 … n−1 of a cost matrix, starting at node 0.
