@@ -152,5 +152,16 @@ TEST_F(MapValidityCheckerTest, AgreesWithABruteForceCapsuleCellTest) {
   EXPECT_GT(free_caps, 20);
 }
 
+TEST_F(MapValidityCheckerTest, EveryScenesStartIsValidInItsInitialMap) {
+  for (const auto& entry : catalog_.scenes()) {
+    const geometry::Scene& s = *entry.scene;
+    SCOPED_TRACE(s.id);
+    const map::OccupancyMap m(sensor::mapConfigFor(s));
+    const MapValidityChecker checker(catalog_.robot(s.robot), s.X_WB, m.grid());
+    EXPECT_TRUE(checker.isValid(
+        Eigen::Map<const VecX>(s.start.data(), static_cast<Eigen::Index>(s.start.size()))));
+  }
+}
+
 }  // namespace
 }  // namespace tauex::exploration
