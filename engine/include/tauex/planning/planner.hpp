@@ -31,7 +31,7 @@ const char* planStatusName(PlanStatus status);
 /// Settings shared by every planner. The extension step must be the same for every planner
 /// compared: ISTA charges even a zero-length edge (0.4·|g(q)|²), so the number of edges counts.
 struct PlannerSettings {
-  double step = 0.3;         ///< extension step (longest new edge) [rad]
+  double step = 1.0;         ///< extension step (longest new edge) [rad]
   double goal_radius = 0.2;  ///< the goal region is the ball of this radius around the goal [rad]
   double goal_bias = 0.05;   ///< probability of sampling the goal configuration
   long long iterations = 3000;                                  ///< iteration limit (samples drawn)
