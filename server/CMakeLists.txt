@@ -11,6 +11,8 @@ target_link_libraries(tauex_cli PUBLIC tauex::io)
 tauex_apply_options(tauex_cli)
 target_sources(tauex_cli PRIVATE src/cli/cmd_energy.cpp)
 target_link_libraries(tauex_cli PUBLIC tauex::cost)
+target_sources(tauex_cli PRIVATE src/cli/cmd_plan.cpp)
+target_link_libraries(tauex_cli PUBLIC tauex::planning)
 
 add_executable(tauex src/main.cpp)
 target_link_libraries(tauex PRIVATE tauex_cli)

@@ -47,5 +47,6 @@ const std::vector<Command>& commands();
 Command robotsCommand();
 Command scenesCommand();
 Command energyCommand();
+Command planCommand();
 
 }  // namespace tauex::cli
