@@ -9,7 +9,7 @@ import { VoxelIndex, kDrawnStates } from './voxel_index.js';
 
 const kStyle = {
   [VoxelState.kOccupied]: { color: 0xc0392b, opacity: 1.0, visible: true, label: 'occupied' },
-  [VoxelState.kFree]: { color: 0x4caf50, opacity: 0.12, visible: false, label: 'free' },
+  [VoxelState.kFree]: { color: 0x66bb6a, opacity: 0.2, visible: false, label: 'free' },
   [VoxelState.kUnknown]: { color: 0x607d8b, opacity: 0.25, visible: false, label: 'unknown' },
 };
 
