@@ -3,7 +3,8 @@
 namespace tauex::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), energyCommand(), planCommand()};
+  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), energyCommand(),
+                                           planCommand()};
   return all;
 }
 
