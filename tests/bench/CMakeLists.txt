@@ -9,4 +9,6 @@ function(tauex_add_benchmark name)
 endfunction()
 
 tauex_add_benchmark(bench_core SOURCES bench_core.cpp LIBS tauex::io)
+tauex_add_benchmark(bench_exploration SOURCES bench_exploration.cpp
+  LIBS tauex::exploration tauex::io)
 tauex_add_benchmark(bench_coverage SOURCES bench_coverage.cpp LIBS tauex::coverage)

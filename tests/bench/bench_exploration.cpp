@@ -1,0 +1,231 @@
+// Map, sensor and gain-prediction costs on scene E1 with arm6, side by side with the same rays
+// through OctoMap's own insertPointCloud / castRay + computeRayKeys.
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
+
+#include "tauex/core/random.hpp"
+#include "tauex/exploration/map_validity_checker.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/map/occupancy_map.hpp"
+#include "tauex/robot/kinematics.hpp"
+#include "tauex/sensor/gain_predictor.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+
+namespace {
+
+using namespace tauex;
+
+struct World {
+  io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
+  std::shared_ptr<const robot::RobotModel> model = catalog.robot("arm6");
+  const geometry::Scene& scene = *catalog.scene("E1").scene;
+  std::shared_ptr<const sensor::SceneRayCaster> caster =
+      std::make_shared<sensor::SceneRayCaster>(scene);
+  sensor::RangeSensor sensor{model, caster, scene.X_WB};
+  std::vector<VecX> qs;                                     ///< seeded random configurations
+  std::vector<map::Scan> scans;                             ///< their scans
+  map::OccupancyMap explored{sensor::mapConfigFor(scene)};  ///< after 10 scans
+
+  World() {
+    Rng rng(42);
+    for (int i = 0; i < 64; ++i) {
+      VecX q(model->dof());
+      for (int j = 0; j < model->dof(); ++j) {
+        q[j] = rng.uniform(model->lowerLimits()[j], model->upperLimits()[j]);
+      }
+      qs.push_back(q);
+      scans.push_back(sensor.scan(q));
+    }
+    for (int i = 0; i < 10; ++i) explored.integrateScan(scans[static_cast<std::size_t>(i)]);
+  }
+};
+
+World& world() {
+  static World w;
+  return w;
+}
+
+void BM_SensorScan(benchmark::State& state) {
+  World& w = world();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(w.sensor.scan(w.qs[i++ % w.qs.size()]));
+  }
+  state.counters["rays"] = 2500;
+}
+BENCHMARK(BM_SensorScan)->Unit(benchmark::kMillisecond);
+
+void BM_MapIntegrateScan(benchmark::State& state) {
+  World& w = world();
+  map::OccupancyMap m(sensor::mapConfigFor(w.scene));
+  std::size_t i = 0;
+  std::size_t changes = 0;
+  for (auto _ : state) {
+    changes += m.integrateScan(w.scans[i++ % w.scans.size()]).size();
+  }
+  state.counters["changes_per_scan"] =
+      static_cast<double>(changes) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MapIntegrateScan)->Unit(benchmark::kMillisecond);
+
+void BM_ScanAndMapUpdate(benchmark::State& state) {
+  World& w = world();
+  map::OccupancyMap m(sensor::mapConfigFor(w.scene));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    m.integrateScan(w.sensor.scan(w.qs[i++ % w.qs.size()]));
+  }
+}
+BENCHMARK(BM_ScanAndMapUpdate)->Unit(benchmark::kMillisecond);
+
+// The same endpoints through OctoMap's insertPointCloud (max range 1.5 m along each ray; our
+// max-range rays are up to 1.17× longer at the image corners, so the work is comparable, not
+// identical).
+void BM_OctomapInsertPointCloud(benchmark::State& state) {
+  World& w = world();
+  std::vector<octomap::Pointcloud> clouds;
+  for (const map::Scan& s : w.scans) {
+    octomap::Pointcloud cloud;
+    for (std::size_t r = 0; r < s.endpoints.size(); ++r) {
+      if (s.outcomes[r] == map::RayOutcome::kNoReturn ||
+          s.outcomes[r] == map::RayOutcome::kSelfOccluded) {
+        continue;
+      }
+      const Vec3& p = s.endpoints[r];
+      cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                      static_cast<float>(p.z()));
+    }
+    clouds.push_back(cloud);
+  }
+  octomap::OcTree tree(0.04);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % w.scans.size();
+    const Vec3& o = w.scans[k].origin;
+    tree.insertPointCloud(clouds[k],
+                          octomap::point3d(static_cast<float>(o.x()), static_cast<float>(o.y()),
+                                           static_cast<float>(o.z())),
+                          1.5);
+  }
+}
+BENCHMARK(BM_OctomapInsertPointCloud)->Unit(benchmark::kMillisecond);
+
+void BM_GainPredict(benchmark::State& state) {
+  World& w = world();
+  const int n = static_cast<int>(state.range(0));
+  const sensor::GainPredictor predictor(w.model, w.scene.X_WB, {n, n});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(predictor.predict(w.explored.grid(), w.qs[i++ % w.qs.size()]));
+  }
+  state.counters["rays"] = n * n;
+}
+BENCHMARK(BM_GainPredict)->Arg(8)->Arg(16)->Arg(25)->Arg(50)->Unit(benchmark::kMicrosecond);
+
+// The same pattern through the octree: castRay (ignoring unknown) finds where the ray stops,
+// computeRayKeys + search count the unknown cells before it.
+void BM_OctomapGain(benchmark::State& state) {
+  World& w = world();
+  const int n = static_cast<int>(state.range(0));
+  const sensor::RayPattern pattern = sensor::rayPattern(w.model->sensor(), n, n);
+  const octomap::OcTree& tree = w.explored.octree();
+  const double cell = std::pow(0.04, 3);
+  std::size_t i = 0;
+  octomap::KeyRay keys;
+  for (auto _ : state) {
+    const Pose X_WS = w.scene.X_WB * robot::sensorPose(*w.model, w.qs[i++ % w.qs.size()]);
+    const Vec3 o = X_WS.translation();
+    const octomap::point3d origin(static_cast<float>(o.x()), static_cast<float>(o.y()),
+                                  static_cast<float>(o.z()));
+    double gain = 0;
+    for (const Vec3& d_S : pattern.directions) {
+      const Vec3 d = X_WS.linear() * d_S;
+      const double range = 1.5 * d.norm();
+      const octomap::point3d dir(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                 static_cast<float>(d.z()));
+      octomap::point3d end;
+      if (!tree.castRay(origin, dir, end, true, range)) {
+        end = origin + dir.normalized() * static_cast<float>(range);
+      }
+      if (!tree.computeRayKeys(origin, end, keys)) continue;
+      for (const octomap::OcTreeKey& k : keys) gain += tree.search(k) == nullptr ? cell : 0.0;
+    }
+    benchmark::DoNotOptimize(gain);
+  }
+  state.counters["rays"] = n * n;
+}
+BENCHMARK(BM_OctomapGain)->Arg(16)->Arg(50)->Unit(benchmark::kMicrosecond);
+
+void BM_MapValidityCheck(benchmark::State& state) {
+  World& w = world();
+  const exploration::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) valid += checker.isValid(w.qs[i++ % w.qs.size()]);
+  state.counters["valid_fraction"] =
+      static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MapValidityCheck)->Unit(benchmark::kMicrosecond);
+
+void BM_MapValidityCheckerBuild(benchmark::State& state) {
+  World& w = world();
+  for (auto _ : state) {
+    const exploration::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
+    benchmark::DoNotOptimize(&checker);
+  }
+}
+BENCHMARK(BM_MapValidityCheckerBuild)->Unit(benchmark::kMillisecond);
+
+// How well the prediction matches the gain obtained: 40 views in sequence on a fresh E1 map
+// (prediction first, then the scan), for each pattern size. Counters: Σ obtained / Σ predicted,
+// the mean absolute relative error per view (views with > 0.01 m³ predicted), the correlation.
+void BM_PredictionAccuracy(benchmark::State& state) {
+  World& w = world();
+  const int n = static_cast<int>(state.range(0));
+  const sensor::GainPredictor predictor(w.model, w.scene.X_WB, {n, n});
+  double ratio = 0, mare = 0, corr = 0;
+  for (auto _ : state) {
+    map::OccupancyMap m(sensor::mapConfigFor(w.scene));
+    std::vector<double> p, o;
+    for (std::size_t i = 0; i < 40; ++i) {
+      const VecX& q = w.qs[i % w.qs.size()];
+      p.push_back(predictor.predict(m.grid(), q));
+      const double before = m.volumes().explored;
+      m.integrateScan(w.scans[i % w.scans.size()]);
+      o.push_back(m.volumes().explored - before);
+    }
+    double sp = 0, so = 0, spp = 0, soo = 0, spo = 0, err = 0;
+    int counted = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      sp += p[i];
+      so += o[i];
+      spp += p[i] * p[i];
+      soo += o[i] * o[i];
+      spo += p[i] * o[i];
+      if (p[i] > 0.01) {
+        err += std::abs(o[i] - p[i]) / p[i];
+        ++counted;
+      }
+    }
+    const double k = static_cast<double>(p.size());
+    ratio = so / sp;
+    mare = err / std::max(1, counted);
+    corr = (spo - sp * so / k) / std::sqrt((spp - sp * sp / k) * (soo - so * so / k));
+  }
+  state.counters["obtained_over_predicted"] = ratio;
+  state.counters["mean_abs_rel_error"] = mare;
+  state.counters["correlation"] = corr;
+}
+BENCHMARK(BM_PredictionAccuracy)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(50)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
