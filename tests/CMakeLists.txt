@@ -44,6 +44,8 @@ tauex_add_unit_test(io_test
           unit/io/run_request_io_test.cpp
   LIBS tauex::io)
 
+set_source_files_properties(unit/robot/simbody_model_test.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
+
 tauex_add_unit_test(path_io_test
   SOURCES unit/io/path_io_test.cpp
   LIBS tauex::io)

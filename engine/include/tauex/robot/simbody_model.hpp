@@ -2,6 +2,13 @@
 
 #include <Simbody.h>
 
+// Debian's Simbody 3.7 is built without NDEBUG, and SimTK::CacheEntryInfo changes layout with
+// it: code compiled with NDEBUG against that library corrupts Simbody's state (seen as a crash
+// in realizeTopology). Compile every file that includes Simbody without NDEBUG.
+#ifdef NDEBUG
+#error "compile files that include Simbody headers with -UNDEBUG (see engine/CMakeLists.txt)"
+#endif
+
 #include <vector>
 
 #include "tauex/core/types.hpp"
