@@ -14,3 +14,11 @@ set_source_files_properties(bench_dynamics.cpp PROPERTIES COMPILE_OPTIONS -UNDEB
 tauex_add_benchmark(bench_exploration SOURCES bench_exploration.cpp
   LIBS tauex::exploration tauex::io)
 tauex_add_benchmark(bench_coverage SOURCES bench_coverage.cpp LIBS tauex::coverage)
+if(TAUEX_HAVE_OMPL)
+  # libompl.so carries its own Boost dependencies, so link it alone: Debian's omplConfig also
+  # lists Boost's development symlinks (libboost_filesystem.so), which need not be installed.
+  find_library(TAUEX_OMPL_LIBRARY NAMES ompl HINTS ${OMPL_LIBRARY_DIRS})
+  tauex_add_benchmark(bench_planners SOURCES bench_planners.cpp
+    LIBS tauex::planning tauex::io ${TAUEX_OMPL_LIBRARY})
+  target_include_directories(bench_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+endif()
