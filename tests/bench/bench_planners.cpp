@@ -2,8 +2,9 @@
 // validity checker (wrapped as an OMPL StateValidityChecker and MotionValidator), the same cost
 // (wrapped as an OMPL OptimizationObjective, asymmetric for ISTA), the same step (range), goal
 // region, goal bias and r-disc neighbourhood, 3000 iterations from the same start/goal pairs.
-// Counters: planner iterations per second, best cost after 3000 iterations, tree size; and
-// state-validity checks per second of our checker.
+// Counters: planner iterations per CPU second (the machine is shared, so wall time is noisy),
+// best cost after 3000 iterations, tree size; and state-validity checks per second of our
+// checker.
 #include <memory>
 #include <string>
 #include <vector>
@@ -264,13 +265,11 @@ const bool kRegistered = [] {
     benchmark::RegisterBenchmark((std::string("tauex_rrt_star/") + c).c_str(), BM_TauexRrtStar,
                                  std::string(c))
         ->Unit(benchmark::kMillisecond)
-        ->Iterations(1)
-        ->UseRealTime();
+        ->Iterations(1);
     benchmark::RegisterBenchmark((std::string("ompl_rrt_star/") + c).c_str(), BM_OmplRrtStar,
                                  std::string(c))
         ->Unit(benchmark::kMillisecond)
-        ->Iterations(1)
-        ->UseRealTime();
+        ->Iterations(1);
   }
   benchmark::RegisterBenchmark("tauex_scene_validity_check", BM_SceneValidityChecks);
   return true;
