@@ -8,7 +8,8 @@ export const kBase = '/api/v1';
 /** A failed call: `problem` is the RFC 9457 body, `missing` tells an absent endpoint. */
 export class ApiError extends Error {
   constructor(what, problem, { offline = false } = {}) {
-    const missing = problem.status === 404 && !problem.code || problem.status === 501 || problem.status === 405;
+    const missing = (problem.status === 404 && (!problem.code || problem.code === 'not_found')) ||
+        problem.status === 501 || problem.status === 405;
     super(offline ? `${what}: the server is not reachable`
           : missing ? `${what}: this server does not offer it (HTTP ${problem.status})`
           : `${what}: ${problem.title}${problem.detail ? ` — ${problem.detail}` : ''}`);

@@ -69,7 +69,10 @@ export class ExplorePanel {
       this.startBtn);
     this.runBox = el('div');
     r.append(this.form, this.runBox);
-    if (!algorithms.length) this.startBtn.disabled = true;
+    if (!algorithms.length) {
+      this.startBtn.disabled = true;
+      if (this.msg.hidden) this.msg.show('This server lists no exploration or coverage algorithms yet, so no run can be started; the preview still works.', 'info');
+    }
     this.buildParams();
     await this.preview();
   }
