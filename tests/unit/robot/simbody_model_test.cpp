@@ -4,6 +4,7 @@
 
 #include "tauex/core/random.hpp"
 #include "tauex/io/robot_io.hpp"
+#include "tauex/robot/kinematics.hpp"
 #include "tauex/robot/rnea.hpp"
 #include "testing/matchers.hpp"
 
@@ -65,6 +66,27 @@ TEST_P(SimbodyModelTest, ForwardDynamicsInvertsInverseDynamics) {
     const VecX qdd = randomIn(rng, VecX::Constant(n, -5.0), VecX::Constant(n, 5.0));
     const VecX tau = sim.inverseDynamics(q, qd, qdd);
     EXPECT_TRUE(relativelyNear(sim.forwardDynamics(q, qd, tau), qdd, 1e-9));
+  }
+}
+
+TEST_P(SimbodyModelTest, BodyFramesMatchForwardKinematics) {
+  SimbodyModel sim(model_);
+  Rng rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    const VecX q = randomIn(rng, model_.lowerLimits(), model_.upperLimits());
+    const std::vector<Pose> X_BL = linkPoses(model_, q);
+    SimTK::State& s = sim.state();
+    sim.setState(s, q, VecX::Zero(model_.dof()));
+    sim.system().realize(s, SimTK::Stage::Position);
+    for (int k = 0; k < model_.dof(); ++k) {
+      const SimTK::Transform& X = sim.pin(k).getBodyTransform(s);
+      const Pose& expected = X_BL[static_cast<std::size_t>(model_.planningJoint(k))];
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(X.p()[i], expected.translation()[i], 1e-12);
+        for (int j = 0; j < 3; ++j)
+          EXPECT_NEAR(X.R().asMat33()(i, j), expected.linear()(i, j), 1e-12);
+      }
+    }
   }
 }
 
