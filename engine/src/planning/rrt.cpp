@@ -171,6 +171,9 @@ int RrtStar::extend(const VecX& sample) {
   for (Candidate& cand : candidates_) {
     if (cand.node == parent_node) continue;
     const TreeNode& nbr = tree_.node(cand.node);
+    // Edge costs are non-negative, so a neighbour that is no dearer than the new node cannot
+    // improve through it: skip the (possibly expensive) cost evaluation.
+    if (tree_.node(n).cost >= nbr.cost) continue;
     const double c = symmetric ? cand.edge_cost : cost_->edgeCost(q_new, nbr.q);
     const double through_new = tree_.node(n).cost + c;
     if (!(through_new < nbr.cost - 1e-12 * std::max(1.0, std::abs(nbr.cost)))) continue;

@@ -72,7 +72,9 @@ class Rrt final : public TreePlanner {
 /// collision-free neighbours (costs sorted first, motions checked lazily in that order); a
 /// neighbour is rewired through the new node when cost(new) + c(new→nbr) is lower — the two
 /// directions differ for asymmetric costs such as ISTA — and the change of cost is carried to all
-/// its descendants. With ISTA this is τ-RRT*, with ED d-RRT*.
+/// its descendants. Edge costs must be non-negative (ED, ISTA and the true energy are): rewiring
+/// skips neighbours no dearer than the new node without costing the edge. With ISTA this is
+/// τ-RRT*, with ED d-RRT*.
 class RrtStar final : public TreePlanner {
  public:
   RrtStar(std::shared_ptr<const ValidityChecker> checker,
