@@ -77,4 +77,5 @@ tauex_add_module(sensor
 
 tauex_add_module(exploration
   SOURCES src/exploration/map_validity_checker.cpp
-  DEPENDS tauex::map tauex::sensor)
+          src/exploration/algorithms.cpp src/exploration/explorer.cpp
+  DEPENDS tauex::map tauex::sensor tauex::planning tauex::cost)

@@ -5,9 +5,11 @@ add_library(tauex_cli STATIC
   src/cli/commands.cpp
   src/cli/output.cpp
   src/cli/cmd_robots.cpp
-  src/cli/cmd_scenes.cpp)
+  src/cli/cmd_scenes.cpp
+  src/cli/cmd_run.cpp
+  src/cli/run_recorder.cpp)
 target_include_directories(tauex_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tauex_cli PUBLIC tauex::io)
+target_link_libraries(tauex_cli PUBLIC tauex::io tauex::exploration)
 tauex_apply_options(tauex_cli)
 target_sources(tauex_cli PRIVATE src/cli/cmd_energy.cpp)
 target_link_libraries(tauex_cli PUBLIC tauex::cost)

@@ -3,7 +3,7 @@
 namespace tauex::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), energyCommand(),
+  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), runCommand(), energyCommand(),
                                            planCommand()};
   return all;
 }

@@ -36,6 +36,7 @@ struct ScanApplied {
   MapVolumes volumes;
   double predicted_gain = 0.0;  ///< gain predicted for this pose [m³] (0 if none)
   double obtained_gain = 0.0;   ///< newly explored volume [m³]
+  double energy = 0.0;          ///< energy spent when the scan was taken
 };
 
 /// The robot moved: joint samples with their simulated times.

@@ -1,0 +1,161 @@
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/args.hpp"
+#include "cli/output.hpp"
+#include "cli/run_recorder.hpp"
+
+#include "tauex/core/error.hpp"
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/explorer.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/io/event_json.hpp"
+#include "tauex/io/json_reader.hpp"
+#include "tauex/io/json_util.hpp"
+#include "tauex/io/run_request_io.hpp"
+
+namespace tauex::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kUsage = R"(usage: tauex run SCENARIO.json --out DIR [--threads N] [--quiet]
+                 [--scenes-dir DIR]
+
+Runs one exploration from a scenario file, the same JSON that POST /api/v1/runs takes:
+
+  {"kind": "exploration", "robot": "arm6", "scene": "E1", "algorithm": "exp_tau_rrt_star",
+   "params": {"K": 3000, "alpha": 0.5}, "budget": {"energy_max": 50, "time_max": 600},
+   "seed": 1, "label": "first try"}
+
+kind defaults to exploration, robot to the scene's robot; unknown keys are errors. `tauex run
+--help-algorithms` lists the algorithms and their parameters. Written to DIR: summary.json,
+trace.csv (simulated time, energy, volumes per sensing and per step), trajectory.csv,
+events.jsonl, map.ot and map.bt (open them with octovis). Progress goes to stderr.
+
+  --out DIR         output directory (created)
+  --threads N       threads that score tree nodes (default: all cores; results do not depend
+                    on it)
+  --quiet           no progress bar
+  --scenes-dir DIR  where robots/ and scenes live (default: the built-in scenes directory)
+)";
+
+void listAlgorithms() {
+  for (const auto& a : exploration::explorationAlgorithms()) {
+    std::cout << a.name << " (" << a.kind << ", " << a.title << "): " << a.summary << "\n";
+    Table t({"  parameter", "default", "range", "unit", "doc"});
+    for (const auto& s : a.params) {
+      const nlohmann::json j = io::toJson(s);
+      t.addRow({"  " + s.name, j["default"].dump(),
+                j.contains("min") ? "[" + j["min"].dump() + ", " + j["max"].dump() + "]" : "",
+                s.unit, s.doc});
+    }
+    t.print(std::cout);
+    std::cout << "\n";
+  }
+}
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+int run(const std::vector<std::string>& argv) {
+  const Args args(argv, {"out", "threads", "scenes-dir"}, {"help", "help-algorithms", "quiet"});
+  if (args.flag("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (args.flag("help-algorithms")) {
+    listAlgorithms();
+    return 0;
+  }
+  TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "run",
+              "expected one scenario file (see tauex run --help)");
+  const auto out = args.option("out");
+  TAUEX_CHECK(out.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
+  const int threads = static_cast<int>(args.number("threads").value_or(0));
+  TAUEX_CHECK(threads >= 0 && threads <= 256, ErrorCode::kInvalidArgument, "--threads",
+              "must be in [0, 256]");
+
+  const io::Catalog catalog =
+      io::Catalog::load(args.option("scenes-dir", io::Catalog::defaultDir()));
+  const std::string file = args.positionals()[0];
+  const exploration::RunRequest request = io::withFileContext(file, [&] {
+    return io::runRequestFromJson(io::readJsonFile(file), catalog,
+                                  exploration::explorationAlgorithms());
+  });
+  TAUEX_CHECK(request.kind == "exploration", ErrorCode::kInvalidScenario, file + ": kind",
+              "only exploration runs are available from this command so far");
+
+  std::error_code ec;
+  fs::create_directories(*out, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, *out, "cannot create directory: " + ec.message());
+
+  exploration::ExplorationSetup setup;
+  setup.robot = catalog.robot(request.robot);
+  setup.scene = catalog.scene(request.scene).scene;
+  setup.request = request;
+  setup.threads = threads;
+  exploration::Explorer explorer(setup);
+
+  RunRecorder recorder(*out, setup.robot->dof());
+  const long long max_steps = request.params.getInt("max_iterations");
+  ProgressBar bar(request.algorithm + " " + request.scene, 1000, !args.flag("quiet"));
+  recorder.setListener([&](const Event& e) {
+    double frac = static_cast<double>(recorder.steps()) / static_cast<double>(max_steps);
+    if (std::isfinite(request.budget.energy_max)) {
+      frac = std::max(frac, recorder.energy() / request.budget.energy_max);
+    }
+    if (const auto* s = std::get_if<ScanApplied>(&e)) {
+      frac = std::max(frac,
+                      s->volumes.explored / std::max(1e-9, explorer.map().initialUnknownVolume()));
+    }
+    bar.update(static_cast<long>(std::min(1.0, frac) * 1000));
+  });
+
+  const double wall0 = nowSeconds();
+  const Finished fin = explorer.run(recorder);
+  const double wall = nowSeconds() - wall0;
+  bar.finish();
+
+  explorer.map().writeFull(*out + "/map.ot");
+  explorer.map().writeBinary(*out + "/map.bt");
+  const bool failed = fin.reason == "failed" || fin.reason == "no_valid_start";
+  nlohmann::json summary = {
+      {"status", failed ? "failed" : (fin.reason == "canceled" ? "canceled" : "succeeded")},
+      {"stop_reason", fin.reason},
+      {"volumes", io::toJson(fin.volumes)},
+      {"energy", fin.energy},
+      {"time_s", fin.t},
+      {"steps", fin.steps},
+      {"wall_time_s", wall},
+      {"seed", request.seed},
+      {"algorithm", request.algorithm},
+      {"scene", request.scene},
+      {"robot", request.robot},
+      {"params", io::paramsToJson(request.params)},
+      {"request", io::runRequestToJson(request)},
+      {"label", request.label}};
+  if (!fin.message.empty()) summary["message"] = fin.message;
+  io::writeTextFile(*out + "/summary.json", summary.dump(2) + "\n");
+
+  std::cout << "stop reason   " << fin.reason << "\n"
+            << "explored      " << fixed(fin.volumes.explored, 4) << " m³ (unknown "
+            << fixed(fin.volumes.unknown, 3) << ", free " << fixed(fin.volumes.free, 3)
+            << ", occupied " << fixed(fin.volumes.occupied, 3) << ")\n"
+            << "energy        " << fixed(fin.energy, 3) << "\n"
+            << "time          " << fixed(fin.t, 2) << " s simulated, " << fixed(wall, 1)
+            << " s wall, " << fin.steps << " steps\n"
+            << "written to    " << *out << "\n";
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+Command runCommand() {
+  return {"run", "run an exploration scenario and write its results", kUsage, &run};
+}
+
+}  // namespace tauex::cli
