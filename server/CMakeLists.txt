@@ -1,6 +1,28 @@
 # The `tauex` executable: command-line interface (and, later, the HTTP/WebSocket server).
 
+# The server: routing and problem mapping, static files, Beast sessions, job pool and runs,
+# stream hubs, SQLite storage.
+add_library(tauex_server STATIC
+  src/http/problem.cpp
+  src/http/router.cpp
+  src/http/static_files.cpp
+  src/stream/stream_encoder.cpp
+  src/stream/run_hub.cpp
+  src/storage/store.cpp
+  src/jobs/job_pool.cpp
+  src/jobs/run_executor.cpp
+  src/jobs/run_manager.cpp
+  src/api/scene_library.cpp
+  src/api/api.cpp
+  src/net/http_server.cpp)
+target_include_directories(tauex_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tauex_server PUBLIC tauex::io Boost::headers SQLite::SQLite3 Threads::Threads)
+target_compile_definitions(tauex_server PRIVATE TAUEX_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+                                                TAUEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+tauex_apply_options(tauex_server)
+
 add_library(tauex_cli STATIC
+  src/cli/cmd_serve.cpp
   src/cli/args.cpp
   src/cli/commands.cpp
   src/cli/output.cpp
@@ -9,7 +31,7 @@ add_library(tauex_cli STATIC
   src/cli/cmd_run.cpp
   src/cli/run_recorder.cpp)
 target_include_directories(tauex_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tauex_cli PUBLIC tauex::io tauex::exploration)
+target_link_libraries(tauex_cli PUBLIC tauex::io tauex_server tauex::exploration)
 tauex_apply_options(tauex_cli)
 target_sources(tauex_cli PRIVATE src/cli/cmd_energy.cpp)
 target_link_libraries(tauex_cli PUBLIC tauex::cost)

@@ -86,6 +86,13 @@ tauex_add_unit_test(coverage_test
           unit/coverage/tour_improvement_test.cpp
   LIBS tauex::coverage)
 
+tauex_add_unit_test(server_test
+  SOURCES unit/server/router_test.cpp unit/server/problem_test.cpp
+          unit/server/static_files_test.cpp unit/server/stream_encoder_test.cpp
+          unit/server/run_hub_test.cpp unit/server/store_test.cpp
+          unit/server/http_server_test.cpp
+  LIBS tauex_server)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
@@ -105,6 +112,17 @@ if(NPM_EXECUTABLE)
   add_test(NAME web_unit COMMAND ${NPM_EXECUTABLE} test --silent
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
   set_tests_properties(web_unit PROPERTIES LABELS unit)
+endif()
+
+# API contract tests (tests/contract, Node's runner + ajv): the real `tauex serve` against
+# api/openapi.yaml. They need the npm packages of tests/contract (setup.sh runs npm ci there).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME contract COMMAND ${NODE_EXECUTABLE} --test --test-concurrency=1
+           ${CMAKE_CURRENT_SOURCE_DIR}/contract/
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/contract)
+  set_tests_properties(contract PROPERTIES LABELS contract TIMEOUT 300
+                       ENVIRONMENT "TAUEX_BIN=$<TARGET_FILE:tauex>;TAUEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
 if(TAUEX_BUILD_BENCHMARKS)

@@ -46,6 +46,7 @@ const std::vector<Command>& commands();
 
 Command robotsCommand();
 Command scenesCommand();
+Command serveCommand();
 Command runCommand();
 Command energyCommand();
 Command planCommand();

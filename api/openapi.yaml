@@ -1,0 +1,506 @@
+openapi: 3.1.0
+info:
+  title: tauex API
+  version: 0.1.0
+  summary: Minimum-energy exploration and coverage for articulated robots.
+  description: |
+    REST + WebSocket API of `tauex serve`. JSON bodies, SI units, opaque string ids.
+    Every error is an RFC 9457 `application/problem+json` document with a stable `code`
+    (schemas/problem.schema.json). With `--token`, every call that is not GET/HEAD and every
+    stream needs `Authorization: Bearer <token>` (streams from a browser: the WebSocket
+    subprotocols `bearer, <token>`; the server answers with `bearer`).
+
+    Limits (flags of `tauex serve`): request body 1 MiB (`--max-body`), POST /scenes 16 MiB
+    (`--max-scene-body`), header 8 KiB (`--max-header`), 30 s to read a request or write a
+    response (`--idle-timeout`), WebSocket handshake 10 s (`--handshake-timeout`), runs queued
+    or running at once (`--max-runs`, then 429), stream backlog per client (`--stream-queue`
+    frames, then `resync`).
+  license:
+    name: see the repository
+servers:
+  - url: http://127.0.0.1:8080/api/v1
+tags:
+  - name: service
+  - name: catalog
+  - name: runs
+paths:
+  /health:
+    get:
+      tags: [service]
+      operationId: getHealth
+      summary: Liveness, version and build information.
+      responses:
+        '200':
+          description: The server is up.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Health'}
+  /openapi.yaml:
+    get:
+      tags: [service]
+      operationId: getOpenapi
+      summary: This contract, as served.
+      responses:
+        '200':
+          description: The OpenAPI document.
+          content:
+            application/yaml:
+              schema: {type: string}
+  /robots:
+    get:
+      tags: [catalog]
+      operationId: listRobots
+      summary: The robot models.
+      responses:
+        '200':
+          description: Every robot.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RobotList'}
+  /robots/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [catalog]
+      operationId: getRobot
+      summary: One robot model (joints, limits, links, sensor mount) in its file format.
+      responses:
+        '200':
+          description: The robot.
+          content:
+            application/json:
+              schema: {$ref: './schemas/robot.schema.json'}
+        '404': {$ref: '#/components/responses/Problem'}
+  /scenes:
+    get:
+      tags: [catalog]
+      operationId: listScenes
+      summary: Built-in and uploaded scenes.
+      responses:
+        '200':
+          description: Every scene.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/SceneList'}
+    post:
+      tags: [catalog]
+      operationId: createScene
+      summary: Upload a scene (validated, stored, kept across restarts).
+      description: |
+        The body is a scene document, or `{"scene": {...}, "files": {"meshes/x.off": "<OFF
+        text>"}}` when mesh obstacles come with their files (names relative to the scene).
+        An id taken by a built-in or stored scene gets 409 `scene_exists`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/SceneUpload'}
+            examples:
+              plain:
+                value:
+                  id: table_top
+                  robot: arm6
+                  workspace: {min: [-1.2, -1.2, 0], max: [1.2, 1.2, 2.4]}
+                  base: {xyz: [0, 0, 1.2]}
+                  obstacles:
+                    - {type: box, pose: {xyz: [0.6, 0, 0.4]}, size: [0.4, 0.8, 0.05]}
+      responses:
+        '201':
+          description: Stored; `Location` names the new scene.
+          headers:
+            Location: {schema: {type: string}, required: true}
+          content:
+            application/json:
+              schema: {$ref: './schemas/scene.schema.json'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '415': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+  /scenes/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [catalog]
+      operationId: getScene
+      summary: One scene with mesh triangles and its free volume.
+      responses:
+        '200':
+          description: The scene.
+          content:
+            application/json:
+              schema: {$ref: './schemas/scene.schema.json'}
+        '404': {$ref: '#/components/responses/Problem'}
+  /algorithms:
+    get:
+      tags: [catalog]
+      operationId: listAlgorithms
+      summary: Algorithms runs can use, with their declared parameters.
+      responses:
+        '200':
+          description: Every registered algorithm.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/AlgorithmList'}
+  /runs:
+    post:
+      tags: [runs]
+      operationId: createRun
+      summary: Start an exploration or coverage run.
+      description: |
+        Validated completely (parameters against their ranges) before it is stored and queued.
+        An unknown algorithm gets 400 `unknown_algorithm` listing the known ones.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/RunCreate'}
+            examples:
+              e1:
+                value:
+                  kind: exploration
+                  scene: E1
+                  algorithm: exp_tau_rrt_star
+                  params: {}
+                  budget: {energy_max: 500, time_max: 0}
+                  seed: 1
+                  label: first try
+      responses:
+        '202':
+          description: Queued; `Location` names the run.
+          headers:
+            Location: {schema: {type: string}, required: true}
+            Retry-After: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Run'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '415': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+        '429': {$ref: '#/components/responses/Problem'}
+    get:
+      tags: [runs]
+      operationId: listRuns
+      summary: Runs, newest first, paged.
+      parameters:
+        - {name: status, in: query, schema: {$ref: '#/components/schemas/RunStatus'}}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 100, default: 20}}
+        - {name: cursor, in: query, schema: {type: string},
+           description: next_cursor of the previous page}
+      responses:
+        '200':
+          description: One page.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/RunList'}
+        '400': {$ref: '#/components/responses/Problem'}
+  /runs/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [runs]
+      operationId: getRun
+      summary: Status, progress, stop reason and metrics of a run.
+      responses:
+        '200':
+          description: The run.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Run'}
+        '404': {$ref: '#/components/responses/Problem'}
+    delete:
+      tags: [runs]
+      operationId: deleteRun
+      summary: Delete a finished run with its trace, trajectory and files.
+      responses:
+        '204': {description: Deleted.}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
+  /runs/{id}/cancel:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    post:
+      tags: [runs]
+      operationId: cancelRun
+      summary: Cancel; the run stops at its next step and keeps what it measured.
+      responses:
+        '202':
+          description: Cancellation requested.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Run'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
+  /runs/{id}/trace:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [runs]
+      operationId: getRunTrace
+      summary: Time series of a run (JSON, or CSV with `Accept text/csv`).
+      responses:
+        '200':
+          description: The samples.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Trace'}
+            text/csv:
+              schema: {type: string}
+              example: "step,t,energy,explored_m3,unknown_m3\n1,0.5,2,0.1,3\n"
+        '404': {$ref: '#/components/responses/Problem'}
+  /runs/{id}/trajectory:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [runs]
+      operationId: getRunTrajectory
+      summary: Executed joint trajectory samples.
+      responses:
+        '200':
+          description: The samples.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Trajectory'}
+        '404': {$ref: '#/components/responses/Problem'}
+  /runs/{id}/map:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+      - {name: format, in: query, schema: {enum: [bt, ot, voxels], default: bt}}
+    get:
+      tags: [runs]
+      operationId: getRunMap
+      summary: The octree as an OctoMap .bt/.ot file, or as a voxel list.
+      responses:
+        '200':
+          description: The map.
+          content:
+            application/octet-stream:
+              schema: {type: string, contentMediaType: application/octet-stream}
+            application/json:
+              schema: {$ref: '#/components/schemas/VoxelList'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+  /runs/{id}/stream:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [runs]
+      operationId: streamRun
+      summary: Live events of a run (WebSocket).
+      description: |
+        Upgrade to a WebSocket. Messages: schemas/stream.schema.json (text frames) and the
+        binary voxel frame layout described there (u8 kind, u32 seq, u32 count, then per voxel
+        3×u16 key + u8 state, little-endian). The Origin must be this server's (or allowed with
+        `--allow-origin`); with `--token` the token is needed.
+      responses:
+        '101': {description: Switching to the WebSocket protocol.}
+        '401': {$ref: '#/components/responses/Problem'}
+        '403': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '426': {$ref: '#/components/responses/Problem'}
+components:
+  responses:
+    Problem:
+      description: An error (RFC 9457).
+      content:
+        application/problem+json:
+          schema: {$ref: './schemas/problem.schema.json'}
+  schemas:
+    Health:
+      type: object
+      required: [status, version, git_revision, build, uptime_s, runs, auth]
+      properties:
+        status: {const: ok}
+        version: {type: string}
+        git_revision: {type: string}
+        build:
+          type: object
+          required: [type, compiler, boost, sqlite]
+          properties:
+            type: {type: string}
+            compiler: {type: string}
+            boost: {type: string}
+            sqlite: {type: string}
+        uptime_s: {type: number, minimum: 0}
+        runs:
+          type: object
+          required: [active, max]
+          properties:
+            active: {type: integer, minimum: 0}
+            max: {type: integer, minimum: 1}
+        auth: {enum: [none, token]}
+    Links:
+      type: object
+      additionalProperties: {type: string}
+    RobotList:
+      type: object
+      required: [robots]
+      properties:
+        robots:
+          type: array
+          items:
+            type: object
+            required: [id, name, description, dof, joints, links]
+            properties:
+              id: {type: string}
+              name: {type: string}
+              description: {type: string}
+              dof: {type: integer, minimum: 1}
+              joints: {type: integer, minimum: 1}
+              links: {$ref: '#/components/schemas/Links'}
+    SceneList:
+      type: object
+      required: [scenes]
+      properties:
+        scenes:
+          type: array
+          items:
+            type: object
+            required: [id, name, description, robot, obstacles, builtin, links]
+            properties:
+              id: {type: string}
+              name: {type: string}
+              description: {type: string}
+              robot: {type: string}
+              obstacles: {type: integer, minimum: 0}
+              builtin: {type: boolean}
+              links: {$ref: '#/components/schemas/Links'}
+    SceneUpload:
+      oneOf:
+        - {$ref: './schemas/scene.schema.json'}
+        - type: object
+          additionalProperties: false
+          required: [scene]
+          properties:
+            scene: {$ref: './schemas/scene.schema.json'}
+            files:
+              type: object
+              additionalProperties: {type: string}
+    ParamSpec:
+      type: object
+      required: [name, type, default, doc, unit]
+      properties:
+        name: {type: string}
+        type: {enum: [int, double, bool, string]}
+        default: {type: [integer, number, boolean, string]}
+        min: {type: number}
+        max: {type: number}
+        choices: {type: array, items: {type: string}}
+        unit: {type: string}
+        doc: {type: string}
+    AlgorithmList:
+      type: object
+      required: [algorithms]
+      properties:
+        algorithms:
+          type: array
+          items:
+            type: object
+            required: [name, kind, summary, params]
+            properties:
+              name: {type: string}
+              kind: {enum: [exploration, coverage]}
+              summary: {type: string}
+              params: {type: array, items: {$ref: '#/components/schemas/ParamSpec'}}
+    RunStatus:
+      enum: [queued, running, succeeded, failed, canceled, interrupted]
+    Budget:
+      type: object
+      additionalProperties: false
+      properties:
+        energy_max: {type: number, minimum: 0, description: 'energy budget J_max (0: none)'}
+        time_max: {type: number, minimum: 0, description: 'time budget T_max [s] (0: none)'}
+    RunCreate:
+      type: object
+      additionalProperties: false
+      required: [kind, scene, algorithm]
+      properties:
+        kind: {enum: [exploration, coverage]}
+        robot: {type: string, description: "default: the scene's robot"}
+        scene: {type: string}
+        algorithm: {type: string}
+        params:
+          type: object
+          additionalProperties: {type: [number, boolean, string]}
+        budget: {$ref: '#/components/schemas/Budget'}
+        seed: {type: integer, minimum: 0, default: 1}
+        label: {type: string, maxLength: 200}
+    Run:
+      type: object
+      required: [id, kind, robot, scene, algorithm, params, budget, seed, label, status,
+                 progress, stop_reason, metrics, error, created_at, started_at, finished_at,
+                 links]
+      properties:
+        id: {type: string}
+        kind: {enum: [exploration, coverage]}
+        robot: {type: string}
+        scene: {type: string}
+        algorithm: {type: string}
+        params: {type: object}
+        budget: {$ref: '#/components/schemas/Budget'}
+        seed: {type: integer, minimum: 0}
+        label: {type: string}
+        status: {$ref: '#/components/schemas/RunStatus'}
+        progress: {type: number, minimum: 0, maximum: 1}
+        stop_reason: {type: [string, 'null']}
+        metrics:
+          type: object
+          description: explored volume, energy spent, steps, wall time, as the algorithm reports them
+        error: {type: [string, 'null']}
+        created_at: {type: string, format: date-time}
+        started_at: {type: [string, 'null'], format: date-time}
+        finished_at: {type: [string, 'null'], format: date-time}
+        links: {$ref: '#/components/schemas/Links'}
+    RunList:
+      type: object
+      required: [runs, next_cursor]
+      properties:
+        runs: {type: array, items: {$ref: '#/components/schemas/Run'}}
+        next_cursor: {type: [string, 'null']}
+    Trace:
+      type: object
+      required: [run_id, samples]
+      properties:
+        run_id: {type: string}
+        samples:
+          type: array
+          items:
+            type: object
+            required: [step, t, energy, explored_m3, unknown_m3]
+            properties:
+              step: {type: integer}
+              t: {type: number}
+              energy: {type: number}
+              explored_m3: {type: number}
+              unknown_m3: {type: number}
+    Trajectory:
+      type: object
+      required: [run_id, samples]
+      properties:
+        run_id: {type: string}
+        samples:
+          type: array
+          items:
+            type: object
+            required: [t, q]
+            properties:
+              t: {type: number}
+              q: {type: array, items: {type: number}}
+    VoxelList:
+      type: object
+      required: [run_id, resolution_m, min, max, voxels]
+      properties:
+        run_id: {type: string}
+        resolution_m: {type: number}
+        min: {type: array, items: {type: number}}
+        max: {type: array, items: {type: number}}
+        voxels:
+          type: array
+          description: '[key_x, key_y, key_z, state] with state 0 unknown, 1 free, 2 occupied'
+          items: {type: array, items: {type: integer}, minItems: 4, maxItems: 4}

@@ -1,0 +1,444 @@
+#include "api/api.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include <boost/version.hpp>
+#include <sqlite3.h>
+
+#include "http/problem.hpp"
+#include "http/static_files.hpp"
+#include "tauex/core/version.hpp"
+#include "tauex/io/json_reader.hpp"
+#include "tauex/io/robot_io.hpp"
+#include "tauex/io/scene_io.hpp"
+
+namespace tauex::server {
+
+namespace {
+
+constexpr const char* kApiPrefix = "/api/";
+
+HttpResponse jsonResponse(http::status status, const nlohmann::json& body,
+                          const char* type = "application/json") {
+  HttpResponse res{status, 11};
+  res.set(http::field::content_type, type);
+  res.body() = body.dump();
+  return res;
+}
+
+HttpResponse textResponse(http::status status, std::string body, const std::string& type) {
+  HttpResponse res{status, 11};
+  res.set(http::field::content_type, type);
+  res.body() = std::move(body);
+  return res;
+}
+
+/// Parses a JSON request body (Content-Type must be JSON).
+nlohmann::json jsonBody(const RequestContext& ctx) {
+  const std::string type = ctx.header(http::field::content_type);
+  if (type.rfind("application/json", 0) != 0) {
+    throw HttpError(415, "unsupported_media_type",
+                    "send the body as application/json (got '" + type + "')");
+  }
+  return io::parseJson(ctx.request.body(), "body");
+}
+
+bool wantsCsv(const RequestContext& ctx) {
+  const std::string accept = ctx.header(http::field::accept);
+  return accept.find("text/csv") != std::string::npos || ctx.queryOr("format", "") == "csv";
+}
+
+std::string readWholeFile(const std::string& path, bool& ok) {
+  std::ifstream in(path, std::ios::binary);
+  ok = static_cast<bool>(in);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json robotSummary(const robot::RobotModel& m) {
+  return {{"id", m.id()},
+          {"name", m.name()},
+          {"description", m.description()},
+          {"dof", m.dof()},
+          {"joints", m.numJoints()},
+          {"links", {{"self", "/api/v1/robots/" + m.id()}}}};
+}
+
+nlohmann::json sceneSummary(const io::SceneEntry& e) {
+  const auto& s = *e.scene;
+  return {{"id", s.id},
+          {"name", s.name},
+          {"description", s.description},
+          {"robot", s.robot},
+          {"obstacles", s.obstacles.size()},
+          {"builtin", e.builtin},
+          {"links", {{"self", "/api/v1/scenes/" + s.id}}}};
+}
+
+nlohmann::json sceneVolumesJson(const geometry::SceneVolumes& v) {
+  return {{"workspace_m3", v.workspace},
+          {"free_m3", v.free},
+          {"occupied_m3", v.occupied},
+          {"resolution_m", v.resolution}};
+}
+
+std::size_t limitParam(const RequestContext& ctx) {
+  const std::string text = ctx.queryOr("limit", "20");
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (used != text.size() || v < 1 || v > 100) {
+    throw HttpError(400, "invalid_request", "limit must be an integer from 1 to 100",
+                    {{"limit", "must be an integer from 1 to 100"}});
+  }
+  return static_cast<std::size_t>(v);
+}
+
+std::int64_t cursorParam(const RequestContext& ctx) {
+  const std::string text = ctx.queryOr("cursor", "");
+  if (text.empty()) return 0;
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (used != text.size() || v < 1) {
+    throw HttpError(400, "invalid_request", "cursor is not one this server gave out",
+                    {{"cursor", "use next_cursor of the previous page"}});
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string defaultWebDir() {
+  return std::string(TAUEX_SOURCE_ROOT) + "/web/dist";
+}
+std::string defaultDataDir() {
+  return std::string(TAUEX_SOURCE_ROOT) + "/build/tauex-data";
+}
+std::string defaultOpenapiFile() {
+  return std::string(TAUEX_SOURCE_ROOT) + "/api/openapi.yaml";
+}
+std::string buildType() {
+  return TAUEX_BUILD_TYPE;
+}
+
+bool secretsEqual(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  const std::size_t n = std::max(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+    diff = static_cast<unsigned char>(diff | (x ^ y));
+  }
+  return diff == 0;
+}
+
+Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs)
+    : config_(std::move(config)),
+      library_(library),
+      runs_(runs),
+      started_(std::chrono::steady_clock::now()) {
+  addRoutes();
+}
+
+bool Api::authorized(const HttpRequest& request) const {
+  if (config_.token.empty()) return true;
+  const auto it = request.find(http::field::authorization);
+  if (it == request.end()) return false;
+  const std::string value(it->value());
+  const std::string prefix = "Bearer ";
+  if (value.size() <= prefix.size() || value.compare(0, prefix.size(), prefix) != 0) return false;
+  return secretsEqual(value.substr(prefix.size()), config_.token);
+}
+
+bool Api::authorizedSubprotocol(const std::string& protocols, std::string& echo) const {
+  echo.clear();
+  std::vector<std::string> items;
+  std::string item;
+  for (std::size_t i = 0; i <= protocols.size(); ++i) {
+    const char c = i < protocols.size() ? protocols[i] : ',';
+    if (c == ',') {
+      if (!item.empty()) items.push_back(item);
+      item.clear();
+    } else if (c != ' ' && c != '\t') {
+      item.push_back(c);
+    }
+  }
+  for (std::size_t i = 0; i + 1 < items.size(); ++i) {
+    if (items[i] == "bearer" && secretsEqual(items[i + 1], config_.token)) {
+      echo = "bearer";
+      return true;
+    }
+  }
+  return false;
+}
+
+HttpResponse Api::problemResponse(const Problem& problem, const HttpRequest& request) {
+  HttpResponse res{static_cast<http::status>(problem.status), request.version()};
+  res.set(http::field::content_type, "application/problem+json");
+  for (const auto& [name, value] : problem.headers) res.set(name, value);
+  res.body() = problemToJson(problem).dump();
+  res.keep_alive(request.keep_alive());
+  res.prepare_payload();
+  return res;
+}
+
+HttpResponse Api::handle(const HttpRequest& request) {
+  HttpResponse res;
+  try {
+    res = route(request);
+  } catch (const HttpError& e) {
+    return problemResponse(e.problem(), request);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::kIoError) {
+      std::cerr << "tauex serve: " << request.method_string() << " " << request.target() << ": "
+                << e.what() << "\n";
+    }
+    return problemResponse(problemFromError(e), request);
+  } catch (const std::exception& e) {
+    std::cerr << "tauex serve: " << request.method_string() << " " << request.target()
+              << ": internal error: " << e.what() << "\n";
+    return problemResponse(internalProblem(), request);
+  }
+  res.version(request.version());
+  res.set(http::field::server, std::string("tauex/") + kVersion);
+  res.keep_alive(request.keep_alive());
+  const std::size_t body_size = res.body().size();
+  res.prepare_payload();
+  if (request.method() == http::verb::head) {
+    res.body().clear();
+    res.content_length(body_size);
+  }
+  return res;
+}
+
+HttpResponse Api::route(const HttpRequest& request) {
+  std::string path;
+  std::map<std::string, std::string> query;
+  parseTarget(toStd(request.target()), path, query);
+  const http::verb method = request.method();
+  if (path.rfind(kApiPrefix, 0) == 0 || path == "/api") {
+    std::map<std::string, std::string> params;
+    const Handler& handler = router_.match(method, path, params);
+    const bool reading = method == http::verb::get || method == http::verb::head;
+    if (!reading && !authorized(request)) {
+      throw HttpError(401, "unauthorized", "this call needs 'Authorization: Bearer <token>'")
+          .withHeader("WWW-Authenticate", "Bearer");
+    }
+    const RequestContext ctx{request, path, std::move(query), std::move(params)};
+    return handler(ctx);
+  }
+  if (method != http::verb::get && method != http::verb::head) {
+    throw HttpError(405, "method_not_allowed", "static files are read with GET")
+        .withHeader("Allow", "GET, HEAD");
+  }
+  StaticFile file = resolveStatic(config_.web_dir, toStd(request.target()));
+  if (file.status != 200) throw HttpError(404, "not_found", "no file at " + path);
+  HttpResponse res = textResponse(http::status::ok, std::move(file.body), file.content_type);
+  res.set(http::field::cache_control, "no-cache");
+  return res;
+}
+
+void Api::addRoutes() {
+  using V = http::verb;
+  const std::string base = "/api/v1";
+
+  router_.add(V::get, base + "/health", [this](const RequestContext&) {
+    const double uptime =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    return jsonResponse(http::status::ok,
+                        {{"status", "ok"},
+                         {"version", kVersion},
+                         {"git_revision", kGitRevision},
+                         {"build",
+                          {{"type", config_.build_type},
+                           {"compiler", std::string("g++ ") + __VERSION__},
+                           {"boost", BOOST_LIB_VERSION},
+                           {"sqlite", sqlite3_libversion()}}},
+                         {"uptime_s", uptime},
+                         {"runs", {{"active", runs_.activeRuns()}, {"max", runs_.maxRuns()}}},
+                         {"auth", tokenRequired() ? "token" : "none"}});
+  });
+
+  router_.add(V::get, base + "/openapi.yaml", [this](const RequestContext&) {
+    bool ok = false;
+    std::string text = readWholeFile(config_.openapi_file, ok);
+    if (!ok) throw Error(ErrorCode::kIoError, config_.openapi_file, "cannot read the contract");
+    return textResponse(http::status::ok, std::move(text), "application/yaml");
+  });
+
+  router_.add(V::get, base + "/robots", [this](const RequestContext&) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& m : library_.robots()) list.push_back(robotSummary(*m));
+    return jsonResponse(http::status::ok, {{"robots", list}});
+  });
+
+  router_.add(V::get, base + "/robots/{id}", [this](const RequestContext& ctx) {
+    return jsonResponse(http::status::ok, io::robotToJson(*library_.robot(ctx.param("id"))));
+  });
+
+  router_.add(V::get, base + "/scenes", [this](const RequestContext&) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& e : library_.scenes()) list.push_back(sceneSummary(e));
+    return jsonResponse(http::status::ok, {{"scenes", list}});
+  });
+
+  router_.add(V::get, base + "/scenes/{id}", [this](const RequestContext& ctx) {
+    const io::SceneEntry e = library_.scene(ctx.param("id"));
+    nlohmann::json j = io::sceneToJson(*e.scene, true);
+    j["builtin"] = e.builtin;
+    j["volumes"] = sceneVolumesJson(library_.volumes(e.scene->id));
+    return jsonResponse(http::status::ok, j);
+  });
+
+  router_.add(V::post, base + "/scenes", [this](const RequestContext& ctx) {
+    const std::string id = library_.addUpload(jsonBody(ctx));
+    const io::SceneEntry e = library_.scene(id);
+    nlohmann::json j = io::sceneToJson(*e.scene, true);
+    j["builtin"] = false;
+    HttpResponse res = jsonResponse(http::status::created, j);
+    res.set(http::field::location, "/api/v1/scenes/" + id);
+    return res;
+  });
+
+  router_.add(V::get, base + "/algorithms", [this](const RequestContext&) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& a : runs_.algorithms().entries()) {
+      nlohmann::json params = nlohmann::json::array();
+      for (const auto& p : a.params) params.push_back(paramSpecJson(p));
+      list.push_back(
+          {{"name", a.name}, {"kind", a.kind}, {"summary", a.summary}, {"params", params}});
+    }
+    return jsonResponse(http::status::ok, {{"algorithms", list}});
+  });
+
+  router_.add(V::post, base + "/runs", [this](const RequestContext& ctx) {
+    const RunRecord run = runs_.create(jsonBody(ctx));
+    HttpResponse res = jsonResponse(http::status::accepted, runJson(run));
+    res.set(http::field::location, "/api/v1/runs/" + run.id);
+    res.set(http::field::retry_after, "1");
+    return res;
+  });
+
+  router_.add(V::get, base + "/runs", [this](const RequestContext& ctx) {
+    const std::size_t limit = limitParam(ctx);
+    const std::int64_t before = cursorParam(ctx);
+    const std::string status = ctx.queryOr("status", "");
+    static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
+                                                    "failed", "canceled", "interrupted"};
+    if (!status.empty() && kStatuses.count(status) == 0) {
+      throw HttpError(400, "invalid_request",
+                      "status must be one of queued, running, succeeded, failed, canceled, "
+                      "interrupted",
+                      {{"status", "unknown status '" + status + "'"}});
+    }
+    const std::vector<RunRecord> page = runs_.store().runs(limit + 1, before, status);
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < page.size() && i < limit; ++i) list.push_back(runJson(page[i]));
+    nlohmann::json next = nullptr;
+    if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
+    return jsonResponse(http::status::ok, {{"runs", list}, {"next_cursor", next}});
+  });
+
+  router_.add(V::get, base + "/runs/{id}", [this](const RequestContext& ctx) {
+    return jsonResponse(http::status::ok, runJson(runs_.get(ctx.param("id"))));
+  });
+
+  router_.add(V::post, base + "/runs/{id}/cancel", [this](const RequestContext& ctx) {
+    return jsonResponse(http::status::accepted, runJson(runs_.cancel(ctx.param("id"))));
+  });
+
+  router_.add(V::delete_, base + "/runs/{id}", [this](const RequestContext& ctx) {
+    runs_.remove(ctx.param("id"));
+    HttpResponse res{http::status::no_content, 11};
+    return res;
+  });
+
+  router_.add(V::get, base + "/runs/{id}/trace", [this](const RequestContext& ctx) {
+    const RunRecord run = runs_.get(ctx.param("id"));
+    const std::vector<TraceRow> rows = runs_.store().trace(run.id);
+    if (wantsCsv(ctx)) {
+      std::ostringstream csv;
+      csv.precision(17);
+      csv << "step,t,energy,explored_m3,unknown_m3\n";
+      for (const auto& r : rows) {
+        csv << r.step << ',' << r.t << ',' << r.energy << ',' << r.explored << ',' << r.unknown
+            << '\n';
+      }
+      return textResponse(http::status::ok, csv.str(), "text/csv; charset=utf-8");
+    }
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& r : rows) {
+      list.push_back({{"step", r.step},
+                      {"t", r.t},
+                      {"energy", r.energy},
+                      {"explored_m3", r.explored},
+                      {"unknown_m3", r.unknown}});
+    }
+    return jsonResponse(http::status::ok, {{"run_id", run.id}, {"samples", list}});
+  });
+
+  router_.add(V::get, base + "/runs/{id}/trajectory", [this](const RequestContext& ctx) {
+    const RunRecord run = runs_.get(ctx.param("id"));
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& [t, q] : runs_.store().trajectory(run.id)) {
+      list.push_back({{"t", t}, {"q", q}});
+    }
+    return jsonResponse(http::status::ok, {{"run_id", run.id}, {"samples", list}});
+  });
+
+  router_.add(V::get, base + "/runs/{id}/map", [this](const RequestContext& ctx) {
+    const RunRecord run = runs_.get(ctx.param("id"));
+    const std::string format = ctx.queryOr("format", "bt");
+    if (format == "voxels") {
+      const auto hub = runs_.hub(run.id);
+      nlohmann::json voxels = nlohmann::json::array();
+      for (const auto& v : hub->voxels()) {
+        voxels.push_back({v.key[0], v.key[1], v.key[2], static_cast<int>(v.state)});
+      }
+      const StreamInfo& info = hub->info();
+      return jsonResponse(http::status::ok,
+                          {{"run_id", run.id},
+                           {"resolution_m", info.map_resolution},
+                           {"min", {info.map_min[0], info.map_min[1], info.map_min[2]}},
+                           {"max", {info.map_max[0], info.map_max[1], info.map_max[2]}},
+                           {"voxels", voxels}});
+    }
+    if (format != "bt" && format != "ot") {
+      throw HttpError(400, "invalid_request", "format must be bt, ot or voxels",
+                      {{"format", "unknown format '" + format + "'"}});
+    }
+    bool ok = false;
+    std::string bytes = readWholeFile(runs_.store().runDir(run.id) + "/map." + format, ok);
+    if (!ok) {
+      throw HttpError(404, "map_not_available",
+                      "run '" + run.id + "' has no ." + format + " map (yet)");
+    }
+    HttpResponse res = textResponse(http::status::ok, std::move(bytes), "application/octet-stream");
+    res.set(http::field::content_disposition,
+            "attachment; filename=\"" + run.id + "." + format + "\"");
+    return res;
+  });
+
+  router_.add(V::get, base + "/runs/{id}/stream",
+              [this](const RequestContext& ctx) -> HttpResponse {
+                runs_.get(ctx.param("id"));
+                throw HttpError(426, "upgrade_required",
+                                "the stream is a WebSocket; send an Upgrade request")
+                    .withHeader("Upgrade", "websocket");
+              });
+}
+
+}  // namespace tauex::server

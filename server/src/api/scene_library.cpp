@@ -1,0 +1,163 @@
+#include "api/scene_library.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+
+#include "http/problem.hpp"
+#include "tauex/io/json_reader.hpp"
+#include "tauex/io/scene_io.hpp"
+
+namespace tauex::server {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool safeFileName(const std::string& name) {
+  if (name.empty() || name.size() > 200 || name.front() == '/') return false;
+  std::string segment;
+  for (std::size_t i = 0; i <= name.size(); ++i) {
+    const char c = i < name.size() ? name[i] : '/';
+    if (c == '/') {
+      if (segment.empty() || segment == "." || segment == "..") return false;
+      segment.clear();
+      continue;
+    }
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+    segment.push_back(c);
+  }
+  return true;
+}
+
+bool safeId(const std::string& id) {
+  if (id.empty() || id.size() > 64) return false;
+  for (char c : id) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SceneLibrary::SceneLibrary(const std::string& scenes_dir, Store& store)
+    : store_(store), catalog_(io::Catalog::load(scenes_dir)) {
+  for (const auto& [id, upload] : store_.scenes()) {
+    if (catalog_.hasScene(id)) continue;
+    catalog_.addScene(parseUpload(upload), "upload:" + id, false);
+  }
+}
+
+std::shared_ptr<const robot::RobotModel> SceneLibrary::robot(const std::string& id) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return catalog_.robot(id);
+}
+
+io::SceneEntry SceneLibrary::scene(const std::string& id) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return catalog_.scene(id);
+}
+
+std::vector<std::shared_ptr<const robot::RobotModel>> SceneLibrary::robots() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return catalog_.robots();
+}
+
+std::vector<io::SceneEntry> SceneLibrary::scenes() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return catalog_.scenes();
+}
+
+geometry::SceneVolumes SceneLibrary::volumes(const std::string& id) {
+  const io::SceneEntry entry = scene(id);
+  {
+    std::lock_guard<std::mutex> lock(volumes_mutex_);
+    const auto it = volumes_.find(id);
+    if (it != volumes_.end()) return it->second;
+  }
+  const geometry::SceneVolumes v = geometry::sceneVolumes(*entry.scene);
+  std::lock_guard<std::mutex> lock(volumes_mutex_);
+  volumes_[id] = v;
+  return v;
+}
+
+geometry::Scene SceneLibrary::parseUpload(const nlohmann::json& upload) const {
+  const bool wrapped = upload.is_object() && upload.contains("scene");
+  const nlohmann::json& doc = wrapped ? upload.at("scene") : upload;
+  TAUEX_CHECK(doc.is_object(), ErrorCode::kInvalidScene, wrapped ? "scene" : "",
+              "a scene must be a JSON object");
+  if (doc.contains("id") && doc.at("id").is_string()) {
+    TAUEX_CHECK(safeId(doc.at("id").get<std::string>()), ErrorCode::kInvalidScene, "id",
+                "must be 1 to 64 letters, digits, '_' or '-'");
+  }
+  // Mesh files are written to a private directory, read, and removed: the scene keeps its
+  // meshes in memory, and the stored upload rebuilds them after a restart.
+  static std::atomic<unsigned long> counter{0};
+  const fs::path dir = fs::path(store_.dataDir()) / "uploads" /
+                       (std::to_string(::getpid()) + "-" + std::to_string(++counter));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  } cleanup{dir};
+  if (wrapped) {
+    for (const auto& [key, value] : upload.items()) {
+      TAUEX_CHECK(key == "scene" || key == "files", ErrorCode::kInvalidScene, key,
+                  "unknown key (an upload has 'scene' and optionally 'files')");
+    }
+    if (upload.contains("files")) {
+      const nlohmann::json& files = upload.at("files");
+      TAUEX_CHECK(files.is_object(), ErrorCode::kInvalidScene, "files",
+                  "must map file names to their text");
+      for (const auto& [name, text] : files.items()) {
+        const std::string where = "files." + name;
+        TAUEX_CHECK(safeFileName(name), ErrorCode::kInvalidScene, where,
+                    "file names are relative paths of letters, digits, '_', '-', '.'");
+        TAUEX_CHECK(text.is_string(), ErrorCode::kInvalidScene, where, "must be the file's text");
+        fs::create_directories((dir / name).parent_path(), ec);
+        io::writeTextFile((dir / name).string(), text.get<std::string>());
+      }
+    }
+  }
+  return io::sceneFromJson(doc, dir.string());
+}
+
+std::string SceneLibrary::addUpload(const nlohmann::json& body) {
+  const auto clash = [this](const std::string& id) {
+    if (!catalog_.hasScene(id)) return;
+    const bool builtin = catalog_.scene(id).builtin;
+    throw HttpError(409, "scene_exists",
+                    "a " + std::string(builtin ? "built-in" : "stored") + " scene with id '" + id +
+                        "' exists already",
+                    {{"id", "already taken"}});
+  };
+  geometry::Scene scene = parseUpload(body);
+  const std::string id = scene.id;
+  std::unique_lock<std::shared_mutex> lock(mutex_);
+  // The whole scene is checked, against its robot too, before its id is: a bad upload is
+  // told what is wrong with it even when its id is taken.
+  const std::vector<std::shared_ptr<const robot::RobotModel>> robots = catalog_.robots();
+  const auto robot = std::find_if(robots.begin(), robots.end(), [&](const auto& r) {
+    return r->id() == scene.robot;
+  });
+  if (robot == robots.end()) {
+    std::string known;
+    for (const auto& r : robots) known += (known.empty() ? "" : ", ") + r->id();
+    throw Error(ErrorCode::kInvalidScene, "robot",
+                "no robot '" + scene.robot + "' (known: " + known + ")");
+  }
+  io::checkSceneForRobot(scene, **robot);
+  clash(id);
+  catalog_.addScene(std::move(scene), "upload:" + id, false);
+  store_.putScene(id, body);
+  return id;
+}
+
+}  // namespace tauex::server

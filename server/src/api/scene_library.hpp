@@ -1,0 +1,53 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <shared_mutex>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "storage/store.hpp"
+#include "tauex/geometry/volume.hpp"
+#include "tauex/io/catalog.hpp"
+
+namespace tauex::server {
+
+/// The robots and scenes the server offers: the built-in catalog plus scenes uploaded through
+/// POST /scenes, which are stored and reloaded on start. Free volumes are computed once per
+/// scene and cached. Thread-safe.
+class SceneLibrary {
+ public:
+  /// Loads the built-in catalog from `scenes_dir` and the uploaded scenes from `store`.
+  /// \throws tauex::Error when a built-in file fails validation.
+  SceneLibrary(const std::string& scenes_dir, Store& store);
+
+  std::shared_ptr<const robot::RobotModel> robot(const std::string& id) const;
+  io::SceneEntry scene(const std::string& id) const;
+  std::vector<std::shared_ptr<const robot::RobotModel>> robots() const;
+  std::vector<io::SceneEntry> scenes() const;
+
+  /// Free/occupied volumes of a scene on the default grid, cached.
+  geometry::SceneVolumes volumes(const std::string& id);
+
+  /// Validates an upload and stores it: the body is a scene document, or
+  /// {"scene": {...}, "files": {"meshes/x.off": "<OFF text>", ...}} when meshes come with it.
+  /// \return the id of the new scene.
+  /// \throws tauex::Error (invalid_scene, unknown_robot, parse_error) for a bad scene;
+  ///         HttpError 409 scene_exists when the id is taken.
+  std::string addUpload(const nlohmann::json& body);
+
+ private:
+  /// Parses an upload; its files are written to a private directory below DATA_DIR/uploads
+  /// for the parser and removed afterwards.
+  geometry::Scene parseUpload(const nlohmann::json& upload) const;
+
+  Store& store_;
+  mutable std::shared_mutex mutex_;
+  io::Catalog catalog_;
+  std::mutex volumes_mutex_;
+  std::map<std::string, geometry::SceneVolumes> volumes_;
+};
+
+}  // namespace tauex::server

@@ -1,0 +1,119 @@
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "cli/args.hpp"
+
+#include "api/api.hpp"
+#include "api/scene_library.hpp"
+#include "jobs/run_manager.hpp"
+#include "net/http_server.hpp"
+#include "storage/store.hpp"
+#include "tauex/core/error.hpp"
+#include "tauex/io/catalog.hpp"
+
+namespace tauex::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kUsage =
+    R"(usage: tauex serve [--bind ADDR] [--port N] [--data-dir DIR] [--token T] [--max-runs N]
+                   [--threads N] [--scenes-dir DIR] [--web-dir DIR] [--max-body BYTES]
+                   [--max-scene-body BYTES] [--max-header BYTES] [--idle-timeout S]
+                   [--handshake-timeout S] [--stream-queue N] [--allow-origin ORIGIN]
+
+Runs the tauex server: the REST + WebSocket API under /api/v1 (contract: api/openapi.yaml,
+also served at /api/v1/openapi.yaml) and the web client from web/dist at /. Prints the URL
+when it listens; SIGINT or SIGTERM stop it cleanly (running runs are recorded as interrupted,
+queued ones run on the next start).
+
+  --bind ADDR              address to listen on (default 127.0.0.1)
+  --port N                 port (default 8080; 0 picks a free one and prints it)
+  --data-dir DIR           database, uploaded scenes and run files (default: build/tauex-data
+                           in the source tree)
+  --token T                require 'Authorization: Bearer T' for mutating calls and streams
+                           (browsers pass it as the WebSocket subprotocols 'bearer, T')
+  --max-runs N             runs queued or running at once; more get 429 (default 2)
+  --threads N              I/O threads (default 2)
+  --scenes-dir DIR         built-in robots and scenes (default: the shipped scenes/)
+  --web-dir DIR            static client (default: the source tree's web/dist)
+  --max-body BYTES         request body limit (default 1048576)
+  --max-scene-body BYTES   body limit of POST /api/v1/scenes (default 16777216)
+  --max-header BYTES       request header limit (default 8192)
+  --idle-timeout S         seconds to read a request or write a response (default 30)
+  --handshake-timeout S    seconds for a WebSocket handshake (default 10)
+  --stream-queue N         frames a stream client may lag before it is resynced (default 1024)
+  --allow-origin ORIGIN    a further browser Origin allowed to open streams
+)";
+
+std::size_t positive(const Args& args, const std::string& name, double fallback, double max) {
+  const double v = args.number(name).value_or(fallback);
+  TAUEX_CHECK(v >= 1 && v <= max && v == static_cast<double>(static_cast<long long>(v)),
+              ErrorCode::kInvalidArgument, "--" + name,
+              "must be an integer from 1 to " + std::to_string(static_cast<long long>(max)));
+  return static_cast<std::size_t>(v);
+}
+
+int run(const std::vector<std::string>& argv) {
+  const Args args(argv,
+                  {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir",
+                   "web-dir", "max-body", "max-scene-body", "max-header", "idle-timeout",
+                   "handshake-timeout", "stream-queue", "allow-origin"},
+                  {"help"});
+  if (args.flag("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  TAUEX_CHECK(
+      args.positionals().empty(), ErrorCode::kInvalidArgument, "serve",
+      "unexpected argument '" + (args.positionals().empty() ? "" : args.positionals()[0]) + "'");
+  server::ServerConfig config;
+  config.bind = args.option("bind", "127.0.0.1");
+  const double port = args.number("port").value_or(8080);
+  TAUEX_CHECK(port >= 0 && port <= 65535 && port == static_cast<double>(static_cast<int>(port)),
+              ErrorCode::kInvalidArgument, "--port", "must be an integer from 0 to 65535");
+  config.port = static_cast<std::uint16_t>(port);
+  config.io_threads = positive(args, "threads", 2, 64);
+  config.handler_threads = config.io_threads;
+  config.max_body = positive(args, "max-body", 1 << 20, 1 << 30);
+  config.max_scene_body = positive(args, "max-scene-body", 16 << 20, 1 << 30);
+  config.max_header = positive(args, "max-header", 8192, 1 << 20);
+  config.idle_timeout = std::chrono::seconds(positive(args, "idle-timeout", 30, 3600));
+  config.handshake_timeout = std::chrono::seconds(positive(args, "handshake-timeout", 10, 3600));
+  config.stream_queue_frames = positive(args, "stream-queue", 1024, 1 << 20);
+  if (auto origin = args.option("allow-origin")) config.allowed_origins.push_back(*origin);
+  const std::size_t max_runs = positive(args, "max-runs", 2, 256);
+
+  server::ApiConfig api_config;
+  api_config.token = args.option("token", "");
+  api_config.web_dir = args.option("web-dir", server::defaultWebDir());
+  api_config.openapi_file = server::defaultOpenapiFile();
+  api_config.build_type = server::buildType();
+
+  server::Store store(args.option("data-dir", server::defaultDataDir()));
+  const std::vector<std::string> queued = store.recover();
+  server::SceneLibrary library(args.option("scenes-dir", io::Catalog::defaultDir()), store);
+  server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs);
+  server::Api api(api_config, library, runs);
+  server::HttpServer http(config, api);
+  const std::uint16_t bound = http.start();
+  runs.resume(queued);
+  std::cout << "tauex serve: listening on http://" << config.bind << ":" << bound << "/ (data "
+            << fs::absolute(store.dataDir()).string() << ", "
+            << (api.tokenRequired() ? "token required" : "no token") << ")" << std::endl;
+  const int sig = server::HttpServer::waitForSignal();
+  std::cout << "tauex serve: signal " << sig << ", shutting down" << std::endl;
+  runs.shutdown();
+  http.stop();
+  std::cout << "tauex serve: stopped" << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+Command serveCommand() {
+  return {"serve", "run the REST + WebSocket server", kUsage, run};
+}
+
+}  // namespace tauex::cli

@@ -1,0 +1,147 @@
+#include "http/router.hpp"
+
+#include <cassert>
+#include <set>
+
+#include "http/problem.hpp"
+
+namespace tauex::server {
+
+const std::string& RequestContext::param(const std::string& name) const {
+  const auto it = params.find(name);
+  assert(it != params.end());
+  return it->second;
+}
+
+std::string RequestContext::queryOr(const std::string& name, const std::string& fallback) const {
+  const auto it = query.find(name);
+  return it == query.end() ? fallback : it->second;
+}
+
+std::string RequestContext::header(http::field name) const {
+  const auto it = request.find(name);
+  return it == request.end() ? std::string() : std::string(it->value());
+}
+
+namespace {
+
+int hexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+}  // namespace
+
+bool percentDecode(std::string_view s, std::string& out) {
+  out.clear();
+  out.reserve(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '%') {
+      out.push_back(s[i]);
+      continue;
+    }
+    if (i + 2 >= s.size()) return false;
+    const int hi = hexValue(s[i + 1]);
+    const int lo = hexValue(s[i + 2]);
+    if (hi < 0 || lo < 0) return false;
+    out.push_back(static_cast<char>(hi * 16 + lo));
+    i += 2;
+  }
+  return true;
+}
+
+void parseTarget(std::string_view target, std::string& path,
+                 std::map<std::string, std::string>& query) {
+  const std::size_t hash = target.find('#');
+  if (hash != std::string_view::npos) target = target.substr(0, hash);
+  const std::size_t q = target.find('?');
+  const std::string_view raw_path = target.substr(0, q);
+  if (!percentDecode(raw_path, path)) {
+    throw HttpError(400, "invalid_request", "malformed percent escape in the request path");
+  }
+  query.clear();
+  if (q == std::string_view::npos) return;
+  std::string_view rest = target.substr(q + 1);
+  while (!rest.empty()) {
+    const std::size_t amp = rest.find('&');
+    const std::string_view pair = rest.substr(0, amp);
+    rest = amp == std::string_view::npos ? std::string_view() : rest.substr(amp + 1);
+    if (pair.empty()) continue;
+    const std::size_t eq = pair.find('=');
+    std::string key, value;
+    std::string raw_value(eq == std::string_view::npos ? "" : pair.substr(eq + 1));
+    for (char& c : raw_value) c = c == '+' ? ' ' : c;
+    if (!percentDecode(pair.substr(0, eq), key) || !percentDecode(raw_value, value)) {
+      throw HttpError(400, "invalid_request", "malformed percent escape in the query string");
+    }
+    query[key] = value;
+  }
+}
+
+void Router::add(http::verb method, const std::string& pattern, Handler handler) {
+  routes_.push_back({method, split(pattern), std::move(handler)});
+}
+
+std::vector<std::string> Router::split(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t slash = path.find('/', start);
+    const std::size_t end = slash == std::string::npos ? path.size() : slash;
+    if (end > start) out.push_back(path.substr(start, end - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return out;
+}
+
+bool Router::matchSegments(const Route& route, const std::vector<std::string>& segments,
+                           std::map<std::string, std::string>& params) {
+  if (route.segments.size() != segments.size()) return false;
+  std::map<std::string, std::string> found;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& p = route.segments[i];
+    if (p.size() > 2 && p.front() == '{' && p.back() == '}') {
+      found[p.substr(1, p.size() - 2)] = segments[i];
+    } else if (p != segments[i]) {
+      return false;
+    }
+  }
+  params = std::move(found);
+  return true;
+}
+
+const Handler& Router::match(http::verb method, const std::string& path,
+                             std::map<std::string, std::string>& params) const {
+  const std::vector<std::string> segments = split(path);
+  std::set<std::string> allowed;
+  for (const auto& r : routes_) {
+    std::map<std::string, std::string> found;
+    if (!matchSegments(r, segments, found)) continue;
+    if (r.method == method || (method == http::verb::head && r.method == http::verb::get)) {
+      params = std::move(found);
+      return r.handler;
+    }
+    allowed.insert(std::string(http::to_string(r.method)));
+  }
+  if (allowed.empty()) throw HttpError(404, "not_found", "no resource at " + path);
+  std::string allow;
+  for (const auto& a : allowed) allow += (allow.empty() ? "" : ", ") + a;
+  throw HttpError(405, "method_not_allowed",
+                  std::string(http::to_string(method)) + " is not allowed on " + path +
+                      " (allowed: " + allow + ")")
+      .withHeader("Allow", allow);
+}
+
+bool Router::matchesPath(const std::string& path) const {
+  const std::vector<std::string> segments = split(path);
+  std::map<std::string, std::string> unused;
+  for (const auto& r : routes_) {
+    if (matchSegments(r, segments, unused)) return true;
+  }
+  return false;
+}
+
+}  // namespace tauex::server

@@ -1,0 +1,154 @@
+#include "http/static_files.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "http/router.hpp"
+
+namespace tauex::server {
+
+namespace fs = std::filesystem;
+
+std::optional<std::string> staticRelativePath(std::string_view target) {
+  const std::size_t end = target.find_first_of("?#");
+  const std::string_view raw = target.substr(0, end);
+  for (std::size_t i = 0; i + 2 < raw.size(); ++i) {
+    if (raw[i] != '%') continue;
+    const char a = raw[i + 1];
+    const char b = static_cast<char>(raw[i + 2] | 0x20);
+    if ((a == '2' && b == 'f') || (a == '5' && b == 'c') || (a == '0' && b == '0')) {
+      return std::nullopt;
+    }
+  }
+  std::string decoded;
+  if (!percentDecode(raw, decoded)) return std::nullopt;
+  if (decoded.empty() || decoded.front() != '/') return std::nullopt;
+  std::vector<std::string> parts;
+  std::string segment;
+  for (std::size_t i = 0; i <= decoded.size(); ++i) {
+    const char c = i < decoded.size() ? decoded[i] : '/';
+    if (c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return std::nullopt;
+    if (c != '/') {
+      segment.push_back(c);
+      continue;
+    }
+    if (segment == "..") return std::nullopt;
+    if (!segment.empty() && segment != ".") parts.push_back(segment);
+    segment.clear();
+  }
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : "/") + p;
+  return out;
+}
+
+std::string contentTypeFor(std::string_view file_name) {
+  const std::size_t dot = file_name.rfind('.');
+  std::string ext = dot == std::string_view::npos ? "" : std::string(file_name.substr(dot + 1));
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const std::vector<std::pair<std::string, std::string>> kTypes = {
+      {"html", "text/html; charset=utf-8"},
+      {"htm", "text/html; charset=utf-8"},
+      {"js", "text/javascript; charset=utf-8"},
+      {"mjs", "text/javascript; charset=utf-8"},
+      {"css", "text/css; charset=utf-8"},
+      {"json", "application/json"},
+      {"map", "application/json"},
+      {"yaml", "application/yaml"},
+      {"yml", "application/yaml"},
+      {"txt", "text/plain; charset=utf-8"},
+      {"csv", "text/csv; charset=utf-8"},
+      {"svg", "image/svg+xml"},
+      {"png", "image/png"},
+      {"jpg", "image/jpeg"},
+      {"jpeg", "image/jpeg"},
+      {"gif", "image/gif"},
+      {"ico", "image/vnd.microsoft.icon"},
+      {"webp", "image/webp"},
+      {"wasm", "application/wasm"},
+      {"woff", "font/woff"},
+      {"woff2", "font/woff2"},
+      {"ttf", "font/ttf"},
+      {"off", "text/plain; charset=utf-8"},
+      {"stl", "model/stl"},
+  };
+  for (const auto& [e, type] : kTypes) {
+    if (e == ext) return type;
+  }
+  return "application/octet-stream";
+}
+
+namespace {
+
+constexpr const char* kNoClientPage = R"(<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>tauex</title></head>
+<body style="font-family: sans-serif; max-width: 40em; margin: 3em auto">
+<h1>tauex server</h1>
+<p>The server is running, but the web client has not been built yet
+(there is no <code>web/dist/index.html</code>).</p>
+<p>Build it with <code>bash setup.sh</code> (or <code>cd web &amp;&amp; npm ci &amp;&amp;
+npm run build</code>) and reload this page.</p>
+<p>The API is available now: <a href="/api/v1/health">/api/v1/health</a>,
+<a href="/api/v1/openapi.yaml">/api/v1/openapi.yaml</a>,
+<a href="/api/v1/scenes">/api/v1/scenes</a>, <a href="/api/v1/robots">/api/v1/robots</a>.</p>
+</body></html>
+)";
+
+bool readFile(const fs::path& p, std::string& out) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  out = ss.str();
+  return true;
+}
+
+bool isInside(const fs::path& root, const fs::path& p) {
+  std::error_code ec;
+  const fs::path real_root = fs::canonical(root, ec);
+  if (ec) return false;
+  const fs::path real = fs::canonical(p, ec);
+  if (ec) return false;
+  auto r = real_root.begin();
+  auto q = real.begin();
+  for (; r != real_root.end(); ++r, ++q) {
+    if (q == real.end() || *r != *q) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+StaticFile resolveStatic(const std::string& web_dir, std::string_view target) {
+  StaticFile out;
+  const std::optional<std::string> rel = staticRelativePath(target);
+  if (!rel) return out;
+  const fs::path root(web_dir);
+  const fs::path index = root / "index.html";
+  std::error_code ec;
+  if (!fs::is_regular_file(index, ec)) {
+    if (rel->empty() || *rel == "index.html") {
+      out.status = 200;
+      out.content_type = "text/html; charset=utf-8";
+      out.body = kNoClientPage;
+    }
+    return out;
+  }
+  fs::path file = rel->empty() ? index : root / *rel;
+  if (fs::is_directory(file, ec)) file /= "index.html";
+  if (!fs::is_regular_file(file, ec)) {
+    const bool has_extension = fs::path(*rel).has_extension();
+    if (has_extension) return out;
+    file = index;
+  }
+  if (!isInside(root, file) || !readFile(file, out.body)) {
+    out.body.clear();
+    return out;
+  }
+  out.status = 200;
+  out.content_type = contentTypeFor(file.filename().string());
+  return out;
+}
+
+}  // namespace tauex::server

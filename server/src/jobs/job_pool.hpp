@@ -1,0 +1,37 @@
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace tauex::server {
+
+/// A fixed set of worker threads that execute jobs in submission order. Engine work (runs,
+/// scene validation, volume computation) happens here, never on the I/O threads.
+class JobPool {
+ public:
+  explicit JobPool(std::size_t workers);
+  ~JobPool();
+  JobPool(const JobPool&) = delete;
+  JobPool& operator=(const JobPool&) = delete;
+
+  /// Queues a job; jobs submitted after stop() are dropped.
+  void submit(std::function<void()> job);
+  /// Lets queued and running jobs finish, then joins the workers. Idempotent.
+  void stop();
+  std::size_t workers() const { return threads_.size(); }
+
+ private:
+  void work();
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> jobs_;
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace tauex::server

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tauex/core/cancel.hpp"
+#include "tauex/core/events.hpp"
+#include "tauex/core/params.hpp"
+#include "tauex/geometry/scene.hpp"
+#include "tauex/robot/robot_model.hpp"
+
+namespace tauex::server {
+
+/// Everything a run needs, validated: the robot and scene (shared, immutable), the
+/// algorithm's parameters checked against their ranges, the budget and the seed.
+struct Scenario {
+  std::string run_id;
+  std::string kind;  ///< exploration | coverage
+  std::shared_ptr<const robot::RobotModel> robot;
+  std::shared_ptr<const geometry::Scene> scene;
+  std::string algorithm;
+  ParamSet params;
+  double energy_max = 0.0;  ///< energy budget J_max (0: none)
+  double time_max = 0.0;    ///< time budget T_max [s] (0: none)
+  std::uint64_t seed = 0;
+  std::string run_dir;  ///< where the run may write files (octree snapshots: map.ot, map.bt)
+};
+
+/// What a run reports when it returns.
+struct RunSummary {
+  std::string status = "succeeded";  ///< succeeded | failed | canceled
+  std::string stop_reason;           ///< as Finished::reason
+  nlohmann::json metrics = nlohmann::json::object();
+  std::string error;  ///< message when failed
+};
+
+/// The seam between the server and the engine: runs one scenario on the calling (worker)
+/// thread, emitting its events to `sink` in order and polling `cancel` once per step.
+/// Implementations wrap an exploration or coverage algorithm of the engine.
+class RunExecutor {
+ public:
+  virtual ~RunExecutor() = default;
+  virtual RunSummary run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) = 0;
+};
+
+/// One algorithm that runs can use: its name, kind, documentation and declared parameters,
+/// and how to make its executor.
+struct AlgorithmEntry {
+  std::string name;
+  std::string kind;  ///< exploration | coverage
+  std::string summary;
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<RunExecutor>()> make_executor;
+};
+
+/// The algorithms the server offers, by name. Adding one is one `add` call with the engine's
+/// own parameter declarations; GET /algorithms and POST /runs read only this list.
+class AlgorithmRegistry {
+ public:
+  void add(AlgorithmEntry entry);
+  const AlgorithmEntry* find(const std::string& name) const;
+  const std::vector<AlgorithmEntry>& entries() const { return entries_; }
+  /// Names, comma-separated, for error messages ("none" when empty).
+  std::string namesList() const;
+
+ private:
+  std::vector<AlgorithmEntry> entries_;
+};
+
+/// The server's algorithms: every exploration and coverage algorithm the engine provides.
+AlgorithmRegistry defaultAlgorithms();
+
+/// A parameter declaration as JSON {name, type, default, min, max, choices, unit, doc}.
+nlohmann::json paramSpecJson(const ParamSpec& spec);
+
+}  // namespace tauex::server

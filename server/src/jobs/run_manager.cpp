@@ -1,0 +1,364 @@
+#include "jobs/run_manager.hpp"
+
+#include <random>
+
+#include "http/problem.hpp"
+#include "tauex/io/json_reader.hpp"
+
+namespace tauex::server {
+
+std::string newRunId() {
+  static std::mutex mutex;
+  static std::random_device device;
+  static std::mt19937_64 engine(device());
+  std::lock_guard<std::mutex> lock(mutex);
+  const std::uint64_t v = engine();
+  static const char* kHex = "0123456789abcdef";
+  std::string id(16, '0');
+  for (int i = 0; i < 16; ++i) id[i] = kHex[(v >> (4 * (15 - i))) & 0xf];
+  return id;
+}
+
+nlohmann::json runJson(const RunRecord& run) {
+  const auto optional = [](const std::string& s) {
+    return s.empty() ? nlohmann::json() : nlohmann::json(s);
+  };
+  return {{"id", run.id},
+          {"kind", run.kind},
+          {"robot", run.robot},
+          {"scene", run.scene},
+          {"algorithm", run.algorithm},
+          {"params", run.params},
+          {"budget", {{"energy_max", run.energy_max}, {"time_max", run.time_max}}},
+          {"seed", run.seed},
+          {"label", run.label},
+          {"status", run.status},
+          {"progress", run.progress},
+          {"stop_reason", optional(run.stop_reason)},
+          {"metrics", run.metrics},
+          {"error", optional(run.error)},
+          {"created_at", run.created_at},
+          {"started_at", optional(run.started_at)},
+          {"finished_at", optional(run.finished_at)},
+          {"links",
+           {{"self", "/api/v1/runs/" + run.id},
+            {"stream", "/api/v1/runs/" + run.id + "/stream"},
+            {"trace", "/api/v1/runs/" + run.id + "/trace"},
+            {"trajectory", "/api/v1/runs/" + run.id + "/trajectory"},
+            {"map", "/api/v1/runs/" + run.id + "/map"}}}};
+}
+
+namespace {
+
+HttpError runNotFound(const std::string& id) {
+  return HttpError(404, "run_not_found", "no run with id '" + id + "'");
+}
+
+/// Sets the user's parameter values on the algorithm's declared parameters.
+void applyParams(ParamSet& set, const nlohmann::json& params) {
+  for (const auto& [name, value] : params.items()) {
+    const std::string where = "params." + name;
+    if (value.is_boolean()) {
+      set.setNumber(name, value.get<bool>() ? 1.0 : 0.0, "params");
+    } else if (value.is_number()) {
+      set.setNumber(name, value.get<double>(), "params");
+    } else if (value.is_string()) {
+      set.setString(name, value.get<std::string>(), "params");
+    } else {
+      throw Error(ErrorCode::kInvalidParameter, where, "must be a number, boolean or string");
+    }
+  }
+}
+
+}  // namespace
+
+RunManager::RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
+                       std::size_t max_runs)
+    : store_(store),
+      library_(library),
+      algorithms_(std::move(algorithms)),
+      max_runs_(std::max<std::size_t>(1, max_runs)),
+      pool_(max_runs_) {}
+
+RunManager::~RunManager() {
+  shutdown();
+}
+
+RunRecord RunManager::create(const nlohmann::json& body) {
+  TAUEX_CHECK(body.is_object(), ErrorCode::kInvalidScenario, "", "a run must be a JSON object");
+  io::JsonReader r(body, "", ErrorCode::kInvalidScenario);
+  RunRecord run;
+  run.kind = r.string("kind");
+  TAUEX_CHECK(run.kind == "exploration" || run.kind == "coverage", ErrorCode::kInvalidScenario,
+              "kind", "must be 'exploration' or 'coverage'");
+  run.scene = r.string("scene");
+  run.robot = r.string("robot", "");
+  run.algorithm = r.string("algorithm");
+  r.markRead("params");
+  if (r.has("params")) {
+    run.params = r.raw("params");
+    TAUEX_CHECK(run.params.is_object(), ErrorCode::kInvalidScenario, "params",
+                "must be an object of parameter values");
+  }
+  r.markRead("budget");
+  if (r.has("budget")) {
+    io::JsonReader b = r.object("budget");
+    run.energy_max = b.number("energy_max", 0.0);
+    run.time_max = b.number("time_max", 0.0);
+    TAUEX_CHECK(run.energy_max >= 0, ErrorCode::kInvalidScenario, "budget.energy_max",
+                "must not be negative (0: no energy budget)");
+    TAUEX_CHECK(run.time_max >= 0, ErrorCode::kInvalidScenario, "budget.time_max",
+                "must not be negative (0: no time budget)");
+    b.finish();
+  }
+  const long long seed = r.integer("seed", 1);
+  TAUEX_CHECK(seed >= 0, ErrorCode::kInvalidScenario, "seed", "must not be negative");
+  run.seed = static_cast<std::uint64_t>(seed);
+  run.label = r.string("label", "");
+  TAUEX_CHECK(run.label.size() <= 200, ErrorCode::kInvalidScenario, "label",
+              "must be at most 200 characters");
+  r.finish();
+
+  const AlgorithmEntry* algorithm = algorithms_.find(run.algorithm);
+  TAUEX_CHECK(algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
+              "unknown algorithm '" + run.algorithm + "' (known: " + algorithms_.namesList() + ")");
+  TAUEX_CHECK(algorithm->kind == run.kind, ErrorCode::kInvalidScenario, "kind",
+              "algorithm '" + run.algorithm + "' is a " + algorithm->kind + " algorithm");
+  const io::SceneEntry scene = library_.scene(run.scene);
+  if (run.robot.empty()) run.robot = scene.scene->robot;
+  TAUEX_CHECK(run.robot == scene.scene->robot, ErrorCode::kInvalidScenario, "robot",
+              "scene '" + run.scene + "' is made for robot '" + scene.scene->robot + "'");
+  library_.robot(run.robot);
+  ParamSet params(algorithm->params);
+  applyParams(params, run.params);
+
+  run.id = newRunId();
+  run.created_at = nowRfc3339();
+  run.status = "queued";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (shutting_down_) throw HttpError(503, "shutting_down", "the server is shutting down");
+    if (active_.size() >= max_runs_) {
+      throw HttpError(429, "too_many_runs",
+                      std::to_string(active_.size()) + " runs are active (at most " +
+                          std::to_string(max_runs_) + "); retry when one has finished")
+          .withHeader("Retry-After", "5");
+    }
+    store_.insertRun(run);
+  }
+  enqueue(run, buildScenario(run));
+  return run;
+}
+
+Scenario RunManager::buildScenario(const RunRecord& record) const {
+  const AlgorithmEntry* algorithm = algorithms_.find(record.algorithm);
+  TAUEX_CHECK(
+      algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
+      "unknown algorithm '" + record.algorithm + "' (known: " + algorithms_.namesList() + ")");
+  Scenario s;
+  s.run_id = record.id;
+  s.kind = record.kind;
+  s.scene = library_.scene(record.scene).scene;
+  s.robot = library_.robot(record.robot);
+  s.algorithm = record.algorithm;
+  s.params = ParamSet(algorithm->params);
+  applyParams(s.params, record.params);
+  s.energy_max = record.energy_max;
+  s.time_max = record.time_max;
+  s.seed = record.seed;
+  s.run_dir = store_.runDir(record.id);
+  return s;
+}
+
+std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
+  StreamInfo info;
+  info.run_id = record.id;
+  info.robot = record.robot;
+  info.scene = record.scene;
+  info.algorithm = record.algorithm;
+  try {
+    const auto scene = library_.scene(record.scene).scene;
+    info.map_resolution = 0.04;
+    for (int i = 0; i < 3; ++i) {
+      info.map_min[i] = scene->workspace.min[i];
+      info.map_max[i] = scene->workspace.max[i];
+    }
+  } catch (const Error&) {
+    // A stored run whose uploaded scene is gone still has a stream, without map bounds.
+  }
+  auto hub = std::make_shared<RunHub>(info);
+  hub->publishStatus(record.status, record.progress);
+  return hub;
+}
+
+void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
+  auto cancel = std::make_shared<CancelToken>();
+  auto hub = makeHub(record);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_[record.id] = Active{cancel, hub, false};
+    hubs_[record.id] = hub;
+  }
+  pool_.submit([this, record, scenario = std::move(scenario), cancel, hub]() mutable {
+    execute(std::move(record), scenario, cancel, hub);
+  });
+}
+
+void RunManager::resume(const std::vector<std::string>& run_ids) {
+  for (const auto& id : run_ids) {
+    std::optional<RunRecord> record = store_.run(id);
+    if (!record || record->status != "queued") continue;
+    try {
+      enqueue(*record, buildScenario(*record));
+    } catch (const Error& e) {
+      record->status = "failed";
+      record->stop_reason = "failed";
+      record->error = std::string("cannot resume after restart: ") + e.what();
+      record->finished_at = nowRfc3339();
+      store_.updateRun(*record);
+    }
+  }
+}
+
+/// Forwards a run's events to its hub and records its trace and trajectory.
+class RecordingSink : public EventSink {
+ public:
+  RecordingSink(Store& store, RunRecord& record, RunHub& hub)
+      : store_(store), record_(record), hub_(hub) {}
+
+  void onEvent(const Event& event) override {
+    if (const auto* scan = std::get_if<ScanApplied>(&event)) {
+      row_.step = scan->step;
+      row_.t = scan->t;
+      row_.explored = scan->volumes.explored;
+      row_.unknown = scan->volumes.unknown;
+      store_.appendTrace(record_.id, {row_});
+    } else if (const auto* energy = std::get_if<EnergySpent>(&event)) {
+      row_.energy = energy->energy;
+      row_.t = energy->t;
+    } else if (const auto* moved = std::get_if<RobotMoved>(&event)) {
+      std::vector<std::pair<double, std::vector<double>>> samples;
+      for (std::size_t i = 0; i < moved->q.size(); ++i) {
+        const VecX& q = moved->q[i];
+        samples.emplace_back(i < moved->t.size() ? moved->t[i] : 0.0,
+                             std::vector<double>(q.data(), q.data() + q.size()));
+      }
+      store_.appendTrajectory(record_.id, samples);
+    }
+    hub_.onEvent(event);
+  }
+
+ private:
+  Store& store_;
+  RunRecord& record_;
+  RunHub& hub_;
+  TraceRow row_;
+};
+
+void RunManager::execute(RunRecord record, const Scenario& scenario,
+                         std::shared_ptr<CancelToken> cancel, std::shared_ptr<RunHub> hub) {
+  const auto finish = [&] {
+    store_.updateRun(record);
+    hub->publishStatus(record.status, record.progress);
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_.erase(record.id);
+  };
+  if (shutting_down_) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_.erase(record.id);
+    return;  // stays queued for the next start
+  }
+  if (cancel->canceled()) {
+    record.status = "canceled";
+    record.stop_reason = "canceled";
+    record.finished_at = nowRfc3339();
+    finish();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_[record.id].started = true;
+  }
+  record.status = "running";
+  record.started_at = nowRfc3339();
+  store_.updateRun(record);
+  hub->publishStatus(record.status, record.progress);
+
+  const AlgorithmEntry* algorithm = algorithms_.find(record.algorithm);
+  std::unique_ptr<RunExecutor> executor = algorithm->make_executor();
+  RecordingSink sink(store_, record, *hub);
+  RunSummary summary;
+  try {
+    summary = executor->run(scenario, sink, *cancel);
+  } catch (const std::exception& e) {
+    summary.status = "failed";
+    summary.stop_reason = "failed";
+    summary.error = e.what();
+  }
+  record.status = summary.status;
+  if (shutting_down_ && summary.status == "canceled") record.status = "interrupted";
+  record.stop_reason = summary.stop_reason;
+  record.metrics = summary.metrics;
+  record.error = summary.error;
+  record.progress = record.status == "succeeded" ? 1.0 : record.progress;
+  record.finished_at = nowRfc3339();
+  finish();
+}
+
+RunRecord RunManager::get(const std::string& id) const {
+  std::optional<RunRecord> r = store_.run(id);
+  if (!r) throw runNotFound(id);
+  return *r;
+}
+
+RunRecord RunManager::cancel(const std::string& id) {
+  RunRecord r = get(id);
+  if (isTerminalStatus(r.status)) {
+    throw HttpError(409, "run_finished", "run '" + id + "' has ended already (" + r.status + ")");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = active_.find(id);
+  if (it != active_.end()) it->second.cancel->cancel();
+  return r;
+}
+
+void RunManager::remove(const std::string& id) {
+  const RunRecord r = get(id);
+  if (!isTerminalStatus(r.status)) {
+    throw HttpError(409, "run_active",
+                    "run '" + id + "' is " + r.status + "; cancel it before deleting it");
+  }
+  store_.deleteRun(id);
+  std::lock_guard<std::mutex> lock(mutex_);
+  hubs_.erase(id);
+}
+
+std::shared_ptr<RunHub> RunManager::hub(const std::string& id) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = hubs_.find(id);
+    if (it != hubs_.end()) return it->second;
+  }
+  const RunRecord record = get(id);
+  auto h = makeHub(record);
+  std::lock_guard<std::mutex> lock(mutex_);
+  return hubs_.emplace(id, h).first->second;
+}
+
+std::size_t RunManager::activeRuns() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return active_.size();
+}
+
+void RunManager::shutdown() {
+  if (shutting_down_.exchange(true)) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [id, a] : active_) {
+      if (a.started) a.cancel->cancel();
+    }
+  }
+  pool_.stop();
+}
+
+}  // namespace tauex::server

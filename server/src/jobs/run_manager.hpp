@@ -1,0 +1,92 @@
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/scene_library.hpp"
+#include "jobs/job_pool.hpp"
+#include "jobs/run_executor.hpp"
+#include "storage/store.hpp"
+#include "stream/run_hub.hpp"
+
+namespace tauex::server {
+
+/// Creates, executes, cancels and deletes runs. A run is validated completely before it is
+/// stored (the row exists before the client hears 202), executes on the job pool through its
+/// algorithm's RunExecutor, streams through its RunHub and ends with its record updated.
+class RunManager {
+ public:
+  /// \param max_runs most runs queued or running at once (also the number of workers).
+  RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
+             std::size_t max_runs);
+  ~RunManager();
+
+  /// Validates a POST /runs body and queues the run.
+  /// \throws tauex::Error invalid_scenario / invalid_parameter naming the field,
+  ///         unknown_algorithm listing the known ones, unknown_scene / unknown_robot;
+  ///         HttpError 429 too_many_runs when max_runs are active.
+  RunRecord create(const nlohmann::json& body);
+
+  /// Queues runs that were left queued by an earlier server process.
+  void resume(const std::vector<std::string>& run_ids);
+
+  /// \throws HttpError 404 run_not_found.
+  RunRecord get(const std::string& id) const;
+  /// Requests cancellation; a queued run is canceled at once, a running one at its next step.
+  /// \throws HttpError 404 run_not_found, 409 run_finished when it has ended already.
+  RunRecord cancel(const std::string& id);
+  /// Deletes a finished run with its trace, trajectory and files.
+  /// \throws HttpError 404 run_not_found, 409 run_active when it is queued or running.
+  void remove(const std::string& id);
+
+  /// The run's hub (live while it runs; rebuilt from the stored record for older runs).
+  /// \throws HttpError 404 run_not_found.
+  std::shared_ptr<RunHub> hub(const std::string& id);
+
+  const AlgorithmRegistry& algorithms() const { return algorithms_; }
+  Store& store() { return store_; }
+  std::size_t activeRuns() const;
+  std::size_t maxRuns() const { return max_runs_; }
+
+  /// Stops accepting runs, cancels the running ones (recorded as interrupted), leaves queued
+  /// ones queued for the next start and joins the workers.
+  void shutdown();
+
+ private:
+  struct Active {
+    std::shared_ptr<CancelToken> cancel;
+    std::shared_ptr<RunHub> hub;
+    bool started = false;
+  };
+
+  void enqueue(const RunRecord& record, Scenario scenario);
+  void execute(RunRecord record, const Scenario& scenario, std::shared_ptr<CancelToken> cancel,
+               std::shared_ptr<RunHub> hub);
+  Scenario buildScenario(const RunRecord& record) const;
+  std::shared_ptr<RunHub> makeHub(const RunRecord& record) const;
+
+  Store& store_;
+  SceneLibrary& library_;
+  AlgorithmRegistry algorithms_;
+  std::size_t max_runs_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Active> active_;
+  std::map<std::string, std::shared_ptr<RunHub>> hubs_;
+  std::atomic<bool> shutting_down_{false};
+  JobPool pool_;
+};
+
+/// A new run id: 16 hex digits from a random source.
+std::string newRunId();
+
+/// The record as the API reports it (GET /runs/{id}).
+nlohmann::json runJson(const RunRecord& run);
+
+}  // namespace tauex::server

@@ -1,0 +1,354 @@
+#include "net/http_server.hpp"
+
+#include <array>
+#include <csignal>
+#include <iostream>
+#include <optional>
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/strand.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+#include "http/problem.hpp"
+#include "tauex/core/version.hpp"
+
+namespace tauex::server {
+
+namespace beast = boost::beast;
+namespace net = boost::asio;
+namespace websocket = beast::websocket;
+using tcp = net::ip::tcp;
+
+bool originAllowed(const std::string& origin, const std::string& host,
+                   const std::vector<std::string>& allowed) {
+  if (origin.empty()) return true;
+  for (const auto& a : allowed) {
+    if (a == origin) return true;
+  }
+  const std::size_t scheme = origin.find("://");
+  if (scheme == std::string::npos) return false;
+  return origin.substr(scheme + 3) == host;
+}
+
+namespace {
+
+/// One WebSocket stream client: drains its ClientQueue with one write in flight, and reads
+/// (and ignores) what the client sends so that pings, pongs and close are handled.
+class StreamSession : public std::enable_shared_from_this<StreamSession> {
+ public:
+  StreamSession(tcp::socket&& socket, std::shared_ptr<RunHub> hub, const ServerConfig& config)
+      : ws_(std::move(socket)), hub_(std::move(hub)), config_(config) {}
+
+  ~StreamSession() {
+    if (queue_) hub_->unsubscribe(queue_.get());
+  }
+
+  void start(HttpRequest request, std::string subprotocol) {
+    beast::get_lowest_layer(ws_).expires_never();
+    websocket::stream_base::timeout timeouts{};
+    timeouts.handshake_timeout = config_.handshake_timeout;
+    timeouts.idle_timeout = std::chrono::seconds(300);
+    timeouts.keep_alive_pings = true;
+    ws_.set_option(timeouts);
+    ws_.set_option(websocket::stream_base::decorator([subprotocol](websocket::response_type& res) {
+      res.set(http::field::server, std::string("tauex/") + kVersion);
+      if (!subprotocol.empty()) res.set(http::field::sec_websocket_protocol, subprotocol);
+    }));
+    ws_.read_message_max(64 * 1024);
+    ws_.async_accept(request,
+                     beast::bind_front_handler(&StreamSession::onAccept, shared_from_this()));
+  }
+
+ private:
+  void onAccept(beast::error_code ec) {
+    if (ec) return;
+    std::weak_ptr<StreamSession> weak = shared_from_this();
+    queue_ = std::make_shared<ClientQueue>(config_.stream_queue_frames, [weak] {
+      if (auto self = weak.lock()) {
+        net::post(self->ws_.get_executor(), [self] {
+          self->pump();
+        });
+      }
+    });
+    hub_->subscribe(queue_);
+    read();
+  }
+
+  void read() {
+    ws_.async_read(buffer_, beast::bind_front_handler(&StreamSession::onRead, shared_from_this()));
+  }
+
+  void onRead(beast::error_code ec, std::size_t) {
+    if (ec) {
+      closed_ = true;
+      return;
+    }
+    buffer_.consume(buffer_.size());
+    read();
+  }
+
+  void pump() {
+    if (writing_ || closed_) return;
+    current_ = queue_->pop();
+    if (!current_) return;
+    writing_ = true;
+    ws_.binary(current_->binary);
+    ws_.async_write(net::buffer(current_->data),
+                    beast::bind_front_handler(&StreamSession::onWrite, shared_from_this()));
+  }
+
+  void onWrite(beast::error_code ec, std::size_t) {
+    writing_ = false;
+    current_.reset();
+    if (ec) {
+      closed_ = true;
+      return;
+    }
+    pump();
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  std::shared_ptr<RunHub> hub_;
+  const ServerConfig& config_;
+  std::shared_ptr<ClientQueue> queue_;
+  beast::flat_buffer buffer_;
+  FramePtr current_;
+  bool writing_ = false;
+  bool closed_ = false;
+};
+
+/// One HTTP connection: reads a request (header, then the body with the limit its route
+/// allows), hands it to the handler pool, writes the response, and repeats while keep-alive.
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket&& socket, HttpServer& server)
+      : stream_(std::move(socket)), server_(server), config_(server.config()) {}
+
+  void run() {
+    net::dispatch(stream_.get_executor(),
+                  beast::bind_front_handler(&HttpSession::readHeader, shared_from_this()));
+  }
+
+ private:
+  void readHeader() {
+    parser_.emplace();
+    parser_->header_limit(static_cast<std::uint32_t>(config_.max_header));
+    parser_->body_limit(config_.max_body);
+    stream_.expires_after(config_.idle_timeout);
+    http::async_read_header(stream_, buffer_, *parser_,
+                            beast::bind_front_handler(&HttpSession::onHeader, shared_from_this()));
+  }
+
+  void onHeader(beast::error_code ec, std::size_t) {
+    if (ec) return failRead(ec);
+    const auto& req = parser_->get();
+    const std::string target(req.target());
+    if (req.method() == http::verb::post && target.rfind("/api/v1/scenes", 0) == 0) {
+      parser_->body_limit(config_.max_scene_body);
+    }
+    http::async_read(stream_, buffer_, *parser_,
+                     beast::bind_front_handler(&HttpSession::onRead, shared_from_this()));
+  }
+
+  void failRead(beast::error_code ec) {
+    if (ec == http::error::end_of_stream) return close();
+    if (ec == http::error::body_limit) {
+      return problemAndClose(413, "payload_too_large", "the request body is over the limit");
+    }
+    if (ec == http::error::header_limit) {
+      return problemAndClose(431, "header_too_large", "the request header is over the limit");
+    }
+    if (ec == beast::error::timeout || ec == net::error::operation_aborted) return close();
+    if (ec.category() == make_error_code(http::error::bad_target).category()) {
+      return problemAndClose(400, "invalid_request", "malformed HTTP request: " + ec.message());
+    }
+    close();
+  }
+
+  void problemAndClose(int status, const std::string& code, const std::string& detail) {
+    HttpRequest dummy{http::verb::get, "/", 11};
+    dummy.keep_alive(false);
+    HttpResponse res = Api::problemResponse(HttpError(status, code, detail).problem(), dummy);
+    res.keep_alive(false);
+    linger_ = true;
+    write(std::move(res));
+  }
+
+  void onRead(beast::error_code ec, std::size_t) {
+    if (ec) return failRead(ec);
+    HttpRequest req = parser_->release();
+    if (websocket::is_upgrade(req)) return upgrade(std::move(req));
+    auto self = shared_from_this();
+    net::post(server_.handlers(), [self, req = std::move(req)]() mutable {
+      HttpResponse res = self->server_.api().handle(req);
+      net::post(self->stream_.get_executor(), [self, res = std::move(res)]() mutable {
+        self->write(std::move(res));
+      });
+    });
+  }
+
+  void upgrade(HttpRequest req) {
+    Api& api = server_.api();
+    const auto refuse = [&](int status, const std::string& code, const std::string& detail) {
+      HttpResponse res = Api::problemResponse(HttpError(status, code, detail).problem(), req);
+      write(std::move(res));
+    };
+    std::string path;
+    std::map<std::string, std::string> query;
+    try {
+      parseTarget(toStd(req.target()), path, query);
+    } catch (const HttpError& e) {
+      return write(Api::problemResponse(e.problem(), req));
+    }
+    const std::string prefix = "/api/v1/runs/";
+    const std::string suffix = "/stream";
+    if (path.size() <= prefix.size() + suffix.size() || path.rfind(prefix, 0) != 0 ||
+        path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      return refuse(404, "not_found", "WebSocket streams live at /api/v1/runs/{id}/stream");
+    }
+    const std::string id = path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
+    if (id.find('/') != std::string::npos) return refuse(404, "not_found", "no stream at " + path);
+    const std::string origin(req[http::field::origin]);
+    const std::string host(req[http::field::host]);
+    if (!originAllowed(origin, host, config_.allowed_origins)) {
+      return refuse(403, "forbidden_origin", "streams cannot be opened from origin " + origin);
+    }
+    std::string echo;
+    const std::string protocols(req[http::field::sec_websocket_protocol]);
+    if (api.tokenRequired() && !api.authorized(req) &&
+        !api.authorizedSubprotocol(protocols, echo)) {
+      return refuse(401, "unauthorized",
+                    "streams need the token: 'Authorization: Bearer <token>' or the "
+                    "subprotocols 'bearer, <token>'");
+    }
+    std::shared_ptr<RunHub> hub;
+    try {
+      hub = api.runs().hub(id);
+    } catch (const HttpError& e) {
+      return write(Api::problemResponse(e.problem(), req));
+    }
+    std::make_shared<StreamSession>(stream_.release_socket(), std::move(hub), config_)
+        ->start(std::move(req), echo);
+  }
+
+  void write(HttpResponse res) {
+    response_ = std::make_shared<HttpResponse>(std::move(res));
+    stream_.expires_after(config_.idle_timeout);
+    http::async_write(stream_, *response_,
+                      beast::bind_front_handler(&HttpSession::onWrite, shared_from_this(),
+                                                response_->need_eof()));
+  }
+
+  void onWrite(bool close_after, beast::error_code ec, std::size_t) {
+    if (ec) return;
+    if (close_after) return close();
+    response_.reset();
+    readHeader();
+  }
+
+  void close() {
+    beast::error_code ec;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+    if (linger_) drain();
+  }
+
+  // After refusing a request early (body or header over the limit) the client may still be
+  // sending; reading and discarding the rest (bounded in bytes and time) lets it read the
+  // response instead of seeing a reset connection.
+  void drain() {
+    if (drained_ > 2 * config_.max_scene_body) return;
+    stream_.expires_after(std::chrono::seconds(5));
+    stream_.async_read_some(net::buffer(scratch_),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+                              self->drained_ += n;
+                              if (!ec) self->drain();
+                            });
+  }
+
+  beast::tcp_stream stream_;
+  HttpServer& server_;
+  const ServerConfig& config_;
+  beast::flat_buffer buffer_;
+  std::optional<http::request_parser<http::string_body>> parser_;
+  std::shared_ptr<HttpResponse> response_;
+  bool linger_ = false;
+  std::size_t drained_ = 0;
+  std::array<char, 16384> scratch_{};
+};
+
+}  // namespace
+
+HttpServer::HttpServer(ServerConfig config, Api& api)
+    : config_(std::move(config)),
+      api_(api),
+      ioc_(static_cast<int>(std::max<std::size_t>(1, config_.io_threads))),
+      handlers_(std::max<std::size_t>(1, config_.handler_threads)),
+      acceptor_(net::make_strand(ioc_)) {}
+
+HttpServer::~HttpServer() {
+  stop();
+}
+
+std::uint16_t HttpServer::start() {
+  beast::error_code ec;
+  const net::ip::address address = net::ip::make_address(config_.bind, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kInvalidArgument, "--bind",
+              "'" + config_.bind + "' is not an IP address");
+  const tcp::endpoint endpoint{address, config_.port};
+  acceptor_.open(endpoint.protocol(), ec);
+  if (!ec) acceptor_.set_option(net::socket_base::reuse_address(true), ec);
+  if (!ec) acceptor_.bind(endpoint, ec);
+  if (!ec) acceptor_.listen(net::socket_base::max_listen_connections, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kInvalidArgument, "--port",
+              "cannot listen on " + config_.bind + ":" + std::to_string(config_.port) + ": " +
+                  ec.message());
+  const std::uint16_t port = acceptor_.local_endpoint().port();
+  accept();
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, config_.io_threads); ++i) {
+    threads_.emplace_back([this] {
+      ioc_.run();
+    });
+  }
+  return port;
+}
+
+void HttpServer::accept() {
+  acceptor_.async_accept(net::make_strand(ioc_), [this](beast::error_code ec, tcp::socket socket) {
+    if (ec) {
+      if (ec == net::error::operation_aborted || !acceptor_.is_open()) return;
+    } else {
+      std::make_shared<HttpSession>(std::move(socket), *this)->run();
+    }
+    accept();
+  });
+}
+
+void HttpServer::stop() {
+  if (stopped_.exchange(true)) return;
+  net::post(acceptor_.get_executor(), [this] {
+    beast::error_code ec;
+    acceptor_.close(ec);
+  });
+  handlers_.join();
+  ioc_.stop();
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+}
+
+int HttpServer::waitForSignal() {
+  net::io_context ioc;
+  net::signal_set signals(ioc, SIGINT, SIGTERM);
+  int received = 0;
+  signals.async_wait([&](const beast::error_code&, int sig) {
+    received = sig;
+  });
+  ioc.run();
+  return received;
+}
+
+}  // namespace tauex::server

@@ -1,0 +1,339 @@
+#include "storage/store.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+
+#include <sqlite3.h>
+
+#include "tauex/core/error.hpp"
+
+namespace tauex::server {
+
+namespace fs = std::filesystem;
+
+bool isTerminalStatus(const std::string& status) {
+  return status == "succeeded" || status == "failed" || status == "canceled" ||
+         status == "interrupted";
+}
+
+std::string nowRfc3339() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
+                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
+  return buf;
+}
+
+namespace {
+
+/// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw Error(ErrorCode::kIoError, "database", sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  /// true while rows come; throws on error.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw Error(ErrorCode::kIoError, "database", sqlite3_errmsg(db_));
+  }
+  std::string text(int col) const {
+    const auto* p = sqlite3_column_text(stmt_, col);
+    return p ? reinterpret_cast<const char*>(p) : "";
+  }
+  double real(int col) const { return sqlite3_column_double(stmt_, col); }
+  std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+constexpr const char* kRunColumns =
+    "id, ordinal, created_at, started_at, finished_at, kind, robot, scene, algorithm, params, "
+    "energy_max, time_max, seed, label, status, progress, stop_reason, metrics, error";
+
+RunRecord readRun(const Statement& s) {
+  RunRecord r;
+  r.id = s.text(0);
+  r.ordinal = s.integer(1);
+  r.created_at = s.text(2);
+  r.started_at = s.text(3);
+  r.finished_at = s.text(4);
+  r.kind = s.text(5);
+  r.robot = s.text(6);
+  r.scene = s.text(7);
+  r.algorithm = s.text(8);
+  r.params = nlohmann::json::parse(s.text(9));
+  r.energy_max = s.real(10);
+  r.time_max = s.real(11);
+  r.seed = static_cast<std::uint64_t>(std::stoull(s.text(12)));
+  r.label = s.text(13);
+  r.status = s.text(14);
+  r.progress = s.real(15);
+  r.stop_reason = s.text(16);
+  r.metrics = nlohmann::json::parse(s.text(17));
+  r.error = s.text(18);
+  return r;
+}
+
+}  // namespace
+
+Store::Store(const std::string& data_dir) : data_dir_(data_dir) {
+  std::error_code ec;
+  fs::create_directories(data_dir_, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, data_dir_,
+              "cannot create the data directory: " + ec.message());
+  const std::string path = (fs::path(data_dir_) / "tauex.db").string();
+  if (sqlite3_open_v2(path.c_str(), &db_,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw Error(ErrorCode::kIoError, path, "cannot open the database: " + message);
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=FULL");
+  exec("PRAGMA foreign_keys=ON");
+  exec(
+      "CREATE TABLE IF NOT EXISTS scenes (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, "
+      "upload TEXT NOT NULL, created_at TEXT NOT NULL)");
+  exec(
+      "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL UNIQUE, "
+      "created_at TEXT NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, "
+      "kind TEXT NOT NULL, robot TEXT NOT NULL, scene TEXT NOT NULL, algorithm TEXT NOT NULL, "
+      "params TEXT NOT NULL, energy_max REAL NOT NULL, time_max REAL NOT NULL, "
+      "seed TEXT NOT NULL, label TEXT NOT NULL, status TEXT NOT NULL, progress REAL NOT NULL, "
+      "stop_reason TEXT NOT NULL, metrics TEXT NOT NULL, error TEXT NOT NULL)");
+  exec("CREATE INDEX IF NOT EXISTS runs_status ON runs(status, ordinal)");
+  exec(
+      "CREATE TABLE IF NOT EXISTS traces (run_id TEXT NOT NULL REFERENCES runs(id) ON DELETE "
+      "CASCADE, step INTEGER NOT NULL, t REAL NOT NULL, energy REAL NOT NULL, explored REAL NOT "
+      "NULL, unknown REAL NOT NULL)");
+  exec("CREATE INDEX IF NOT EXISTS traces_run ON traces(run_id)");
+  exec(
+      "CREATE TABLE IF NOT EXISTS trajectories (run_id TEXT NOT NULL REFERENCES runs(id) ON "
+      "DELETE CASCADE, t REAL NOT NULL, q TEXT NOT NULL)");
+  exec("CREATE INDEX IF NOT EXISTS trajectories_run ON trajectories(run_id)");
+}
+
+Store::~Store() {
+  sqlite3_close(db_);
+}
+
+void Store::exec(const char* sql) const {
+  char* message = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string text = message ? message : "unknown error";
+    sqlite3_free(message);
+    throw Error(ErrorCode::kIoError, "database", text);
+  }
+}
+
+std::string Store::runDir(const std::string& run_id) const {
+  const fs::path dir = fs::path(data_dir_) / "runs" / run_id;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return dir.string();
+}
+
+std::vector<std::string> Store::recover() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement mark(db_,
+                 "UPDATE runs SET status='interrupted', stop_reason='server_restart', "
+                 "finished_at=? WHERE status='running'");
+  mark.bind(1, nowRfc3339()).step();
+  std::vector<std::string> queued;
+  Statement q(db_, "SELECT id FROM runs WHERE status='queued' ORDER BY ordinal");
+  while (q.step()) queued.push_back(q.text(0));
+  return queued;
+}
+
+void Store::putScene(const std::string& id, const nlohmann::json& upload) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "INSERT INTO scenes (id, ordinal, upload, created_at) VALUES "
+              "(?, (SELECT COALESCE(MAX(ordinal), 0) + 1 FROM scenes), ?, ?)");
+  s.bind(1, id).bind(2, upload.dump()).bind(3, nowRfc3339()).step();
+}
+
+std::vector<std::pair<std::string, nlohmann::json>> Store::scenes() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  Statement s(db_, "SELECT id, upload FROM scenes ORDER BY ordinal");
+  while (s.step()) out.emplace_back(s.text(0), nlohmann::json::parse(s.text(1)));
+  return out;
+}
+
+void Store::insertRun(RunRecord& run) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  {
+    Statement next(db_, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM runs");
+    next.step();
+    run.ordinal = next.integer(0);
+  }
+  Statement s(db_,
+              "INSERT INTO runs (id, ordinal, created_at, started_at, finished_at, kind, robot, "
+              "scene, algorithm, params, energy_max, time_max, seed, label, status, progress, "
+              "stop_reason, metrics, error) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  s.bind(1, run.id)
+      .bind(2, run.ordinal)
+      .bind(3, run.created_at)
+      .bind(4, run.started_at)
+      .bind(5, run.finished_at)
+      .bind(6, run.kind)
+      .bind(7, run.robot)
+      .bind(8, run.scene)
+      .bind(9, run.algorithm)
+      .bind(10, run.params.dump())
+      .bind(11, run.energy_max)
+      .bind(12, run.time_max)
+      .bind(13, std::to_string(run.seed))
+      .bind(14, run.label)
+      .bind(15, run.status)
+      .bind(16, run.progress)
+      .bind(17, run.stop_reason)
+      .bind(18, run.metrics.dump())
+      .bind(19, run.error)
+      .step();
+}
+
+void Store::updateRun(const RunRecord& run) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "UPDATE runs SET started_at=?, finished_at=?, status=?, progress=?, stop_reason=?, "
+              "metrics=?, error=? WHERE id=?");
+  s.bind(1, run.started_at)
+      .bind(2, run.finished_at)
+      .bind(3, run.status)
+      .bind(4, run.progress)
+      .bind(5, run.stop_reason)
+      .bind(6, run.metrics.dump())
+      .bind(7, run.error)
+      .bind(8, run.id)
+      .step();
+}
+
+std::optional<RunRecord> Store::run(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return readRun(s);
+}
+
+std::vector<RunRecord> Store::runs(std::size_t limit, std::int64_t before,
+                                   const std::string& status) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string sql = std::string("SELECT ") + kRunColumns +
+                          " FROM runs WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR status = ?2)"
+                          " ORDER BY ordinal DESC LIMIT ?3";
+  Statement s(db_, sql.c_str());
+  s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
+  std::vector<RunRecord> out;
+  while (s.step()) out.push_back(readRun(s));
+  return out;
+}
+
+void Store::deleteRun(const std::string& id) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    exec("BEGIN");
+    try {
+      Statement(db_, "DELETE FROM traces WHERE run_id=?").bind(1, id).step();
+      Statement(db_, "DELETE FROM trajectories WHERE run_id=?").bind(1, id).step();
+      Statement(db_, "DELETE FROM runs WHERE id=?").bind(1, id).step();
+    } catch (...) {
+      exec("ROLLBACK");
+      throw;
+    }
+    exec("COMMIT");
+  }
+  std::error_code ec;
+  fs::remove_all(fs::path(data_dir_) / "runs" / id, ec);
+}
+
+void Store::appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exec("BEGIN");
+  for (const auto& r : rows) {
+    Statement s(db_,
+                "INSERT INTO traces (run_id, step, t, energy, explored, unknown) VALUES "
+                "(?,?,?,?,?,?)");
+    s.bind(1, run_id)
+        .bind(2, static_cast<std::int64_t>(r.step))
+        .bind(3, r.t)
+        .bind(4, r.energy)
+        .bind(5, r.explored)
+        .bind(6, r.unknown)
+        .step();
+  }
+  exec("COMMIT");
+}
+
+std::vector<TraceRow> Store::trace(const std::string& run_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "SELECT step, t, energy, explored, unknown FROM traces WHERE run_id=? ORDER BY "
+              "rowid");
+  s.bind(1, run_id);
+  std::vector<TraceRow> out;
+  while (s.step()) {
+    out.push_back({static_cast<int>(s.integer(0)), s.real(1), s.real(2), s.real(3), s.real(4)});
+  }
+  return out;
+}
+
+void Store::appendTrajectory(const std::string& run_id,
+                             const std::vector<std::pair<double, std::vector<double>>>& samples) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exec("BEGIN");
+  for (const auto& [t, q] : samples) {
+    Statement s(db_, "INSERT INTO trajectories (run_id, t, q) VALUES (?,?,?)");
+    s.bind(1, run_id).bind(2, t).bind(3, nlohmann::json(q).dump()).step();
+  }
+  exec("COMMIT");
+}
+
+std::vector<std::pair<double, std::vector<double>>> Store::trajectory(
+    const std::string& run_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_, "SELECT t, q FROM trajectories WHERE run_id=? ORDER BY rowid");
+  s.bind(1, run_id);
+  std::vector<std::pair<double, std::vector<double>>> out;
+  while (s.step()) {
+    out.emplace_back(s.real(0), nlohmann::json::parse(s.text(1)).get<std::vector<double>>());
+  }
+  return out;
+}
+
+}  // namespace tauex::server

@@ -1,0 +1,101 @@
+#pragma once
+
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+struct sqlite3;
+
+namespace tauex::server {
+
+/// The record of one run as stored and as GET /runs/{id} reports it.
+struct RunRecord {
+  std::string id;
+  std::int64_t ordinal = 0;  ///< creation order (newest has the largest), for paging
+  std::string created_at;    ///< RFC 3339 UTC
+  std::string started_at;    ///< "" until running
+  std::string finished_at;   ///< "" until finished
+  std::string kind;          ///< exploration | coverage
+  std::string robot;
+  std::string scene;
+  std::string algorithm;
+  nlohmann::json params = nlohmann::json::object();
+  double energy_max = 0.0;  ///< budget J_max (0: none)
+  double time_max = 0.0;    ///< budget T_max [s] (0: none)
+  std::uint64_t seed = 0;
+  std::string label;
+  std::string status = "queued";  ///< queued, running, succeeded, failed, canceled, interrupted
+  double progress = 0.0;          ///< in [0, 1]
+  std::string stop_reason;
+  nlohmann::json metrics = nlohmann::json::object();
+  std::string error;
+};
+
+/// True for succeeded, failed, canceled and interrupted.
+bool isTerminalStatus(const std::string& status);
+
+/// One sample of a run's trace.
+struct TraceRow {
+  int step = 0;
+  double t = 0.0;         ///< simulated time [s]
+  double energy = 0.0;    ///< energy spent so far
+  double explored = 0.0;  ///< explored volume [m³]
+  double unknown = 0.0;   ///< unknown volume [m³]
+};
+
+/// Persistent state of the server in one SQLite database (WAL, synchronous=FULL): uploaded
+/// scenes, runs with their parameters and metrics, traces and trajectories. One connection
+/// behind a mutex, so there is exactly one writer. Octree files live next to the database.
+class Store {
+ public:
+  /// Opens (creating if needed) DATA_DIR/tauex.db and creates DATA_DIR.
+  /// \throws tauex::Error io_error when the directory or database cannot be opened.
+  explicit Store(const std::string& data_dir);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  const std::string& dataDir() const { return data_dir_; }
+  /// Directory of a run's files (octree snapshots), created on demand.
+  std::string runDir(const std::string& run_id) const;
+
+  /// Recovery after a restart: runs left `running` become `interrupted` (stop reason
+  /// server_restart). \return the ids of runs left `queued`, oldest first.
+  std::vector<std::string> recover();
+
+  void putScene(const std::string& id, const nlohmann::json& upload);
+  /// Uploaded scenes in upload order: (id, upload document).
+  std::vector<std::pair<std::string, nlohmann::json>> scenes() const;
+
+  void insertRun(RunRecord& run);  ///< sets ordinal
+  void updateRun(const RunRecord& run);
+  std::optional<RunRecord> run(const std::string& id) const;
+  /// Runs newest first, with ordinal < before (0: no bound), optionally of one status.
+  std::vector<RunRecord> runs(std::size_t limit, std::int64_t before,
+                              const std::string& status) const;
+  /// Deletes a run, its trace, trajectory and files.
+  void deleteRun(const std::string& id);
+
+  void appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows);
+  std::vector<TraceRow> trace(const std::string& run_id) const;
+  /// Appends joint samples (t [s], q [rad]).
+  void appendTrajectory(const std::string& run_id,
+                        const std::vector<std::pair<double, std::vector<double>>>& samples);
+  std::vector<std::pair<double, std::vector<double>>> trajectory(const std::string& run_id) const;
+
+ private:
+  void exec(const char* sql) const;
+
+  std::string data_dir_;
+  sqlite3* db_ = nullptr;
+  mutable std::mutex mutex_;
+};
+
+/// The current time as RFC 3339 UTC with milliseconds ("2026-01-02T03:04:05.678Z").
+std::string nowRfc3339();
+
+}  // namespace tauex::server

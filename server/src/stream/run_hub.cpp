@@ -1,0 +1,231 @@
+#include "stream/run_hub.hpp"
+
+#include <algorithm>
+
+namespace tauex::server {
+
+ClientQueue::ClientQueue(std::size_t max_live_frames, std::function<void()> on_ready)
+    : max_live_(max_live_frames), on_ready_(std::move(on_ready)) {}
+
+bool ClientQueue::push(FramePtr frame) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (live_ >= max_live_) return false;
+  frames_.push_back(std::move(frame));
+  ++live_;
+  return true;
+}
+
+void ClientQueue::replace(std::vector<FramePtr> frames) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!frames_.empty() || live_ > 0) ++resyncs_;
+  frames_.assign(frames.begin(), frames.end());
+  live_ = 0;
+  base_ = frames_.size();
+}
+
+FramePtr ClientQueue::pop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (frames_.empty()) return nullptr;
+  FramePtr f = std::move(frames_.front());
+  frames_.pop_front();
+  if (base_ > 0) {
+    --base_;
+  } else {
+    --live_;
+  }
+  return f;
+}
+
+std::size_t ClientQueue::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return frames_.size();
+}
+
+std::size_t ClientQueue::resyncs() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return resyncs_;
+}
+
+void ClientQueue::notify() const {
+  if (on_ready_) on_ready_();
+}
+
+namespace {
+
+std::uint64_t packKey(const std::uint16_t key[3]) {
+  return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
+}
+
+VoxelChange unpackKey(std::uint64_t packed, VoxelState state) {
+  VoxelChange v;
+  v.key[0] = static_cast<std::uint16_t>(packed >> 32);
+  v.key[1] = static_cast<std::uint16_t>(packed >> 16);
+  v.key[2] = static_cast<std::uint16_t>(packed);
+  v.state = state;
+  return v;
+}
+
+}  // namespace
+
+RunHub::RunHub(StreamInfo info) : info_(std::move(info)) {}
+
+nlohmann::json RunHub::helloLocked() const {
+  return {{"type", "hello"},
+          {"protocol", kStreamProtocolVersion},
+          {"seq", seq_},
+          {"run_id", info_.run_id},
+          {"robot", info_.robot},
+          {"scene", info_.scene},
+          {"algorithm", info_.algorithm},
+          {"map",
+           {{"resolution_m", info_.map_resolution},
+            {"min", {info_.map_min[0], info_.map_min[1], info_.map_min[2]}},
+            {"max", {info_.map_max[0], info_.map_max[1], info_.map_max[2]}}}}};
+}
+
+std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
+  std::vector<FramePtr> frames;
+  if (std::string(first_type) == "hello") {
+    frames.push_back(textFrame(helloLocked()));
+  } else {
+    frames.push_back(textFrame({{"type", "resync"}, {"seq", seq_}}));
+  }
+  frames.push_back(textFrame({{"type", "snapshot"},
+                              {"seq", seq_},
+                              {"status", status_},
+                              {"progress", progress_},
+                              {"robot", robot_},
+                              {"metrics", metrics_},
+                              {"finished", finished_},
+                              {"voxels", voxels_.size()}}));
+  std::vector<VoxelChange> all;
+  all.reserve(voxels_.size());
+  for (const auto& [key, state] : voxels_) all.push_back(unpackKey(key, state));
+  frames.push_back(std::make_shared<const Frame>(Frame{
+      true, encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_), all)}));
+  return frames;
+}
+
+void RunHub::publishLocked(std::vector<FramePtr> frames,
+                           std::vector<std::shared_ptr<ClientQueue>>& ready) {
+  // Frames carry consecutive sequence numbers already; deliver them to every live client.
+  std::vector<FramePtr> resync;
+  bool have_resync = false;
+  auto it = clients_.begin();
+  while (it != clients_.end()) {
+    std::shared_ptr<ClientQueue> c = it->lock();
+    if (!c) {
+      it = clients_.erase(it);
+      continue;
+    }
+    bool fits = true;
+    for (const auto& f : frames) {
+      if (!c->push(f)) {
+        fits = false;
+        break;
+      }
+    }
+    if (!fits) {
+      if (!have_resync) {
+        resync = snapshotLocked("resync");
+        have_resync = true;
+      }
+      c->replace(resync);
+    }
+    ready.push_back(std::move(c));
+    ++it;
+  }
+}
+
+void RunHub::notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready) {
+  for (const auto& c : ready) c->notify();
+}
+
+void RunHub::onEvent(const Event& event) {
+  std::vector<std::shared_ptr<ClientQueue>> ready;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<FramePtr> frames;
+    if (const auto* scan = std::get_if<ScanApplied>(&event)) {
+      for (const auto& v : scan->changes) voxels_[packKey(v.key)] = v.state;
+      frames.push_back(std::make_shared<const Frame>(
+          Frame{true, encodeVoxelFrame(FrameKind::kVoxelChanges, static_cast<std::uint32_t>(++seq_),
+                                       scan->changes)}));
+      metrics_["step"] = scan->step;
+      metrics_["t"] = scan->t;
+      metrics_["volumes"] = volumesJson(scan->volumes);
+    } else if (const auto* moved = std::get_if<RobotMoved>(&event)) {
+      if (!moved->q.empty()) {
+        const VecX& q = moved->q.back();
+        robot_ = {{"t", moved->t.empty() ? 0.0 : moved->t.back()},
+                  {"q", std::vector<double>(q.data(), q.data() + q.size())}};
+      }
+    } else if (const auto* energy = std::get_if<EnergySpent>(&event)) {
+      metrics_["energy"] = energy->energy;
+      metrics_["t"] = energy->t;
+      metrics_["step"] = energy->step;
+    } else if (const auto* done = std::get_if<Finished>(&event)) {
+      metrics_["energy"] = done->energy;
+      metrics_["volumes"] = volumesJson(done->volumes);
+      metrics_["steps"] = done->steps;
+    }
+    nlohmann::json message = eventMessage(event, ++seq_);
+    if (std::holds_alternative<Finished>(event)) finished_ = message;
+    frames.push_back(textFrame(message));
+    publishLocked(std::move(frames), ready);
+  }
+  notifyAll(ready);
+}
+
+void RunHub::publishStatus(const std::string& status, double progress) {
+  std::vector<std::shared_ptr<ClientQueue>> ready;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_ = status;
+    progress_ = progress;
+    publishLocked(
+        {textFrame(
+            {{"type", "status"}, {"seq", ++seq_}, {"status", status}, {"progress", progress}})},
+        ready);
+  }
+  notifyAll(ready);
+}
+
+void RunHub::subscribe(const std::shared_ptr<ClientQueue>& client) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    client->replace(snapshotLocked("hello"));
+    clients_.push_back(client);
+  }
+  client->notify();
+}
+
+void RunHub::unsubscribe(const ClientQueue* client) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  clients_.erase(std::remove_if(clients_.begin(), clients_.end(),
+                                [&](const std::weak_ptr<ClientQueue>& w) {
+                                  const auto c = w.lock();
+                                  return !c || c.get() == client;
+                                }),
+                 clients_.end());
+}
+
+std::uint64_t RunHub::lastSeq() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seq_;
+}
+
+std::vector<VoxelChange> RunHub::voxels() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<VoxelChange> out;
+  out.reserve(voxels_.size());
+  for (const auto& [key, state] : voxels_) out.push_back(unpackKey(key, state));
+  return out;
+}
+
+std::size_t RunHub::clientCount() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return clients_.size();
+}
+
+}  // namespace tauex::server

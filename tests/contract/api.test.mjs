@@ -1,0 +1,275 @@
+// Contract tests: the real `tauex serve` against api/openapi.yaml.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { apiDir, checkProblem, checkResponse, spec, specText } from './contract.mjs';
+import { makeDataDir, startServer } from './server.mjs';
+
+const kMethods = ['get', 'put', 'post', 'delete', 'patch', 'head', 'options'];
+
+/** A POST /scenes body for an example file: the scene, with the mesh files it names that exist. */
+function sceneUpload(file) {
+  const scene = JSON.parse(fs.readFileSync(file, 'utf8'));
+  const files = {};
+  for (const o of scene.obstacles ?? []) {
+    if (o.type !== 'mesh' || typeof o.file !== 'string') continue;
+    const p = path.join(path.dirname(file), o.file);
+    if (fs.existsSync(p)) files[o.file] = fs.readFileSync(p, 'utf8');
+  }
+  return Object.keys(files).length > 0 ? { scene, files } : scene;
+}
+
+function postJson(url, body, headers = {}) {
+  return fetch(url, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json', ...headers },
+    body: typeof body === 'string' ? body : JSON.stringify(body),
+  });
+}
+
+describe('the spec', () => {
+  test('is an OpenAPI 3.1 document with operations and documented responses', () => {
+    assert.match(spec.openapi, /^3\.1\.\d+$/);
+    assert.ok(spec.info?.title && spec.info?.version);
+    assert.ok(Object.keys(spec.paths).length >= 10);
+    const ids = new Set();
+    for (const [p, item] of Object.entries(spec.paths)) {
+      assert.ok(p.startsWith('/'), p);
+      for (const m of kMethods.filter((k) => item[k])) {
+        const op = item[m];
+        assert.ok(op.operationId, `${m} ${p} has an operationId`);
+        assert.ok(!ids.has(op.operationId), `operationId ${op.operationId} is unique`);
+        ids.add(op.operationId);
+        assert.ok(Object.keys(op.responses ?? {}).length > 0, `${m} ${p} has responses`);
+        for (const param of p.match(/\{[^}]+\}/g) ?? []) {
+          const name = param.slice(1, -1);
+          const declared = [...(item.parameters ?? []), ...(op.parameters ?? [])]
+            .some((x) => x.in === 'path' && x.name === name);
+          assert.ok(declared, `${m} ${p} declares path parameter ${name}`);
+        }
+      }
+    }
+  });
+
+  test('every $ref resolves', () => {
+    const visit = (node, where) => {
+      if (Array.isArray(node)) return node.forEach((n, i) => visit(n, `${where}/${i}`));
+      if (!node || typeof node !== 'object') return;
+      if (typeof node.$ref === 'string') {
+        const ref = node.$ref;
+        if (ref.startsWith('#/')) {
+          const target = ref.slice(2).split('/').reduce(
+            (n, k) => n?.[k.replaceAll('~1', '/').replaceAll('~0', '~')], spec);
+          assert.ok(target !== undefined, `${where}: ${ref} does not resolve`);
+        } else {
+          assert.ok(fs.existsSync(path.join(apiDir, ref)), `${where}: ${ref} is not a file`);
+        }
+      }
+      for (const [k, v] of Object.entries(node)) visit(v, `${where}/${k}`);
+    };
+    visit(spec, '#');
+  });
+
+  test('the schema files are JSON Schema 2020-12 and the shipped files follow them', async () => {
+    const { ajv } = await import('./contract.mjs');
+    for (const f of ['robot.schema.json', 'scene.schema.json', 'problem.schema.json',
+                     'stream.schema.json']) {
+      const s = JSON.parse(fs.readFileSync(path.join(apiDir, 'schemas', f), 'utf8'));
+      assert.equal(s.$schema, 'https://json-schema.org/draft/2020-12/schema', f);
+    }
+    const robot = ajv.getSchema('urn:tauex:schemas:robot.schema.json');
+    const scene = ajv.getSchema('urn:tauex:schemas:scene.schema.json');
+    const scenesDir = path.join(apiDir, '..', 'scenes');
+    for (const f of fs.readdirSync(path.join(scenesDir, 'robots')).filter((x) => x.endsWith('.json'))) {
+      const doc = JSON.parse(fs.readFileSync(path.join(scenesDir, 'robots', f), 'utf8'));
+      assert.ok(robot(doc), `robots/${f}: ${JSON.stringify(robot.errors)}`);
+    }
+    for (const f of fs.readdirSync(scenesDir).filter((x) => x.endsWith('.json'))) {
+      const doc = JSON.parse(fs.readFileSync(path.join(scenesDir, f), 'utf8'));
+      assert.ok(scene(doc), `${f}: ${JSON.stringify(scene.errors)}`);
+    }
+    for (const f of fs.readdirSync(path.join(apiDir, 'examples', 'valid'))
+      .filter((x) => x.endsWith('.json'))) {
+      const doc = JSON.parse(fs.readFileSync(path.join(apiDir, 'examples', 'valid', f), 'utf8'));
+      const v = f.startsWith('robot_') ? robot : scene;
+      assert.ok(v(doc), `examples/valid/${f}: ${JSON.stringify(v.errors)}`);
+    }
+  });
+});
+
+describe('the live server', () => {
+  let server;
+  let base;
+  const dataDir = makeDataDir();
+
+  before(async () => {
+    server = await startServer(dataDir);
+    base = server.base;
+  });
+  after(async () => {
+    await server?.stop();
+    fs.rmSync(dataDir, { recursive: true, force: true });
+  });
+
+  test('service endpoints', async () => {
+    const health = await checkResponse('GET', '/health', await fetch(`${base}/health`));
+    assert.equal(health.status, 'ok');
+    const res = await fetch(`${base}/openapi.yaml`);
+    assert.equal(res.headers.get('content-type'), 'application/yaml');
+    assert.equal(await checkResponse('GET', '/openapi.yaml', res), specText);
+  });
+
+  test('catalog endpoints', async () => {
+    const robots = await checkResponse('GET', '/robots', await fetch(`${base}/robots`));
+    assert.ok(robots.robots.some((r) => r.id === 'arm6'));
+    for (const r of robots.robots) {
+      await checkResponse('GET', '/robots/{id}', await fetch(`${base}/robots/${r.id}`));
+    }
+    const scenes = await checkResponse('GET', '/scenes', await fetch(`${base}/scenes`));
+    assert.ok(scenes.scenes.length >= 4);
+    const e1 = await checkResponse('GET', '/scenes/{id}', await fetch(`${base}/scenes/E1`));
+    assert.ok(e1.volumes.free_m3 > 0 && e1.volumes.free_m3 <= e1.volumes.workspace_m3);
+    const algorithms = await checkResponse('GET', '/algorithms', await fetch(`${base}/algorithms`));
+    assert.ok(Array.isArray(algorithms.algorithms));
+    await checkProblem('GET', '/robots/{id}', await fetch(`${base}/robots/nope`), 404, 'unknown_robot');
+    await checkProblem('GET', '/scenes/{id}', await fetch(`${base}/scenes/nope`), 404, 'unknown_scene');
+  });
+
+  test('runs endpoints', async () => {
+    const list = await checkResponse('GET', '/runs', await fetch(`${base}/runs?limit=5`));
+    assert.ok(Array.isArray(list.runs));
+    await checkProblem('GET', '/runs', await fetch(`${base}/runs?limit=1000`), 400, 'invalid_request');
+    await checkProblem('GET', '/runs', await fetch(`${base}/runs?status=bogus`), 400, 'invalid_request');
+    await checkProblem('GET', '/runs/{id}', await fetch(`${base}/runs/0123`), 404, 'run_not_found');
+    await checkProblem('GET', '/runs/{id}/trace', await fetch(`${base}/runs/0123/trace`), 404, 'run_not_found');
+    await checkProblem('GET', '/runs/{id}/trajectory', await fetch(`${base}/runs/0123/trajectory`), 404, 'run_not_found');
+    await checkProblem('GET', '/runs/{id}/map', await fetch(`${base}/runs/0123/map`), 404, 'run_not_found');
+    await checkProblem('POST', '/runs/{id}/cancel',
+                       await fetch(`${base}/runs/0123/cancel`, { method: 'POST' }), 404, 'run_not_found');
+    await checkProblem('DELETE', '/runs/{id}',
+                       await fetch(`${base}/runs/0123`, { method: 'DELETE' }), 404, 'run_not_found');
+    await checkProblem('GET', '/runs/{id}/stream', await fetch(`${base}/runs/0123/stream`), 404, 'run_not_found');
+  });
+
+  test('POST /runs validates before it queues', async () => {
+    const { algorithms } = await (await fetch(`${base}/algorithms`)).json();
+    const unknown = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
+      kind: 'exploration', scene: 'E1', algorithm: 'no_such_algorithm',
+    }), 400, 'unknown_algorithm');
+    for (const a of algorithms) assert.ok(unknown.detail.includes(a.name), unknown.detail);
+    if (algorithms.length === 0) assert.match(unknown.detail, /known: none/);
+    const missing = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
+      kind: 'exploration', algorithm: 'x',
+    }), 422, 'invalid_scenario');
+    assert.equal(missing.errors[0].path, 'scene');
+    const typo = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
+      kind: 'exploration', scene: 'E1', algorithm: 'x', sed: 3,
+    }), 422, 'invalid_scenario');
+    assert.equal(typo.errors[0].path, 'sed');
+    await checkProblem('POST', '/runs', await postJson(`${base}/runs`, { kind: 'walk', scene: 'E1', algorithm: 'x' }),
+                       422, 'invalid_scenario');
+    await checkProblem('POST', '/runs', await postJson(`${base}/runs`, '{"kind": '), 400, 'parse_error');
+    await checkProblem('POST', '/runs', await fetch(`${base}/runs`, {
+      method: 'POST', headers: { 'content-type': 'text/plain' }, body: '{}',
+    }), 415, 'unsupported_media_type');
+    const afterList = await (await fetch(`${base}/runs`)).json();
+    assert.equal(afterList.runs.length, 0, 'no rejected request created a run');
+  });
+
+  test('limits and routing errors are problems', async () => {
+    const big = JSON.stringify({ kind: 'exploration', scene: 'E1', algorithm: 'x',
+                                 label: 'x'.repeat(1100 * 1024) });
+    await checkProblem('POST', '/runs', await postJson(`${base}/runs`, big), 413, 'payload_too_large');
+    const res = await fetch(`${base}/health`, { method: 'DELETE' });
+    assert.equal(res.status, 405);
+    assert.equal(res.headers.get('allow'), 'GET');
+    assert.equal((await res.json()).code, 'method_not_allowed');
+    const nothing = await fetch(`${base}/nothing/here`);
+    assert.equal(nothing.status, 404);
+    assert.equal((await nothing.json()).code, 'not_found');
+  });
+
+  test('static files: a helpful page without a built client, no escapes', async () => {
+    const root = await fetch(`${base.replace('/api/v1', '')}/`);
+    assert.equal(root.status, 200);
+    assert.match(root.headers.get('content-type'), /^text\/html/);
+    for (const evil of ['/%2e%2e/%2e%2e/etc/passwd', '/..%2f..%2fetc%2fpasswd', '/a%00b']) {
+      const r = await fetch(`${base.replace('/api/v1', '')}${evil}`);
+      assert.equal(r.status, 404, evil);
+      assert.equal((await r.json()).code, 'not_found');
+    }
+  });
+
+  test('POST /scenes accepts the valid examples', async () => {
+    const dir = path.join(apiDir, 'examples', 'valid');
+    for (const f of fs.readdirSync(dir).filter((x) => x.startsWith('scene_') && x.endsWith('.json'))) {
+      const upload = sceneUpload(path.join(dir, f));
+      const res = await postJson(`${base}/scenes`, upload);
+      const body = await checkResponse('POST', '/scenes', res);
+      assert.equal(res.status, 201, `${f}: ${JSON.stringify(body)}`);
+      const id = (upload.scene ?? upload).id;
+      assert.equal(res.headers.get('location'), `/api/v1/scenes/${id}`);
+      const got = await checkResponse('GET', '/scenes/{id}', await fetch(`${base}/scenes/${id}`));
+      assert.equal(got.builtin, false);
+      await checkProblem('POST', '/scenes', await postJson(`${base}/scenes`, upload), 409, 'scene_exists');
+    }
+    const builtin = JSON.parse(fs.readFileSync(path.join(dir, 'scene_table_top.json'), 'utf8'));
+    builtin.id = 'E1';
+    await checkProblem('POST', '/scenes', await postJson(`${base}/scenes`, builtin), 409, 'scene_exists');
+  });
+
+  test('POST /scenes rejects every invalid example with its documented code', async () => {
+    const dir = path.join(apiDir, 'examples', 'invalid');
+    const expected = JSON.parse(fs.readFileSync(path.join(dir, 'expected.json'), 'utf8'));
+    const files = Object.keys(expected).filter((f) => f.startsWith('scene_'));
+    assert.ok(files.length > 0);
+    const before = await (await fetch(`${base}/scenes`)).json();
+    for (const f of files) {
+      const res = await postJson(`${base}/scenes`, sceneUpload(path.join(dir, f)));
+      assert.ok(res.status >= 400 && res.status < 500, `${f}: ${res.status}`);
+      const body = await checkProblem('POST', '/scenes', res, res.status, expected[f].code);
+      assert.ok(body.errors.some((e) => e.path.includes(expected[f].where)),
+                `${f}: ${JSON.stringify(body.errors)} names ${expected[f].where}`);
+    }
+    const afterUploads = await (await fetch(`${base}/scenes`)).json();
+    assert.deepEqual(afterUploads, before, 'rejected uploads changed nothing');
+  });
+});
+
+describe('persistence', () => {
+  test('kill -9 and a restart keep uploaded scenes', async () => {
+    const dataDir = makeDataDir();
+    try {
+      let server = await startServer(dataDir);
+      const upload = sceneUpload(path.join(apiDir, 'examples', 'valid', 'scene_mesh.json'));
+      const res = await postJson(`${server.base}/scenes`, upload);
+      assert.equal(res.status, 201, await res.text());
+      await server.stop('SIGKILL');
+      server = await startServer(dataDir);
+      const got = await checkResponse('GET', '/scenes/{id}',
+                                      await fetch(`${server.base}/scenes/${upload.scene.id}`));
+      assert.equal(got.id, upload.scene.id);
+      assert.ok(got.obstacles[0].mesh.triangles.length >= 4);
+      assert.equal(await server.stop('SIGTERM'), 0, 'SIGTERM stops the server cleanly');
+    } finally {
+      fs.rmSync(dataDir, { recursive: true, force: true });
+    }
+  });
+
+  test('with --token, mutating calls need it', async () => {
+    const dataDir = makeDataDir();
+    const server = await startServer(dataDir, ['--token', 'tok3n']);
+    try {
+      const upload = sceneUpload(path.join(apiDir, 'examples', 'valid', 'scene_table_top.json'));
+      await checkProblem('POST', '/scenes', await postJson(`${server.base}/scenes`, upload), 401, 'unauthorized');
+      const ok = await postJson(`${server.base}/scenes`, upload, { authorization: 'Bearer tok3n' });
+      assert.equal(ok.status, 201);
+      const health = await (await fetch(`${server.base}/health`)).json();
+      assert.equal(health.auth, 'token');
+    } finally {
+      await server.stop();
+      fs.rmSync(dataDir, { recursive: true, force: true });
+    }
+  });
+});

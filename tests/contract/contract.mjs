@@ -1,0 +1,105 @@
+// Loads api/openapi.yaml and its schemas into ajv and checks real responses against them.
+import fs from 'node:fs';
+import path from 'node:path';
+import assert from 'node:assert/strict';
+import Ajv2020 from 'ajv/dist/2020.js';
+import addFormats from 'ajv-formats';
+import YAML from 'yaml';
+import { sourceDir } from './server.mjs';
+
+export const apiDir = path.join(sourceDir, 'api');
+export const specText = fs.readFileSync(path.join(apiDir, 'openapi.yaml'), 'utf8');
+export const spec = YAML.parse(specText);
+
+const kSchemaPrefix = './schemas/';
+
+function schemaId(file) {
+  return `urn:tauex:schemas:${file}`;
+}
+
+/** The spec with file references replaced by the schemas' $ids. */
+function resolveFileRefs(node) {
+  if (Array.isArray(node)) return node.map(resolveFileRefs);
+  if (node && typeof node === 'object') {
+    const out = {};
+    for (const [k, v] of Object.entries(node)) {
+      out[k] = k === '$ref' && typeof v === 'string' && v.startsWith(kSchemaPrefix)
+        ? schemaId(v.slice(kSchemaPrefix.length)) : resolveFileRefs(v);
+    }
+    return out;
+  }
+  return node;
+}
+
+export const schemaFiles = fs.readdirSync(path.join(apiDir, 'schemas')).filter((f) => f.endsWith('.json'));
+
+export const ajv = new Ajv2020({ strict: false, allErrors: true, validateSchema: false });
+addFormats(ajv);
+for (const f of schemaFiles) {
+  const schema = JSON.parse(fs.readFileSync(path.join(apiDir, 'schemas', f), 'utf8'));
+  assert.equal(schema.$id, schemaId(f), `${f} has the $id the spec refers to`);
+  ajv.addSchema(schema);
+}
+ajv.addSchema(resolveFileRefs(spec), 'urn:tauex:openapi');
+
+/** Validates `value` against a schema of the spec, given as a JSON pointer into the spec. */
+export function validateAt(pointer, value, what) {
+  const validate = ajv.getSchema(`urn:tauex:openapi#${pointer}`);
+  assert.ok(validate, `no schema at ${pointer}`);
+  const ok = validate(value);
+  assert.ok(ok, `${what} does not match ${pointer}: ${ajv.errorsText(validate.errors)}\n` +
+                `${JSON.stringify(value).slice(0, 2000)}`);
+}
+
+function escapePointer(s) {
+  return s.replaceAll('~', '~0').replaceAll('/', '~1');
+}
+
+function deref(node) {
+  while (node && node.$ref && node.$ref.startsWith('#/')) {
+    node = node.$ref.slice(2).split('/').reduce((n, k) => n[k.replaceAll('~1', '/').replaceAll('~0', '~')], spec);
+  }
+  return node;
+}
+
+/**
+ * Checks a real response against the operation `method pathTemplate` of the spec: the status
+ * is documented, the content type is one the spec lists, required headers are present and the
+ * body validates. Returns the parsed body (JSON) or the text.
+ */
+export async function checkResponse(method, pathTemplate, res) {
+  const op = spec.paths[pathTemplate]?.[method.toLowerCase()];
+  assert.ok(op, `${method} ${pathTemplate} is not in the spec`);
+  const status = String(res.status);
+  const response = deref(op.responses[status]);
+  assert.ok(response, `${method} ${pathTemplate}: status ${status} is not documented`);
+  for (const [name, h] of Object.entries(response.headers ?? {})) {
+    if (h.required) assert.ok(res.headers.get(name), `${method} ${pathTemplate}: header ${name} missing`);
+  }
+  const text = await res.text();
+  if (!response.content) {
+    assert.equal(text, '', `${method} ${pathTemplate} ${status} has no body`);
+    return text;
+  }
+  const type = (res.headers.get('content-type') ?? '').split(';')[0].trim();
+  assert.ok(type in response.content,
+            `${method} ${pathTemplate} ${status}: content type '${type}' is not documented`);
+  const isJson = type.endsWith('json');
+  const body = isJson ? JSON.parse(text) : text;
+  const responseRef = op.responses[status].$ref;
+  const base = responseRef ? responseRef.slice(1)
+    : `/paths/${escapePointer(pathTemplate)}/${method.toLowerCase()}/responses/${status}`;
+  validateAt(`${base}/content/${escapePointer(type)}/schema`, body,
+             `${method} ${pathTemplate} ${status} body`);
+  return body;
+}
+
+/** Checks that a response is a problem with the given status and code. */
+export async function checkProblem(method, pathTemplate, res, status, code) {
+  assert.equal(res.status, status, `${method} ${pathTemplate}: expected ${status}`);
+  assert.equal((res.headers.get('content-type') ?? '').split(';')[0], 'application/problem+json');
+  const body = await checkResponse(method, pathTemplate, res);
+  assert.equal(body.code, code, `${method} ${pathTemplate}: ${JSON.stringify(body)}`);
+  assert.equal(body.status, status);
+  return body;
+}

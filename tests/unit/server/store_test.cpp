@@ -1,0 +1,111 @@
+#include "storage/store.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
+
+namespace tauex::server {
+namespace {
+
+RunRecord runWith(const std::string& id, const std::string& status) {
+  RunRecord r;
+  r.id = id;
+  r.created_at = nowRfc3339();
+  r.kind = "exploration";
+  r.robot = "arm6";
+  r.scene = "E1";
+  r.algorithm = "exp_tau_rrt_star";
+  r.params = {{"alpha", 0.5}};
+  r.energy_max = 100;
+  r.seed = 42;
+  r.status = status;
+  return r;
+}
+
+TEST(Store, RecoveryInterruptsRunningAndRequeuesQueued) {
+  testing::TempDir dir;
+  {
+    Store store(dir.str());
+    for (const auto& [id, status] : std::vector<std::pair<std::string, std::string>>{
+             {"a", "succeeded"}, {"b", "running"}, {"c", "queued"}, {"d", "queued"}}) {
+      RunRecord r = runWith(id, status);
+      store.insertRun(r);
+    }
+    store.appendTrace("a", {{1, 0.5, 2.0, 0.1, 3.0}, {2, 1.0, 4.0, 0.2, 2.9}});
+    store.appendTrajectory("a", {{0.0, {0, 0, 0, 0, 0, 0}}, {0.1, {1, 2, 3, 4, 5, 6}}});
+    std::ofstream(std::filesystem::path(store.runDir("a")) / "map.ot") << "octree";
+  }  // the process "dies" here with b running
+  Store store(dir.str());
+  const std::vector<std::string> queued = store.recover();
+  EXPECT_EQ(queued, (std::vector<std::string>{"c", "d"}));
+  EXPECT_EQ(store.run("b")->status, "interrupted");
+  EXPECT_EQ(store.run("b")->stop_reason, "server_restart");
+  EXPECT_FALSE(store.run("b")->finished_at.empty());
+  // Finished runs and their data are untouched.
+  const RunRecord a = *store.run("a");
+  EXPECT_EQ(a.status, "succeeded");
+  EXPECT_EQ(a.params.at("alpha"), 0.5);
+  EXPECT_EQ(a.seed, 42u);
+  ASSERT_EQ(store.trace("a").size(), 2u);
+  EXPECT_DOUBLE_EQ(store.trace("a")[1].energy, 4.0);
+  ASSERT_EQ(store.trajectory("a").size(), 2u);
+  EXPECT_EQ(store.trajectory("a")[1].second[5], 6.0);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(store.runDir("a")) / "map.ot"));
+}
+
+TEST(Store, RunsPageNewestFirstWithStatusFilter) {
+  testing::TempDir dir;
+  Store store(dir.str());
+  for (int i = 0; i < 7; ++i) {
+    RunRecord r = runWith("r" + std::to_string(i), i % 2 == 0 ? "succeeded" : "failed");
+    store.insertRun(r);
+    EXPECT_EQ(r.ordinal, i + 1);
+  }
+  const std::vector<RunRecord> first = store.runs(3, 0, "");
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first[0].id, "r6");
+  EXPECT_EQ(first[2].id, "r4");
+  const std::vector<RunRecord> second = store.runs(3, first.back().ordinal, "");
+  EXPECT_EQ(second[0].id, "r3");
+  const std::vector<RunRecord> failed = store.runs(10, 0, "failed");
+  ASSERT_EQ(failed.size(), 3u);
+  for (const auto& r : failed) EXPECT_EQ(r.status, "failed");
+}
+
+TEST(Store, UpdateAndDelete) {
+  testing::TempDir dir;
+  Store store(dir.str());
+  RunRecord r = runWith("x", "queued");
+  store.insertRun(r);
+  r.status = "canceled";
+  r.metrics = {{"energy", 1.5}};
+  store.updateRun(r);
+  EXPECT_EQ(store.run("x")->status, "canceled");
+  EXPECT_EQ(store.run("x")->metrics.at("energy"), 1.5);
+  store.appendTrace("x", {{1, 0, 0, 0, 0}});
+  const std::string files = store.runDir("x");
+  store.deleteRun("x");
+  EXPECT_FALSE(store.run("x").has_value());
+  EXPECT_TRUE(store.trace("x").empty());
+  EXPECT_FALSE(std::filesystem::exists(files));
+}
+
+TEST(Store, ScenesSurviveReopening) {
+  testing::TempDir dir;
+  {
+    Store store(dir.str());
+    store.putScene("s1", {{"id", "s1"}});
+    store.putScene("s2", {{"scene", {{"id", "s2"}}}, {"files", nlohmann::json::object()}});
+  }
+  Store store(dir.str());
+  const auto scenes = store.scenes();
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[0].first, "s1");
+  EXPECT_EQ(scenes[1].second.at("scene").at("id"), "s2");
+}
+
+}  // namespace
+}  // namespace tauex::server
