@@ -54,8 +54,10 @@ set_source_files_properties(src/robot/simbody_model.cpp src/cost/energy.cpp
 tauex_add_module(coverage
   SOURCES src/coverage/set_cover.cpp src/coverage/tsp.cpp src/coverage/tour_improvement.cpp
           src/coverage/held_karp.cpp src/coverage/christofides.cpp
-          src/coverage/assignment_patching.cpp
-  DEPENDS tauex::core
+          src/coverage/assignment_patching.cpp src/coverage/goal_region.cpp
+          src/coverage/coverage_planner.cpp src/coverage/algorithms.cpp
+          src/coverage/coverage_run.cpp
+  DEPENDS tauex::core tauex::planning tauex::sensor tauex::cost
   PRIVATE_DEPENDS tauex_lemon)
 
 tauex_add_module(planning

@@ -86,6 +86,10 @@ tauex_add_unit_test(coverage_test
           unit/coverage/tour_improvement_test.cpp
   LIBS tauex::coverage)
 
+tauex_add_unit_test(coverage_planner_test
+  SOURCES unit/coverage/goal_region_test.cpp unit/coverage/coverage_planner_test.cpp
+  LIBS tauex::coverage tauex::io)
+
 tauex_add_unit_test(server_test
   SOURCES unit/server/router_test.cpp unit/server/problem_test.cpp
           unit/server/static_files_test.cpp unit/server/stream_encoder_test.cpp
