@@ -81,3 +81,8 @@ tauex_add_module(exploration
   SOURCES src/exploration/map_validity_checker.cpp
           src/exploration/algorithms.cpp src/exploration/explorer.cpp
   DEPENDS tauex::map tauex::sensor tauex::planning tauex::cost)
+
+tauex_add_module(experiments
+  SOURCES src/experiments/statistics.cpp src/experiments/svg_plot.cpp
+          src/experiments/protocols.cpp src/experiments/illustrations.cpp
+  DEPENDS tauex::planning tauex::cost)

@@ -86,6 +86,11 @@ tauex_add_unit_test(coverage_test
           unit/coverage/tour_improvement_test.cpp
   LIBS tauex::coverage)
 
+tauex_add_unit_test(experiments_test
+  SOURCES unit/experiments/statistics_test.cpp unit/experiments/svg_plot_test.cpp
+          unit/experiments/protocols_test.cpp unit/experiments/illustrations_test.cpp
+  LIBS tauex::experiments tauex::io)
+
 tauex_add_unit_test(coverage_planner_test
   SOURCES unit/coverage/goal_region_test.cpp unit/coverage/coverage_planner_test.cpp
   LIBS tauex::coverage tauex::io)

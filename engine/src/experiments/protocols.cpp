@@ -1,0 +1,303 @@
+#include "tauex/experiments/protocols.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <future>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "tauex/core/error.hpp"
+#include "tauex/cost/energy.hpp"
+#include "tauex/cost/factory.hpp"
+#include "tauex/experiments/statistics.hpp"
+#include "tauex/planning/planner.hpp"
+#include "tauex/planning/scene_validity_checker.hpp"
+
+namespace tauex::experiments {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Sets `flag` when destroyed during stack unwinding (a body threw), so the other workers stop.
+class FailureFlag {
+ public:
+  explicit FailureFlag(std::atomic<bool>& flag)
+      : flag_(flag), exceptions_(std::uncaught_exceptions()) {}
+  ~FailureFlag() {
+    if (std::uncaught_exceptions() > exceptions_) flag_.store(true);
+  }
+  FailureFlag(const FailureFlag&) = delete;
+  FailureFlag& operator=(const FailureFlag&) = delete;
+
+ private:
+  std::atomic<bool>& flag_;
+  int exceptions_;
+};
+
+std::string speedLabel(double speed) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", speed);
+  return buf;
+}
+
+/// True energy of `path` at `speed`, NaN if the execution exceeds a torque limit.
+double trueEnergy(const robot::RobotModel& model, const std::vector<VecX>& path, double speed) {
+  cost::ExecutionOptions options;
+  options.speed = speed;
+  options.record_every = 0;
+  const cost::ExecutionResult e = cost::executePath(model, path, options);
+  return e.admissible ? e.energy : kNaN;
+}
+
+void checkSpeeds(const std::vector<double>& speeds, const char* where) {
+  for (double v : speeds) {
+    TAUEX_CHECK(std::isfinite(v) && v > 0, ErrorCode::kInvalidArgument, where,
+                "speeds must be positive [rad/s]");
+  }
+}
+
+}  // namespace
+
+void parallelFor(long count, int threads, const std::function<void(long)>& body,
+                 const std::function<void(long)>& progress) {
+  if (count <= 0) return;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const long workers = std::min<long>(threads, count);
+  std::atomic<long> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex mutex;
+  long done = 0;
+  auto work = [&]() {
+    FailureFlag guard(failed);
+    for (long i = next++; i < count && !failed.load(); i = next++) {
+      body(i);
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(++done);
+      }
+    }
+  };
+  std::vector<std::future<void>> futures;
+  for (long w = 0; w < workers; ++w) futures.push_back(std::async(std::launch::async, work));
+  for (auto& f : futures) f.wait();
+  for (auto& f : futures) f.get();  // rethrows the first failure
+}
+
+VecX sampleValid(const robot::RobotModel& model, const std::function<bool(const VecX&)>& valid,
+                 Rng& rng) {
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    VecX q(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
+    }
+    if (valid(q)) return q;
+  }
+  throw Error(ErrorCode::kInvalidScenario, "scene", "found no valid configuration");
+}
+
+IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
+                                 std::shared_ptr<const geometry::Scene> scene,
+                                 const IstaQualityOptions& options,
+                                 const ExperimentProgress& progress) {
+  TAUEX_CHECK(options.paths >= 3, ErrorCode::kInvalidArgument, "paths", "needs at least 3 paths");
+  TAUEX_CHECK(options.rrt_iterations >= 1, ErrorCode::kInvalidArgument, "iterations",
+              "must be positive");
+  checkSpeeds(options.speeds, "speeds");
+  TAUEX_CHECK(options.speeds.size() > 0 || options.max_speed >= 0.2, ErrorCode::kInvalidArgument,
+              "max_speed", "must be at least 0.2 rad/s");
+  auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
+  const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", model);
+  ParamSet ista_params(cost::costParams("ista"));
+  ista_params.setNumber("m", options.ista_samples, "ista_samples");
+  ista_params.setNumber("dt", options.ista_dt, "ista_dt");
+  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model, ista_params);
+  planning::PlannerSettings settings;
+  settings.step = options.step;
+  settings.iterations = options.rrt_iterations;
+
+  const long n = options.paths;
+  std::vector<std::vector<VecX>> paths(static_cast<std::size_t>(n));
+  std::vector<long> attempts(static_cast<std::size_t>(n), 0);
+  auto report = [&](const std::string& stage, long total) {
+    return [&progress, stage, total](long done) {
+      if (progress) progress(stage, done, total);
+    };
+  };
+  parallelFor(
+      n, options.threads,
+      [&](long i) {
+        Rng rng = Rng(options.seed).split(static_cast<std::uint64_t>(i));
+        auto valid = [&](const VecX& q) {
+          return checker->isValid(q);
+        };
+        for (int attempt = 0; attempt < 1000; ++attempt) {
+          ++attempts[static_cast<std::size_t>(i)];
+          const VecX start = sampleValid(*model, valid, rng);
+          const VecX goal = sampleValid(*model, valid, rng);
+          auto planner = planning::makePlanner("rrt", checker, ed, model->lowerLimits(),
+                                               model->upperLimits(), settings);
+          Rng plan_rng = rng.split(1);
+          planning::PlanResult r = planner->solve(start, goal, plan_rng);
+          if (r.found() && r.path.size() >= 2) {
+            paths[static_cast<std::size_t>(i)] = std::move(r.path);
+            return;
+          }
+        }
+        throw Error(ErrorCode::kInvalidScenario, "scene",
+                    "RRT joined none of 1000 random start/goal pairs");
+      },
+      report("plan paths", n));
+
+  IstaQualityResult result;
+  result.paths.resize(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) {
+    auto& p = result.paths[static_cast<std::size_t>(i)];
+    p.ed = cost::pathCost(*ed, paths[static_cast<std::size_t>(i)]);
+    p.ista = cost::pathCost(*ista, paths[static_cast<std::size_t>(i)]);
+    p.vertices = paths[static_cast<std::size_t>(i)].size();
+    result.attempts += attempts[static_cast<std::size_t>(i)];
+  }
+
+  std::vector<double> speeds = options.speeds;
+  const bool default_series = speeds.empty();
+  if (default_series) {
+    for (int k = 1; 0.2 * k <= options.max_speed + 1e-9; ++k) speeds.push_back(0.2 * k);
+  }
+  for (double speed : speeds) {
+    std::vector<double> energy(static_cast<std::size_t>(n), kNaN);
+    parallelFor(
+        n, options.threads,
+        [&](long i) {
+          energy[static_cast<std::size_t>(i)] =
+              trueEnergy(*model, paths[static_cast<std::size_t>(i)], speed);
+        },
+        report("simulate at " + speedLabel(speed) + " rad/s", n));
+    std::vector<double> e, s_ista, s_ed;
+    for (long i = 0; i < n; ++i) {
+      auto& p = result.paths[static_cast<std::size_t>(i)];
+      p.energy.push_back(energy[static_cast<std::size_t>(i)]);
+      if (std::isnan(energy[static_cast<std::size_t>(i)])) continue;
+      e.push_back(energy[static_cast<std::size_t>(i)]);
+      s_ista.push_back(p.ista);
+      s_ed.push_back(p.ed);
+    }
+    IstaQualityRow row;
+    row.speed = speed;
+    row.paths = static_cast<long>(e.size());
+    row.admissible_fraction = static_cast<double>(e.size()) / static_cast<double>(n);
+    row.rho_ista = e.size() >= 2 ? spearmanRho(s_ista, e) : kNaN;
+    row.rho_ed = e.size() >= 2 ? spearmanRho(s_ed, e) : kNaN;
+    result.rows.push_back(row);
+    if (default_series && row.admissible_fraction < 0.5) break;
+  }
+  return result;
+}
+
+EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
+                                 std::shared_ptr<const geometry::Scene> scene,
+                                 const EnergyTableOptions& options,
+                                 const ExperimentProgress& progress) {
+  TAUEX_CHECK(options.instances >= 1, ErrorCode::kInvalidArgument, "instances",
+              "needs at least 1 instance");
+  TAUEX_CHECK(options.iterations >= 1, ErrorCode::kInvalidArgument, "iterations",
+              "must be positive");
+  checkSpeeds(options.speeds, "speeds");
+  std::vector<long long> checkpoints;
+  for (long long c : options.checkpoints) {
+    TAUEX_CHECK(c >= 1, ErrorCode::kInvalidArgument, "checkpoints", "must be positive");
+    if (c <= options.iterations) checkpoints.push_back(c);
+  }
+  std::sort(checkpoints.begin(), checkpoints.end());
+  checkpoints.erase(std::unique(checkpoints.begin(), checkpoints.end()), checkpoints.end());
+
+  auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
+  const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", model);
+  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model);
+  planning::PlannerSettings settings;
+  settings.step = options.step;
+  settings.iterations = options.iterations;
+
+  const long n = options.instances;
+  EnergyTableResult result;
+  result.instances.resize(static_cast<std::size_t>(n));
+  parallelFor(
+      n, options.threads,
+      [&](long i) {
+        EnergyTableInstance& inst = result.instances[static_cast<std::size_t>(i)];
+        Rng rng = Rng(options.seed).split(static_cast<std::uint64_t>(i));
+        auto valid = [&](const VecX& q) {
+          return checker->isValid(q);
+        };
+        const VecX start = sampleValid(*model, valid, rng);
+        const VecX goal = sampleValid(*model, valid, rng);
+        const Rng plan_rng = rng.split(1);
+        auto plan = [&](const std::shared_ptr<const cost::EdgeCost>& cost, bool& found,
+                        std::vector<double>& energies, std::vector<double>& times) {
+          auto planner = planning::makePlanner("rrt_star", checker, cost, model->lowerLimits(),
+                                               model->upperLimits(), settings);
+          times.assign(checkpoints.size(), kNaN);
+          const auto t0 = std::chrono::steady_clock::now();
+          planner->setProgressCallback([&](long long iteration, double) {
+            for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+              if (iteration == checkpoints[c]) {
+                times[c] =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+              }
+            }
+          });
+          Rng r = plan_rng;
+          const planning::PlanResult res = planner->solve(start, goal, r);
+          found = res.found() && res.path.size() >= 2;
+          energies.assign(options.speeds.size(), kNaN);
+          if (!found) return;
+          for (std::size_t k = 0; k < options.speeds.size(); ++k) {
+            energies[k] = trueEnergy(*model, res.path, options.speeds[k]);
+          }
+        };
+        plan(ista, inst.found_tau, inst.energy_tau, inst.time_tau_s);
+        plan(ed, inst.found_d, inst.energy_d, inst.time_d_s);
+      },
+      [&](long done) {
+        if (progress) progress("plan and simulate", done, n);
+      });
+
+  for (std::size_t k = 0; k < options.speeds.size(); ++k) {
+    std::vector<double> tau, d;
+    for (const auto& inst : result.instances) {
+      if (std::isnan(inst.energy_tau[k]) || std::isnan(inst.energy_d[k])) continue;
+      tau.push_back(inst.energy_tau[k]);
+      d.push_back(inst.energy_d[k]);
+    }
+    EnergyTableRow row;
+    row.speed = options.speeds[k];
+    row.instances = static_cast<long>(tau.size());
+    row.energy_tau = mean(tau);
+    row.energy_d = mean(d);
+    row.saving_pct = 100.0 * (1.0 - row.energy_tau / row.energy_d);
+    row.p_value = wilcoxonSignedRank(tau, d).p_value;
+    result.rows.push_back(row);
+  }
+  for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+    std::vector<double> tau, d;
+    for (const auto& inst : result.instances) {
+      if (std::isnan(inst.time_tau_s[c]) || std::isnan(inst.time_d_s[c])) continue;
+      tau.push_back(inst.time_tau_s[c]);
+      d.push_back(inst.time_d_s[c]);
+    }
+    RuntimeRow row;
+    row.iterations = checkpoints[c];
+    row.instances = static_cast<long>(tau.size());
+    row.time_tau_s = mean(tau);
+    row.time_d_s = mean(d);
+    row.ratio = row.time_tau_s / row.time_d_s;
+    result.runtime.push_back(row);
+  }
+  return result;
+}
+
+}  // namespace tauex::experiments
