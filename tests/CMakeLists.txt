@@ -71,6 +71,10 @@ tauex_add_unit_test(exploration_map_validity_test
   SOURCES unit/exploration/map_validity_checker_test.cpp
   LIBS tauex::exploration tauex::io)
 
+tauex_add_unit_test(exploration_explorer_test
+  SOURCES unit/exploration/explorer_test.cpp
+  LIBS tauex::exploration tauex::io)
+
 tauex_add_unit_test(geometry_collision_test
   SOURCES unit/geometry/collision_test.cpp
   LIBS tauex::io fcl)

@@ -51,7 +51,8 @@ struct Explorer::Impl {
 
   EventSink* sink = nullptr;
   const CancelToken* cancel = nullptr;
-  int step = 0;
+  int step = 0;             // index of the current iteration (plan-move-sense)
+  int completed_steps = 0;  // iterations that chose and executed a path
   double t = 0.0;       // simulated time [s]
   double energy = 0.0;  // true energy so far
   VecX q;               // current configuration
@@ -108,7 +109,7 @@ struct Explorer::Impl {
   Finished finish(const std::string& reason, const std::string& message = "") {
     Finished f;
     f.reason = reason;
-    f.steps = step;
+    f.steps = completed_steps;
     f.t = t;
     f.energy = energy;
     f.volumes = map.volumes();
@@ -288,9 +289,9 @@ struct Explorer::Impl {
       plan.tree_size = static_cast<int>(tree.size());
       emit(plan);
       const std::string stop = executeAndSense(plan.path, plan.predicted_gain);
+      ++completed_steps;
       if (!stop.empty()) return finish(stop);
     }
-    --step;
     return finish("max_iterations");
   }
 };
