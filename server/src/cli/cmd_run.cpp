@@ -8,6 +8,8 @@
 #include "cli/run_recorder.hpp"
 
 #include "tauex/core/error.hpp"
+#include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/coverage_run.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
 #include "tauex/io/catalog.hpp"
@@ -24,14 +26,18 @@ namespace fs = std::filesystem;
 constexpr const char* kUsage = R"(usage: tauex run SCENARIO.json --out DIR [--threads N] [--quiet]
                  [--scenes-dir DIR]
 
-Runs one exploration from a scenario file, the same JSON that POST /api/v1/runs takes:
+Runs one exploration or coverage from a scenario file, the same JSON that POST /api/v1/runs
+takes:
 
   {"kind": "exploration", "robot": "arm6", "scene": "E1", "algorithm": "exp_tau_rrt_star",
    "params": {"K": 3000, "alpha": 0.5}, "budget": {"energy_max": 50, "time_max": 600},
    "seed": 1, "label": "first try"}
 
-kind defaults to exploration, robot to the scene's robot; unknown keys are errors. `tauex run
---help-algorithms` lists the algorithms and their parameters. Written to DIR: summary.json,
+or {"kind": "coverage", "scene": "E1", "algorithm": "cover_optimal", "params": {"K": 300},
+"seed": 1} (Algorithms 1 and 2 on the scene's coverage_goal; summary.json adds set_size,
+covered_fraction, ed_length, ista_cost, energy; no map files). kind defaults to exploration,
+robot to the scene's robot; unknown keys are errors. `tauex run --help-algorithms` lists the
+algorithms and their parameters. Written to DIR: summary.json,
 trace.csv (simulated time, energy, volumes per sensing and per step), trajectory.csv,
 events.jsonl, map.ot and map.bt (open them with octovis). Progress goes to stderr.
 
@@ -42,8 +48,15 @@ events.jsonl, map.ot and map.bt (open them with octovis). Progress goes to stder
   --scenes-dir DIR  where robots/ and scenes live (default: the built-in scenes directory)
 )";
 
+std::vector<AlgorithmInfo> allAlgorithms() {
+  std::vector<AlgorithmInfo> all = exploration::explorationAlgorithms();
+  const auto& cov = coverage::coverageAlgorithms();
+  all.insert(all.end(), cov.begin(), cov.end());
+  return all;
+}
+
 void listAlgorithms() {
-  for (const auto& a : exploration::explorationAlgorithms()) {
+  for (const auto& a : allAlgorithms()) {
     std::cout << a.name << " (" << a.kind << ", " << a.title << "): " << a.summary << "\n";
     Table t({"  parameter", "default", "range", "unit", "doc"});
     for (const auto& s : a.params) {
@@ -55,6 +68,58 @@ void listAlgorithms() {
     t.print(std::cout);
     std::cout << "\n";
   }
+}
+
+// A coverage run (Algorithm 1 or 2 in the known scene): summary.json, trace.csv,
+// trajectory.csv, events.jsonl (no map files: nothing is mapped).
+int runCoverageScenario(const exploration::RunRequest& request, const io::Catalog& catalog,
+                        const std::string& out) {
+  const auto robot = catalog.robot(request.robot);
+  const auto scene = catalog.scene(request.scene).scene;
+  RunRecorder recorder(out, robot->dof());
+  const coverage::CoverageRunSummary s = coverage::runCoverage(robot, scene, request, recorder);
+  const coverage::CoverageResult& r = s.result;
+  nlohmann::json summary = {{"status", r.success ? "succeeded" : "failed"},
+                            {"stop_reason", r.success ? "completed" : "failed"},
+                            {"set_size", r.set_size},
+                            {"tree_size", r.tree_size},
+                            {"goal_cells", r.goal_cells},
+                            {"coverable_cells", r.coverable_cells},
+                            {"covered_cells", r.covered_cells},
+                            {"covered_fraction", r.covered_fraction},
+                            {"covered_fraction_coverable", r.covered_fraction_coverable},
+                            {"path_vertices", r.path.size()},
+                            {"path_cost", r.path_cost},
+                            {"ed_length", s.ed_length},
+                            {"ista_cost", s.ista_cost},
+                            {"energy", s.energy},
+                            {"time_s", s.duration_s},
+                            {"admissible", s.admissible},
+                            {"planning_time_s", r.time_s},
+                            {"wall_time_s", s.wall_time_s},
+                            {"seed", request.seed},
+                            {"algorithm", request.algorithm},
+                            {"scene", request.scene},
+                            {"robot", request.robot},
+                            {"params", io::paramsToJson(request.params)},
+                            {"request", io::runRequestToJson(request)},
+                            {"label", request.label}};
+  if (request.algorithm == "cover_optimal" && r.success) {
+    summary["tsp_method"] = coverage::tspMethodName(r.tsp_method);
+    summary["fallback_paths"] = r.fallback_paths;
+  }
+  if (!r.message.empty()) summary["message"] = r.message;
+  io::writeTextFile(out + "/summary.json", summary.dump(2) + "\n");
+  std::cout << "status        " << (r.success ? "succeeded" : "failed: " + r.message) << "\n"
+            << "set size      " << r.set_size << " of " << r.tree_size << " tree nodes\n"
+            << "covered       " << fixed(r.covered_fraction, 4) << " of the goal cells ("
+            << fixed(r.covered_fraction_coverable, 4) << " of the coverable)\n"
+            << "ED / ISTA     " << fixed(s.ed_length, 3) << " rad / " << fixed(s.ista_cost, 3)
+            << "\n"
+            << "energy        " << fixed(s.energy, 3) << " (" << fixed(s.duration_s, 2)
+            << " s simulated, " << fixed(s.wall_time_s, 1) << " s wall)\n"
+            << "written to    " << out << "\n";
+  return r.success ? 0 : 1;
 }
 
 double nowSeconds() {
@@ -83,15 +148,13 @@ int run(const std::vector<std::string>& argv) {
       io::Catalog::load(args.option("scenes-dir", io::Catalog::defaultDir()));
   const std::string file = args.positionals()[0];
   const exploration::RunRequest request = io::withFileContext(file, [&] {
-    return io::runRequestFromJson(io::readJsonFile(file), catalog,
-                                  exploration::explorationAlgorithms());
+    return io::runRequestFromJson(io::readJsonFile(file), catalog, allAlgorithms());
   });
-  TAUEX_CHECK(request.kind == "exploration", ErrorCode::kInvalidScenario, file + ": kind",
-              "only exploration runs are available from this command so far");
 
   std::error_code ec;
   fs::create_directories(*out, ec);
   TAUEX_CHECK(!ec, ErrorCode::kIoError, *out, "cannot create directory: " + ec.message());
+  if (request.kind == "coverage") return runCoverageScenario(request, catalog, *out);
 
   exploration::ExplorationSetup setup;
   setup.robot = catalog.robot(request.robot);
@@ -155,7 +218,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command runCommand() {
-  return {"run", "run an exploration scenario and write its results", kUsage, &run};
+  return {"run", "run an exploration or coverage scenario and write its results", kUsage, &run};
 }
 
 }  // namespace tauex::cli
