@@ -37,6 +37,8 @@ target_sources(tauex_cli PRIVATE src/cli/cmd_energy.cpp)
 target_link_libraries(tauex_cli PUBLIC tauex::cost)
 target_sources(tauex_cli PRIVATE src/cli/cmd_plan.cpp)
 target_link_libraries(tauex_cli PUBLIC tauex::planning)
+target_sources(tauex_cli PRIVATE src/cli/cmd_experiment.cpp)
+target_link_libraries(tauex_cli PUBLIC tauex::experiments)
 target_link_libraries(tauex_cli PUBLIC tauex::coverage)
 
 add_executable(tauex src/main.cpp)

@@ -50,5 +50,6 @@ Command serveCommand();
 Command runCommand();
 Command energyCommand();
 Command planCommand();
+Command experimentCommand();
 
 }  // namespace tauex::cli

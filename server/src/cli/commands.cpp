@@ -4,7 +4,7 @@ namespace tauex::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {robotsCommand(), scenesCommand(), runCommand(), energyCommand(),
-                                           planCommand(), serveCommand()};
+                                           planCommand(), serveCommand(), experimentCommand()};
   return all;
 }
 

@@ -1,0 +1,428 @@
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/args.hpp"
+#include "cli/output.hpp"
+
+#include "tauex/core/error.hpp"
+#include "tauex/experiments/illustrations.hpp"
+#include "tauex/experiments/protocols.hpp"
+#include "tauex/experiments/svg_plot.hpp"
+#include "tauex/io/catalog.hpp"
+
+namespace tauex::cli {
+namespace {
+
+constexpr const char* kUsage =
+    R"(usage: tauex experiment NAME --out DIR [--paths N] [--instances N] [--iterations K]
+                        [--seed S] [--threads N] [--speeds v1,v2,...] [--max-speed V]
+                        [--scenes-dir DIR] [--quiet]
+
+Runs one of the chapter-3 experiments on four_spheres with arm6 and writes results.json, a CSV
+and an SVG plot into DIR. Instances run on --threads worker threads; instance i is seeded from
+(seed, i), so the numbers do not depend on the thread count (run times do).
+
+  ista-quality   Fig. 3.4: N random RRT paths scored by ED, ISTA (m=5, dt=0.1) and the true
+                 energy at 0.2, 0.4, ... rad/s (until fewer than half are admissible, or at
+                 --speeds); Spearman rho of ISTA and ED against the true energy per speed.
+                 --paths N (default 5000), --iterations K RRT limit (default 3000).
+  energy-table   Table 3.1, Fig. 3.6: N random instances planned by tau-RRT* (ISTA) and d-RRT*
+                 (ED) from the same seed; true energy at 0.5, 0.6, 0.8, 1.0, 1.2, 1.6 rad/s
+                 (or --speeds), saving and Wilcoxon signed-rank p-value; run-time ratio at
+                 500, 1000, 2000, 3000 iterations. --instances N (default 100), --iterations K
+                 (default 3000).
+  illustrations  Figs. 3.7-3.9: tau-RRT* and d-RRT* in 2-D joint subspaces (shoulder around a
+                 sphere; shoulder + elbow lowering the arm in an empty scene) at 1000 and 5000
+                 iterations (or --iterations K); SVG of tree and path with each path's energy
+                 at 0.8 rad/s.
+
+  --out DIR          output directory (created)
+  --seed S           random seed (default 1)
+  --threads N        worker threads (default: all cores)
+  --quiet            no progress bar
+)";
+
+std::vector<double> parseList(const std::string& text, const std::string& where) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    TAUEX_CHECK(used > 0 && used == item.size() && std::isfinite(v) && v > 0,
+                ErrorCode::kInvalidArgument, where, "'" + item + "' is not a positive number");
+    values.push_back(v);
+  }
+  TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, where, "needs at least one value");
+  return values;
+}
+
+long positiveInteger(const Args& args, const std::string& name, long fallback) {
+  const auto v = args.number(name);
+  if (!v) return fallback;
+  TAUEX_CHECK(*v >= 1 && *v == std::floor(*v) && *v < 1e12, ErrorCode::kInvalidArgument,
+              "--" + name, "must be a positive integer");
+  return static_cast<long>(*v);
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kInvalidArgument, "--out",
+              "cannot write " + path.string());
+  out << text;
+}
+
+std::string csvNumber(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+/// A progress bar per stage on stderr.
+class StageProgress {
+ public:
+  explicit StageProgress(bool enabled) : enabled_(enabled) {}
+  ~StageProgress() {
+    if (bar_) bar_->finish();
+  }
+  void operator()(const std::string& stage, long done, long total) {
+    if (!enabled_) return;
+    if (stage != stage_) {
+      if (bar_) bar_->finish();
+      bar_ = std::make_unique<ProgressBar>(stage, total);
+      stage_ = stage;
+    }
+    bar_->update(done);
+  }
+
+ private:
+  bool enabled_;
+  std::string stage_;
+  std::unique_ptr<ProgressBar> bar_;
+};
+
+int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotModel>& model,
+                   const std::shared_ptr<const geometry::Scene>& scene,
+                   const std::filesystem::path& out, std::uint64_t seed, int threads) {
+  experiments::IstaQualityOptions o;
+  o.paths = positiveInteger(args, "paths", 5000);
+  o.rrt_iterations = positiveInteger(args, "iterations", 3000);
+  o.seed = seed;
+  o.threads = threads;
+  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
+  if (auto v = args.number("max-speed")) o.max_speed = *v;
+  StageProgress progress(!args.flag("quiet"));
+  const experiments::IstaQualityResult r =
+      experiments::runIstaQuality(model, scene, o, std::ref(progress));
+
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << "speed,rho_ista,rho_ed,admissible_fraction,paths\n";
+  experiments::PlotSeries s_ista = experiments::makeSeries("ISTA (m=5, dt=0.1 s)");
+  experiments::PlotSeries s_ed = experiments::makeSeries("ED");
+  Table t({"speed [rad/s]", "rho ISTA", "rho ED", "admissible", "paths"});
+  for (const auto& row : r.rows) {
+    rows.push_back({{"speed", row.speed},
+                    {"rho_ista", row.rho_ista},
+                    {"rho_ed", row.rho_ed},
+                    {"admissible_fraction", row.admissible_fraction},
+                    {"paths", row.paths}});
+    csv << csvNumber(row.speed) << ',' << csvNumber(row.rho_ista) << ',' << csvNumber(row.rho_ed)
+        << ',' << csvNumber(row.admissible_fraction) << ',' << row.paths << '\n';
+    s_ista.x.push_back(row.speed);
+    s_ista.y.push_back(row.rho_ista);
+    s_ed.x.push_back(row.speed);
+    s_ed.y.push_back(row.rho_ed);
+    t.addRow({fixed(row.speed, 2), fixed(row.rho_ista, 4), fixed(row.rho_ed, 4),
+              fixed(row.admissible_fraction, 3), std::to_string(row.paths)});
+  }
+  std::size_t vertices = 0;
+  for (const auto& p : r.paths) vertices += p.vertices;
+  const nlohmann::json doc = {
+      {"experiment", "ista-quality"},
+      {"robot", model->id()},
+      {"scene", scene->id},
+      {"seed", seed},
+      {"paths", o.paths},
+      {"rrt_iterations", o.rrt_iterations},
+      {"step", o.step},
+      {"ista", {{"m", o.ista_samples}, {"dt", o.ista_dt}}},
+      {"pairs_drawn", r.attempts},
+      {"mean_vertices", static_cast<double>(vertices) / static_cast<double>(r.paths.size())},
+      {"rows", rows}};
+  writeFile(out / "results.json", doc.dump(2) + "\n");
+  writeFile(out / "ista_quality.csv", csv.str());
+  experiments::PlotOptions plot;
+  plot.title = "Spearman rho against the true energy (" + std::to_string(o.paths) + " paths)";
+  plot.x_label = "average joint speed [rad/s]";
+  plot.y_label = "Spearman rho";
+  plot.y_max = 1.0;
+  writeFile(out / "ista_quality.svg", experiments::svgPlot({s_ista, s_ed}, plot));
+  t.print(std::cout);
+  std::cout << "wrote " << (out / "results.json").string()
+            << ", ista_quality.csv, ista_quality.svg\n";
+  return 0;
+}
+
+int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotModel>& model,
+                   const std::shared_ptr<const geometry::Scene>& scene,
+                   const std::filesystem::path& out, std::uint64_t seed, int threads) {
+  experiments::EnergyTableOptions o;
+  o.instances = positiveInteger(args, "instances", 100);
+  o.iterations = positiveInteger(args, "iterations", 3000);
+  o.seed = seed;
+  o.threads = threads;
+  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
+  StageProgress progress(!args.flag("quiet"));
+  const experiments::EnergyTableResult r =
+      experiments::runEnergyTable(model, scene, o, std::ref(progress));
+
+  long found_tau = 0, found_d = 0;
+  for (const auto& inst : r.instances) {
+    found_tau += inst.found_tau ? 1 : 0;
+    found_d += inst.found_d ? 1 : 0;
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  std::ostringstream csv;
+  csv << "speed,energy_tau,energy_d,saving_pct,p_value,instances\n";
+  Table t(
+      {"speed [rad/s]", "tau-RRT* [N²·m²·s]", "d-RRT* [N²·m²·s]", "saving [%]", "p", "instances"});
+  experiments::PlotSeries e_tau = experiments::makeSeries("tau-RRT*");
+  experiments::PlotSeries e_d = experiments::makeSeries("d-RRT*");
+  for (const auto& row : r.rows) {
+    rows.push_back({{"speed", row.speed},
+                    {"energy_tau", row.energy_tau},
+                    {"energy_d", row.energy_d},
+                    {"saving_pct", row.saving_pct},
+                    {"p_value", row.p_value},
+                    {"instances", row.instances}});
+    csv << csvNumber(row.speed) << ',' << csvNumber(row.energy_tau) << ','
+        << csvNumber(row.energy_d) << ',' << csvNumber(row.saving_pct) << ','
+        << csvNumber(row.p_value) << ',' << row.instances << '\n';
+    t.addRow({fixed(row.speed, 2), fixed(row.energy_tau, 2), fixed(row.energy_d, 2),
+              fixed(row.saving_pct, 1), fixed(row.p_value, 4), std::to_string(row.instances)});
+    e_tau.x.push_back(row.speed);
+    e_tau.y.push_back(row.energy_tau);
+    e_d.x.push_back(row.speed);
+    e_d.y.push_back(row.energy_d);
+  }
+  nlohmann::json runtime = nlohmann::json::array();
+  std::ostringstream rcsv;
+  rcsv << "iterations,time_tau_s,time_d_s,ratio,instances\n";
+  experiments::PlotSeries ratio = experiments::makeSeries("tau-RRT* / d-RRT*");
+  Table rt({"iterations", "tau-RRT* [s]", "d-RRT* [s]", "ratio"});
+  for (const auto& row : r.runtime) {
+    runtime.push_back({{"iterations", row.iterations},
+                       {"time_tau_s", row.time_tau_s},
+                       {"time_d_s", row.time_d_s},
+                       {"ratio", row.ratio},
+                       {"instances", row.instances}});
+    rcsv << row.iterations << ',' << csvNumber(row.time_tau_s) << ',' << csvNumber(row.time_d_s)
+         << ',' << csvNumber(row.ratio) << ',' << row.instances << '\n';
+    rt.addRow({std::to_string(row.iterations), fixed(row.time_tau_s, 4), fixed(row.time_d_s, 4),
+               fixed(row.ratio, 3)});
+    ratio.x.push_back(static_cast<double>(row.iterations));
+    ratio.y.push_back(row.ratio);
+  }
+  const nlohmann::json doc = {{"experiment", "energy-table"},
+                              {"robot", model->id()},
+                              {"scene", scene->id},
+                              {"seed", seed},
+                              {"instances", o.instances},
+                              {"iterations", o.iterations},
+                              {"step", o.step},
+                              {"found_tau", found_tau},
+                              {"found_d", found_d},
+                              {"significance_test", "wilcoxon_signed_rank_normal_approximation"},
+                              {"rows", rows},
+                              {"runtime", runtime}};
+  writeFile(out / "results.json", doc.dump(2) + "\n");
+  writeFile(out / "energy_table.csv", csv.str());
+  writeFile(out / "runtime_ratio.csv", rcsv.str());
+  experiments::PlotOptions plot;
+  plot.title = "Mean true energy (" + std::to_string(o.instances) + " instances, " +
+               std::to_string(o.iterations) + " iterations)";
+  plot.x_label = "average joint speed [rad/s]";
+  plot.y_label = "energy [N²·m²·s]";
+  plot.y_min = 0.0;
+  writeFile(out / "energy_table.svg", experiments::svgPlot({e_tau, e_d}, plot));
+  experiments::PlotOptions rplot;
+  rplot.title = "Planning time ratio tau-RRT* / d-RRT*";
+  rplot.x_label = "iterations";
+  rplot.y_label = "time ratio";
+  rplot.y_min = 0.0;
+  writeFile(out / "runtime_ratio.svg", experiments::svgPlot({ratio}, rplot));
+  std::cout << "tau-RRT* found " << found_tau << ", d-RRT* found " << found_d << " of "
+            << o.instances << " instances\n";
+  t.print(std::cout);
+  rt.print(std::cout);
+  std::cout << "wrote " << (out / "results.json").string()
+            << ", energy_table.csv/.svg, runtime_ratio.csv/.svg\n";
+  return 0;
+}
+
+int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotModel>& model,
+                     const std::shared_ptr<const geometry::Scene>& scene,
+                     const std::filesystem::path& out, std::uint64_t seed, int threads) {
+  experiments::IllustrationOptions o;
+  if (args.number("iterations")) o.iterations = {positiveInteger(args, "iterations", 1000)};
+  o.seed = seed;
+  o.threads = threads;
+  const experiments::IllustrationResult r = experiments::runIllustrations(model, scene, o);
+  nlohmann::json runs = nlohmann::json::array();
+  Table t({"scenario", "planner", "iterations", "found", "energy [N²·m²·s]", "ista", "ed [rad]",
+           "vertices"});
+  for (const auto& run : r.runs) {
+    nlohmann::json path = nlohmann::json::array();
+    for (const auto& q : run.path) path.push_back({q[0], q[1]});
+    runs.push_back({{"scenario", run.scenario},
+                    {"planner", run.planner},
+                    {"iterations", run.iterations},
+                    {"found", run.found},
+                    {"energy", run.energy},
+                    {"ista", run.ista},
+                    {"ed", run.ed},
+                    {"tree_edges", run.tree_edges.size()},
+                    {"path", path}});
+    t.addRow({run.scenario, run.planner, std::to_string(run.iterations), run.found ? "yes" : "no",
+              fixed(run.energy, 3), fixed(run.ista, 3), fixed(run.ed, 3),
+              std::to_string(run.path.size())});
+  }
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const auto& sc : r.scenarios) {
+    scenarios.push_back({{"name", sc.name},
+                         {"joints", {sc.joint_names[0], sc.joint_names[1]}},
+                         {"start", {sc.start[0], sc.start[1]}},
+                         {"goal", {sc.goal[0], sc.goal[1]}}});
+    for (long long it : o.iterations) {
+      std::vector<experiments::PlotSeries> series;
+      experiments::PlotSeries blocked = experiments::makeSeries("");
+      blocked.style = experiments::PlotSeries::Style::kScatter;
+      blocked.color = "#bbbbbb";
+      blocked.marker_radius = 2.5;
+      for (const auto& b : sc.blocked) {
+        blocked.x.push_back(b[0]);
+        blocked.y.push_back(b[1]);
+      }
+      if (!blocked.x.empty()) {
+        blocked.label = "collision";
+        series.push_back(blocked);
+      }
+      std::vector<std::string> notes;
+      for (const auto& run : r.runs) {
+        if (run.scenario != sc.name || run.iterations != it) continue;
+        const bool tau = run.planner == "tau-RRT*";
+        experiments::PlotSeries tree = experiments::makeSeries("");
+        tree.style = experiments::PlotSeries::Style::kSegments;
+        tree.color = tau ? "#9ecae1" : "#fcbba1";
+        tree.width = 0.6;
+        for (const auto& e : run.tree_edges) {
+          tree.x.insert(tree.x.end(), {e[0], e[2]});
+          tree.y.insert(tree.y.end(), {e[1], e[3]});
+        }
+        series.push_back(tree);
+        experiments::PlotSeries path = experiments::makeSeries(run.planner + " path");
+        path.color = tau ? "#08519c" : "#a50f15";
+        path.width = 2.5;
+        for (const auto& q : run.path) {
+          path.x.push_back(q[0]);
+          path.y.push_back(q[1]);
+        }
+        series.push_back(path);
+        notes.push_back(run.planner + ": " +
+                        (run.found
+                             ? "energy " + fixed(run.energy, 2) + " N²·m²·s at " +
+                                   fixed(o.speed, 1) + " rad/s, ED " + fixed(run.ed, 2) + " rad"
+                             : std::string("no path")));
+      }
+      experiments::PlotOptions plot;
+      plot.title =
+          sc.name + ": tau-RRT* (blue) and d-RRT* (red), " + std::to_string(it) + " iterations";
+      plot.x_label = sc.joint_names[0] + " [rad]";
+      plot.y_label = sc.joint_names[1] + " [rad]";
+      plot.x_min = sc.lower[0];
+      plot.x_max = sc.upper[0];
+      plot.y_min = sc.lower[1];
+      plot.y_max = sc.upper[1];
+      plot.width = 640;
+      plot.height = 560;
+      plot.notes = notes;
+      writeFile(out / (sc.name + "_" + std::to_string(it) + ".svg"),
+                experiments::svgPlot(series, plot));
+    }
+  }
+  const nlohmann::json doc = {{"experiment", "illustrations"},
+                              {"robot", model->id()},
+                              {"scene", scene->id},
+                              {"seed", seed},
+                              {"speed", o.speed},
+                              {"step", o.step},
+                              {"scenarios", scenarios},
+                              {"runs", runs}};
+  writeFile(out / "results.json", doc.dump(2) + "\n");
+  t.print(std::cout);
+  std::cout << "wrote " << (out / "results.json").string() << " and one SVG per scenario and "
+            << "iteration limit\n";
+  return 0;
+}
+
+int run(const std::vector<std::string>& argv) {
+  const Args args(argv,
+                  {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
+                   "max-speed", "scenes-dir"},
+                  {"quiet", "help"});
+  if (args.flag("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
+              "expected one experiment name: ista-quality, energy-table or illustrations (see "
+              "tauex experiment --help)");
+  const std::string name = args.positionals()[0];
+  TAUEX_CHECK(name == "ista-quality" || name == "energy-table" || name == "illustrations",
+              ErrorCode::kInvalidArgument, "experiment",
+              "unknown experiment '" + name + "' (ista-quality, energy-table, illustrations)");
+  const auto out_dir = args.option("out");
+  TAUEX_CHECK(out_dir.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
+  const std::filesystem::path out(*out_dir);
+  std::filesystem::create_directories(out);
+  const double seed_value = args.number("seed").value_or(1.0);
+  TAUEX_CHECK(seed_value >= 0 && seed_value == std::floor(seed_value), ErrorCode::kInvalidArgument,
+              "--seed", "must be a non-negative integer");
+  const auto seed = static_cast<std::uint64_t>(seed_value);
+  const int threads =
+      args.number("threads") ? static_cast<int>(positiveInteger(args, "threads", 1)) : 0;
+
+  const io::Catalog catalog =
+      io::Catalog::load(args.option("scenes-dir", io::Catalog::defaultDir()));
+  const io::SceneEntry& entry = catalog.scene("four_spheres");
+  const auto model = catalog.robot(entry.scene->robot);
+  geometry::Scene scene = *entry.scene;
+  io::checkSceneForRobot(scene, *model);
+  auto scene_ptr = std::make_shared<const geometry::Scene>(std::move(scene));
+  if (name == "ista-quality") return runIstaQuality(args, model, scene_ptr, out, seed, threads);
+  if (name == "illustrations") return runIllustrations(args, model, scene_ptr, out, seed, threads);
+  return runEnergyTable(args, model, scene_ptr, out, seed, threads);
+}
+
+}  // namespace
+
+Command experimentCommand() {
+  return {"experiment", "run a chapter-3 experiment (ista-quality, energy-table, illustrations)",
+          kUsage, &run};
+}
+
+}  // namespace tauex::cli
