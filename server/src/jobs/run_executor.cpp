@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "jobs/exploration_executor.hpp"
+
 namespace tauex::server {
 
 void AlgorithmRegistry::add(AlgorithmEntry entry) {
@@ -26,6 +28,7 @@ AlgorithmRegistry defaultAlgorithms() {
   AlgorithmRegistry registry;
   // Each exploration or coverage algorithm of the engine is registered here with one add() of
   // its AlgorithmEntry, built from the module's own parameter declarations.
+  addExplorationAlgorithms(registry);
   return registry;
 }
 

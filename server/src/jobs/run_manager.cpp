@@ -88,12 +88,12 @@ RunRecord RunManager::create(const nlohmann::json& body) {
   TAUEX_CHECK(body.is_object(), ErrorCode::kInvalidScenario, "", "a run must be a JSON object");
   io::JsonReader r(body, "", ErrorCode::kInvalidScenario);
   RunRecord run;
-  run.kind = r.string("kind");
+  run.kind = r.string("kind", "exploration");
   TAUEX_CHECK(run.kind == "exploration" || run.kind == "coverage", ErrorCode::kInvalidScenario,
               "kind", "must be 'exploration' or 'coverage'");
   run.scene = r.string("scene");
   run.robot = r.string("robot", "");
-  run.algorithm = r.string("algorithm");
+  run.algorithm = r.string("algorithm", run.kind == "exploration" ? "exp_tau_rrt_star" : "");
   r.markRead("params");
   if (r.has("params")) {
     run.params = r.raw("params");
