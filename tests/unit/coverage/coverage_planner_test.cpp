@@ -8,6 +8,7 @@
 
 #include "tauex/cost/factory.hpp"
 #include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/coverage_run.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
 #include "testing/matchers.hpp"
@@ -155,6 +156,48 @@ TEST(CoverageRuns, BadSettingsNameTheParameter) {
   s.coverage_target = 1.5;
   Rng rng(1);
   TAUEX_EXPECT_ERROR(coverRrt(fx.problem, s, rng), ErrorCode::kInvalidParameter, "coverage_target");
+}
+
+struct VectorSink final : EventSink {
+  std::vector<Event> events;
+  void onEvent(const Event& e) override { events.push_back(e); }
+};
+
+TEST(CoverageRun, EventsFollowTheExplorerOrderAndMatchTheSummary) {
+  static const io::Catalog cat = io::Catalog::load(testing::scenesDir());
+  const AlgorithmInfo& info = findAlgorithm(coverageAlgorithms(), "cover_optimal", "coverage");
+  exploration::RunRequest req;
+  req.kind = "coverage";
+  req.scene = "four_spheres";
+  req.algorithm = "cover_optimal";
+  req.params = ParamSet(info.params);
+  req.params.setNumber("K", 120);
+  req.params.setNumber("K_prime", 60);
+  req.params.setNumber("coverage_target", 0.2);
+  req.seed = 2;
+  VectorSink sink;
+  const CoverageRunSummary s =
+      runCoverage(cat.robot("arm6"), cat.scene("four_spheres").scene, req, sink);
+  ASSERT_TRUE(s.result.success) << s.result.message;
+  ASSERT_GE(sink.events.size(), 3u);
+  const auto* plan = std::get_if<PlanChosen>(&sink.events.front());
+  ASSERT_NE(plan, nullptr);
+  EXPECT_EQ(plan->path.size(), s.result.path.size());
+  const auto* fin = std::get_if<Finished>(&sink.events.back());
+  ASSERT_NE(fin, nullptr);
+  EXPECT_EQ(fin->reason, "completed");
+  EXPECT_DOUBLE_EQ(fin->energy, s.energy);
+  EXPECT_GT(s.energy, 0.0);
+  // Covered volume never shrinks; at the end it is at least what the cover counted.
+  double last = -1;
+  for (const Event& e : sink.events) {
+    if (const auto* scan = std::get_if<ScanApplied>(&e)) {
+      EXPECT_GE(scan->volumes.explored, last);
+      last = scan->volumes.explored;
+    }
+  }
+  EXPECT_GE(last + 1e-12, s.covered_volume);
+  EXPECT_NEAR(s.ed_length, cost::pathCost(cost::EuclideanCost(), s.result.path), 1e-12);
 }
 
 }  // namespace
