@@ -188,7 +188,8 @@ IllustrationResult runIllustrations(std::shared_ptr<const robot::RobotModel> mod
     exec.speed = options.speed;
     exec.record_every = 0;
     const cost::ExecutionResult e = cost::executePath(*model, full, exec);
-    run.energy = e.admissible ? e.energy : std::numeric_limits<double>::quiet_NaN();
+    run.energy = e.energy;
+    run.admissible = e.admissible;
   });
   return result;
 }

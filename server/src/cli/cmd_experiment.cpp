@@ -283,8 +283,8 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
   o.threads = threads;
   const experiments::IllustrationResult r = experiments::runIllustrations(model, scene, o);
   nlohmann::json runs = nlohmann::json::array();
-  Table t({"scenario", "planner", "iterations", "found", "energy [N²·m²·s]", "ista", "ed [rad]",
-           "vertices"});
+  Table t({"scenario", "planner", "iterations", "found", "energy [N²·m²·s]", "admissible", "ista",
+           "ed [rad]", "vertices"});
   for (const auto& run : r.runs) {
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : run.path) path.push_back({q[0], q[1]});
@@ -293,13 +293,14 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
                     {"iterations", run.iterations},
                     {"found", run.found},
                     {"energy", run.energy},
+                    {"admissible", run.admissible},
                     {"ista", run.ista},
                     {"ed", run.ed},
                     {"tree_edges", run.tree_edges.size()},
                     {"path", path}});
     t.addRow({run.scenario, run.planner, std::to_string(run.iterations), run.found ? "yes" : "no",
-              fixed(run.energy, 3), fixed(run.ista, 3), fixed(run.ed, 3),
-              std::to_string(run.path.size())});
+              fixed(run.energy, 3), run.admissible ? "yes" : "no", fixed(run.ista, 3),
+              fixed(run.ed, 3), std::to_string(run.path.size())});
   }
   nlohmann::json scenarios = nlohmann::json::array();
   for (const auto& sc : r.scenarios) {
@@ -343,10 +344,11 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
         }
         series.push_back(path);
         notes.push_back(run.planner + ": " +
-                        (run.found
-                             ? "energy " + fixed(run.energy, 2) + " N²·m²·s at " +
-                                   fixed(o.speed, 1) + " rad/s, ED " + fixed(run.ed, 2) + " rad"
-                             : std::string("no path")));
+                        (run.found ? "energy " + fixed(run.energy, 2) + " N²·m²·s at " +
+                                         fixed(o.speed, 1) + " rad/s" +
+                                         (run.admissible ? "" : " (exceeds a torque limit)") +
+                                         ", ED " + fixed(run.ed, 2) + " rad"
+                                   : std::string("no path")));
       }
       experiments::PlotOptions plot;
       plot.title =

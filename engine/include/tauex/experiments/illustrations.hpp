@@ -30,9 +30,10 @@ struct IllustrationRun {
   bool found = false;
   std::vector<std::array<double, 2>> path;        ///< subspace configurations [rad]
   std::vector<std::array<double, 4>> tree_edges;  ///< parent (x, y) → child (x, y) [rad]
-  double energy = 0;  ///< true energy at options.speed [N²·m²·s] (NaN if inadmissible)
-  double ista = 0;    ///< ISTA of the path [N²·m²·s]
-  double ed = 0;      ///< ED of the path [rad]
+  double energy = 0;        ///< true energy at options.speed [N²·m²·s] (NaN without a path)
+  bool admissible = false;  ///< the execution stayed within the torque limits
+  double ista = 0;          ///< ISTA of the path [N²·m²·s]
+  double ed = 0;            ///< ED of the path [rad]
 };
 
 /// A 2-D planning problem: which joints move, where from and to, the fixed rest.
