@@ -42,8 +42,9 @@ TEST(Illustrations, TwoDimensionalRunsAreDeterministicAndStartAtTheStart) {
     EXPECT_LE(std::hypot(r.path.back()[0] - sc.goal[0], r.path.back()[1] - sc.goal[1]), 0.2 + 1e-9);
     EXPECT_EQ(r.ista, b.runs[i].ista);
     EXPECT_EQ(r.ed, b.runs[i].ed);
-    EXPECT_TRUE((std::isnan(r.energy) && std::isnan(b.runs[i].energy)) ||
-                r.energy == b.runs[i].energy);
+    EXPECT_EQ(r.energy, b.runs[i].energy);
+    EXPECT_EQ(r.admissible, b.runs[i].admissible);
+    EXPECT_GT(r.energy, 0);
     // ED of a path is at least the straight-line distance to its end
     EXPECT_GE(r.ed + 1e-12,
               std::hypot(r.path.back()[0] - sc.start[0], r.path.back()[1] - sc.start[1]));
