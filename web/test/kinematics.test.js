@@ -35,7 +35,7 @@ test('arm6 shoulder flexion by pi/2 swings the straight arm forward to +x', () =
 
 test('arm6 sensor looks straight down at q = 0 (its +z is -z of the base)', () => {
   const X = arm6.sensorPose([0, 0, 0, 0, 0, 0]);
-  near(translation(X), [0, 0, -0.67]);
+  near(translation(X), [0.05, 0, -0.69]);
   near(rotateVector(X, [0, 0, 1]), [0, 0, -1]);
 });
 

@@ -53,9 +53,9 @@ struct Explorer::Impl {
   const CancelToken* cancel = nullptr;
   int step = 0;             // index of the current iteration (plan-move-sense)
   int completed_steps = 0;  // iterations that chose and executed a path
-  double t = 0.0;       // simulated time [s]
-  double energy = 0.0;  // true energy so far
-  VecX q;               // current configuration
+  double t = 0.0;           // simulated time [s]
+  double energy = 0.0;      // true energy so far
+  VecX q;                   // current configuration
 
   explicit Impl(ExplorationSetup s)
       : setup(std::move(s)),

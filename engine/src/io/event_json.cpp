@@ -29,7 +29,8 @@ struct Encoder {
               {"volumes", toJson(e.volumes)},
               {"changed", e.changes.size()},
               {"predicted_gain", e.predicted_gain},
-              {"obtained_gain", e.obtained_gain}, {"energy", e.energy}};
+              {"obtained_gain", e.obtained_gain},
+              {"energy", e.energy}};
     if (include_voxels) {
       json v = json::array();
       for (const auto& c : e.changes) {

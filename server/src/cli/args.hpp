@@ -46,9 +46,9 @@ const std::vector<Command>& commands();
 
 Command robotsCommand();
 Command scenesCommand();
-Command serveCommand();
-Command runCommand();
 Command energyCommand();
+Command runCommand();
+Command serveCommand();
 Command planCommand();
 Command experimentCommand();
 

@@ -3,8 +3,9 @@
 namespace tauex::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {robotsCommand(), scenesCommand(), runCommand(), energyCommand(),
-                                           planCommand(), serveCommand(), experimentCommand()};
+  static const std::vector<Command> all = {robotsCommand(),    scenesCommand(), energyCommand(),
+                                           runCommand(),       serveCommand(),  planCommand(),
+                                           experimentCommand()};
   return all;
 }
 

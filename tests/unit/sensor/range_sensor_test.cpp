@@ -130,7 +130,11 @@ TEST_F(RangeSensorTest, ABoxInFrontIsMarkedOnItsFaceFreeBeforeAndUnknownBehind) 
 
 TEST_F(RangeSensorTest, OwnLinksHideWhatTheyCover) {
   // A configuration looking back along the arm: search a seeded sweep for one where a link
-  // covers part of the view.
+  // covers part of the view. arm6's sensor looks out past its fingertips, so the test mounts it
+  // inside the hand, behind the fingers, where the robot's own links do get in the way.
+  robot::RobotDescription d = model_->data();
+  d.sensor.mount.X_LF = poseFromXyzRpy(Vec3(0, 0, -0.09), Vec3(M_PI, 0, 0));
+  const auto model = std::make_shared<const robot::RobotModel>(d);
   geometry::Scene scene = emptyScene();
   geometry::Obstacle wall;
   wall.type = geometry::ShapeType::kBox;
@@ -150,17 +154,17 @@ TEST_F(RangeSensorTest, OwnLinksHideWhatTheyCover) {
     scene.obstacles.push_back(w);
   }
   const auto caster = std::make_shared<SceneRayCaster>(scene);
-  const RangeSensor sensor(model_, caster, X_WB_);
+  const RangeSensor sensor(model, caster, X_WB_);
   Rng rng(9);
   int found = 0;
   for (int trial = 0; trial < 400 && found < 3; ++trial) {
-    VecX q(model_->dof());
-    for (int j = 0; j < model_->dof(); ++j) {
-      q[j] = rng.uniform(model_->lowerLimits()[j], model_->upperLimits()[j]);
+    VecX q(model->dof());
+    for (int j = 0; j < model->dof(); ++j) {
+      q[j] = rng.uniform(model->lowerLimits()[j], model->upperLimits()[j]);
     }
     const map::Scan scan = sensor.scan(q);
     std::vector<robot::WorldCapsule> caps;
-    robot::worldCapsules(*model_, X_WB_, q, caps);
+    robot::worldCapsules(*model, X_WB_, q, caps);
     int occluded = 0;
     for (std::size_t i = 0; i < scan.endpoints.size(); ++i) {
       if (scan.outcomes[i] != map::RayOutcome::kSelfOccluded) continue;
