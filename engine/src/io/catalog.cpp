@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "tauex/core/error.hpp"
+#include "tauex/geometry/collision.hpp"
 #include "tauex/io/json_util.hpp"
 #include "tauex/io/robot_io.hpp"
 #include "tauex/io/scene_io.hpp"
@@ -103,6 +104,28 @@ void checkSceneForRobot(geometry::Scene& scene, const robot::RobotModel& model) 
   const VecX q =
       Eigen::Map<const VecX>(scene.start.data(), static_cast<Eigen::Index>(scene.start.size()));
   model.checkConfiguration(q, "start", ErrorCode::kInvalidScene);
+  // The caller owns the model; the collision checker only borrows it for this call.
+  const std::shared_ptr<const robot::RobotModel> borrowed(std::shared_ptr<void>(), &model);
+  const geometry::CollisionReport report =
+      geometry::SceneCollision(borrowed, std::make_shared<const geometry::Scene>(scene)).check(q);
+  if (report.collision()) {
+    const auto& joints = model.joints();
+    const std::string link =
+        report.link >= 0 ? joints[static_cast<std::size_t>(report.link)].link_name : "a link";
+    std::string what;
+    switch (report.kind) {
+      case geometry::ContactKind::kWorkspace: what = "leaves the workspace"; break;
+      case geometry::ContactKind::kSelf:
+        what = "touches link " + joints[static_cast<std::size_t>(report.other)].link_name;
+        break;
+      case geometry::ContactKind::kObstacle:
+        what = "touches obstacles[" + std::to_string(report.other) + "]";
+        break;
+      case geometry::ContactKind::kNone: break;
+    }
+    throw Error(ErrorCode::kInvalidScene, "start",
+                "the robot is in collision at its start configuration: " + link + " " + what);
+  }
   if (scene.safe_region.radius <= 0) {
     scene.safe_region.center = scene.X_WB.translation();
     scene.safe_region.radius = model.safeRegionRadius();
