@@ -107,7 +107,7 @@ json runRequestToJson(const exploration::RunRequest& req) {
 }
 
 json toJson(const ParamSpec& s) {
-  json j = {{"name", s.name}, {"type", paramTypeName(s.type)}, {"doc", s.doc}};
+  json j = {{"name", s.name}, {"type", paramTypeName(s.type)}, {"doc", s.doc}, {"unit", s.unit}};
   switch (s.type) {
     case ParamType::kInt:
       j["default"] = static_cast<long long>(s.default_number);
@@ -122,10 +122,9 @@ json toJson(const ParamSpec& s) {
     case ParamType::kBool: j["default"] = s.default_number != 0.0; break;
     case ParamType::kString:
       j["default"] = s.default_string;
-      if (!s.choices.empty()) j["choices"] = s.choices;
+      j["choices"] = s.choices;
       break;
   }
-  if (!s.unit.empty()) j["unit"] = s.unit;
   return j;
 }
 

@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "jobs/exploration_executor.hpp"
+#include "tauex/io/run_request_io.hpp"
 
 namespace tauex::server {
 
@@ -33,28 +34,7 @@ AlgorithmRegistry defaultAlgorithms() {
 }
 
 nlohmann::json paramSpecJson(const ParamSpec& spec) {
-  nlohmann::json j = {{"name", spec.name},
-                      {"type", paramTypeName(spec.type)},
-                      {"doc", spec.doc},
-                      {"unit", spec.unit}};
-  switch (spec.type) {
-    case ParamType::kInt:
-      j["default"] = static_cast<long long>(spec.default_number);
-      j["min"] = static_cast<long long>(spec.min);
-      j["max"] = static_cast<long long>(spec.max);
-      break;
-    case ParamType::kDouble:
-      j["default"] = spec.default_number;
-      j["min"] = spec.min;
-      j["max"] = spec.max;
-      break;
-    case ParamType::kBool: j["default"] = spec.default_number != 0.0; break;
-    case ParamType::kString:
-      j["default"] = spec.default_string;
-      j["choices"] = spec.choices;
-      break;
-  }
-  return j;
+  return io::toJson(spec);
 }
 
 }  // namespace tauex::server

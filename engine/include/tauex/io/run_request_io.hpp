@@ -30,7 +30,8 @@ nlohmann::json paramsToJson(const ParamSet& params);
 /// \throws tauex::Error (invalid_parameter) naming "<where>.<name>".
 void paramsFromJson(const nlohmann::json& j, ParamSet& params, const std::string& where);
 
-/// A parameter declaration as JSON: {name, type, default, min, max, choices, unit, doc}.
+/// A parameter declaration as JSON: {name, type, doc, unit, default, and min/max (numbers) or
+/// choices (strings; empty: any value)}.
 nlohmann::json toJson(const ParamSpec& spec);
 
 }  // namespace tauex::io
