@@ -12,13 +12,14 @@ add_library(tauex_server STATIC
   src/jobs/job_pool.cpp
   src/jobs/run_executor.cpp
   src/jobs/exploration_executor.cpp
+  src/jobs/coverage_executor.cpp
   src/jobs/run_manager.cpp
   src/api/scene_library.cpp
   src/api/api.cpp
   src/net/http_server.cpp)
 target_include_directories(tauex_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(tauex_server PUBLIC tauex::io tauex::exploration Boost::headers SQLite::SQLite3
-                                          Threads::Threads)
+target_link_libraries(tauex_server PUBLIC tauex::io tauex::exploration tauex::coverage Boost::headers
+                                          SQLite::SQLite3 Threads::Threads)
 target_compile_definitions(tauex_server PRIVATE TAUEX_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
                                                 TAUEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 tauex_apply_options(tauex_server)

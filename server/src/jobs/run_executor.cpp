@@ -2,6 +2,7 @@
 
 #include <cassert>
 
+#include "jobs/coverage_executor.hpp"
 #include "jobs/exploration_executor.hpp"
 #include "tauex/io/run_request_io.hpp"
 
@@ -30,6 +31,7 @@ AlgorithmRegistry defaultAlgorithms() {
   // Each exploration or coverage algorithm of the engine is registered here with one add() of
   // its AlgorithmEntry, built from the module's own parameter declarations.
   addExplorationAlgorithms(registry);
+  addCoverageAlgorithms(registry);
   return registry;
 }
 
