@@ -180,6 +180,11 @@ struct Explorer::Impl {
       return true;
     };
     const cost::ExecutionResult r = cost::executePath(*setup.robot, path, opt);
+    // The controller reports each step before it acts; the state the motion ends in (at
+    // end_time, where the last vertex is reached) comes with the result.
+    if (samples.empty() || r.end_time > samples.back().t) {
+      samples.push_back({r.end_time, r.final_q, r.energy});
+    }
 
     // Sensing times along the reference: every sense_step of travel and every vertex.
     const double sense_step = p().getDouble("sense_step");

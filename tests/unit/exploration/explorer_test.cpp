@@ -88,6 +88,19 @@ TEST_F(ExplorerTest, TinySceneExploresToCompletion) {
     EXPECT_GT(p.predicted_gain, 0.02);
     EXPECT_GE(p.path.size(), 2U);
   }
+  // Every executed path is sensed at its end: its last scan carries the prediction it was
+  // chosen for.
+  for (const auto& p : rec.all<PlanChosen>()) {
+    int scans = 0;
+    double predicted = 0;
+    for (const auto& sc : rec.all<ScanApplied>()) {
+      if (sc.step != p.step) continue;
+      ++scans;
+      predicted = sc.predicted_gain;
+    }
+    EXPECT_GE(scans, 1) << "step " << p.step;
+    EXPECT_DOUBLE_EQ(predicted, p.predicted_gain) << "step " << p.step;
+  }
 }
 
 TEST_F(ExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
