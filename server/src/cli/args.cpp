@@ -1,6 +1,8 @@
 #include "cli/args.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "tauex/core/error.hpp"
 
@@ -55,6 +57,25 @@ std::optional<double> Args::number(const std::string& name) const {
   TAUEX_CHECK(end != v->c_str() && *end == '\0', ErrorCode::kInvalidArgument, "--" + name,
               "'" + *v + "' is not a number");
   return d;
+}
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& where) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    TAUEX_CHECK(used > 0 && used == item.size() && std::isfinite(v), ErrorCode::kInvalidArgument,
+                where, "'" + item + "' is not a number");
+    values.push_back(v);
+  }
+  return values;
 }
 
 }  // namespace tauex::cli

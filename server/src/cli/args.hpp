@@ -33,6 +33,10 @@ class Args {
   std::map<std::string, std::string> options_;
 };
 
+/// Parses "a,b,c" into finite numbers; `where` names the option in errors.
+/// \throws tauex::Error (invalid_argument) for an item that is not a finite number.
+std::vector<double> parseNumberList(const std::string& text, const std::string& where);
+
 /// One subcommand of `tauex`.
 struct Command {
   std::string name;

@@ -49,20 +49,10 @@ and an SVG plot into DIR. Instances run on --threads worker threads; instance i 
 )";
 
 std::vector<double> parseList(const std::string& text, const std::string& where) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    TAUEX_CHECK(used > 0 && used == item.size() && std::isfinite(v) && v > 0,
-                ErrorCode::kInvalidArgument, where, "'" + item + "' is not a positive number");
-    values.push_back(v);
+  const std::vector<double> values = parseNumberList(text, where);
+  for (const double v : values) {
+    TAUEX_CHECK(v > 0, ErrorCode::kInvalidArgument, where,
+                "'" + std::to_string(v) + "' is not a positive number");
   }
   TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, where, "needs at least one value");
   return values;

@@ -44,21 +44,7 @@ rrt_star is τ-RRT*; with ED, d-RRT*.
 )";
 
 VecX parseConfiguration(const std::string& text, int dof, const std::string& where) {
-  std::vector<double> values;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    TAUEX_CHECK(used > 0 && used == item.size() && std::isfinite(v), ErrorCode::kInvalidArgument,
-                where, "'" + item + "' is not a number");
-    values.push_back(v);
-  }
+  const std::vector<double> values = parseNumberList(text, where);
   TAUEX_CHECK(static_cast<int>(values.size()) == dof, ErrorCode::kInvalidArgument, where,
               "expected " + std::to_string(dof) + " comma-separated values, got " +
                   std::to_string(values.size()));
