@@ -1,9 +1,13 @@
-// End-to-end: the built page (web/dist) served by the real `tauex serve`, driven by Debian's
-// Chromium headless through playwright-core. Skips (with the reason) when the server binary,
-// the built page or Chromium is missing. Screenshots go to $TAUEX_E2E_ARTIFACTS (default
-// build/e2e-artifacts).
+// End-to-end: the browser client, freshly built from web/ with Vite, served by the real
+// `tauex serve` (temporary data directory, a free port), driven by Debian's Chromium headless
+// through playwright-core on a laptop-sized viewport (1366×768). Screenshots go to
+// $TAUEX_E2E_ARTIFACTS (default build/e2e-artifacts).
 //
-//   TAUEX_BIN=build/release/bin/tauex npm test      (in tests/e2e, after npm ci)
+//   cd tests/e2e && npm ci && TAUEX_BIN=../../build/ci/bin/tauex node client.test.mjs
+//
+// When the server binary, Chromium, playwright-core or the client's packages are missing, the
+// test says which and is skipped; with TAUEX_E2E_SKIP_CODE set (CTest does) it exits with that
+// code so that CTest reports it as skipped rather than passed.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -14,8 +18,9 @@ import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const artifacts = process.env.TAUEX_E2E_ARTIFACTS || join(root, 'build/e2e-artifacts');
+const artifacts = resolve(process.env.TAUEX_E2E_ARTIFACTS || join(root, 'build/e2e-artifacts'));
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+const viewport = { width: 1366, height: 768 };
 
 /** Whether `bin serve --help` works (older builds have no server). */
 function serves(bin) {
@@ -23,7 +28,7 @@ function serves(bin) {
 }
 
 function findServer() {
-  if (process.env.TAUEX_BIN) return process.env.TAUEX_BIN;
+  if (process.env.TAUEX_BIN) return serves(process.env.TAUEX_BIN) ? process.env.TAUEX_BIN : null;
   const buildDir = join(root, 'build');
   if (!existsSync(buildDir)) return null;
   for (const preset of ['ci', 'release', ...readdirSync(buildDir)]) {
@@ -33,127 +38,304 @@ function findServer() {
   return null;
 }
 
+/** Builds the client from web/ into the artifacts directory; returns its path or an error. */
+function buildClient() {
+  const vite = join(root, 'web/node_modules/vite/bin/vite.js');
+  if (!existsSync(vite)) return { error: 'web/node_modules missing (npm ci in web/)' };
+  const out = join(artifacts, 'web-dist');
+  const r = spawnSync(process.execPath, [vite, 'build', '--outDir', out, '--emptyOutDir', '--logLevel', 'warn'],
+                      { cwd: join(root, 'web'), encoding: 'utf8', timeout: 120000 });
+  if (r.status !== 0) throw new Error(`building the client failed:\n${r.stdout}\n${r.stderr}`);
+  return { dir: out };
+}
+
+let playwright = null;
+try {
+  playwright = await import('playwright-core');
+} catch {
+  playwright = null;
+}
 const server = findServer();
-const webDist = join(root, 'web/dist/index.html');
-const missing = !server ? 'no tauex binary (set TAUEX_BIN)' : !existsSync(webDist) ? 'web/dist not built'
-  : !existsSync(chromiumPath) ? `no Chromium at ${chromiumPath}` : '';
+let missing = !server ? 'no tauex binary with `serve` (set TAUEX_BIN)'
+  : !existsSync(chromiumPath) ? `no Chromium at ${chromiumPath} (apt-get install chromium)`
+  : !playwright ? 'playwright-core missing (npm ci in tests/e2e)' : '';
+let webDir = null;
+if (!missing) {
+  mkdirSync(artifacts, { recursive: true });
+  const b = buildClient();
+  if (b.error) missing = b.error;
+  webDir = b.dir;
+}
+if (missing && process.env.TAUEX_E2E_SKIP_CODE) {
+  console.log(`# e2e skipped: ${missing}`);
+  process.exit(Number(process.env.TAUEX_E2E_SKIP_CODE));
+}
+const skip = missing || false;
 
 let proc, url, browser, page, dataDir;
 const consoleErrors = [];
+const httpErrors = [];
+const ids = {};
 
 function startServer() {
   return new Promise((ok, fail) => {
     dataDir = mkdtempSync(join(tmpdir(), 'tauex-e2e-'));
-    proc = spawn(server, ['serve', '--port', '0', '--data-dir', dataDir, '--web-dir', join(root, 'web/dist')],
+    proc = spawn(server, ['serve', '--port', '0', '--data-dir', dataDir, '--web-dir', webDir],
                  { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     const timer = setTimeout(() => fail(new Error(`server did not print its URL: ${out}`)), 30000);
-    proc.stdout.on('data', (d) => {
+    const onData = (d) => {
       out += d;
-      const m = out.match(/listening on (http:\/\/[^\s]+?)\/?\s/);
+      const m = out.match(/listening on (http:\/\/[^\s/]+)/);
       if (m) {
         clearTimeout(timer);
         ok(m[1]);
       }
-    });
-    proc.stderr.on('data', (d) => { out += d; });
+    };
+    proc.stdout.on('data', onData);
+    proc.stderr.on('data', onData);
     proc.on('exit', (code) => fail(new Error(`server exited with ${code}: ${out}`)));
   });
 }
 
-/** Standard deviation of the canvas' pixel values: near 0 for a blank canvas. */
-async function canvasVariance() {
+async function apiGet(path) {
+  const r = await fetch(`${url}/api/v1${path}`);
+  assert.equal(r.status, 200, `GET ${path}: HTTP ${r.status}`);
+  return r.json();
+}
+
+/** Pixels of the 3-D view, downsampled to 160×90 grey values (0-255). */
+async function viewPixels() {
   return page.evaluate(() => {
     const src = document.querySelector('#view canvas');
     const c = document.createElement('canvas');
-    c.width = 200;
-    c.height = 120;
+    c.width = 160;
+    c.height = 90;
     const ctx = c.getContext('2d');
     ctx.drawImage(src, 0, 0, c.width, c.height);
     const d = ctx.getImageData(0, 0, c.width, c.height).data;
-    let s = 0, s2 = 0, n = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      const v = (d[i] + d[i + 1] + d[i + 2]) / 3;
-      s += v;
-      s2 += v * v;
-      ++n;
-    }
-    return Math.sqrt(s2 / n - (s / n) ** 2);
+    const out = [];
+    for (let i = 0; i < d.length; i += 4) out.push((d[i] + d[i + 1] + d[i + 2]) / 3);
+    return out;
   });
 }
 
+/** Standard deviation of grey values: near 0 for a blank canvas. */
+function deviation(px) {
+  const mean = px.reduce((a, b) => a + b, 0) / px.length;
+  return Math.sqrt(px.reduce((a, b) => a + (b - mean) ** 2, 0) / px.length);
+}
+
+/** Fraction of pixels whose grey value differs by more than 8 between two images. */
+function changed(a, b) {
+  return a.filter((v, i) => Math.abs(v - b[i]) > 8).length / a.length;
+}
+
 const shot = (name) => page.screenshot({ path: join(artifacts, `${name}.png`) });
+const view = () => page.evaluate(() => ({ ...document.getElementById('view').dataset }));
+
+/** Records the view's counters every 50 ms until stopSampling(). */
+const startSampling = () => page.evaluate(() => {
+  window.e2eSamples = [];
+  window.e2eTimer = setInterval(() => {
+    const d = document.getElementById('view').dataset;
+    window.e2eSamples.push({ occupied: Number(d.voxelsOccupied || 0), free: Number(d.voxelsFree || 0),
+                             frames: Number(d.voxelFrames || 0), energyPoints: Number(d.energyPoints || 0) });
+  }, 50);
+});
+const stopSampling = () => page.evaluate(() => {
+  clearInterval(window.e2eTimer);
+  return window.e2eSamples;
+});
+
+/** Fills in the set-up form and starts a run; returns the new run's id once it is watched. */
+async function startRun({ algorithm, K, timeMax, seed }) {
+  const before = (await view()).runId || '';
+  await page.selectOption('[data-path="algorithm"] select', algorithm);
+  if (!(await page.$eval('[data-params]', (d) => d.open))) await page.click('[data-params] > summary');
+  await page.fill('[data-path="params.K"] input', String(K));
+  await page.fill('[data-path="budget.time_max"] input', String(timeMax));
+  await page.fill('[data-path="seed"] input', String(seed));
+  await page.click('[data-start]');
+  await page.waitForFunction((b) => {
+    const id = document.getElementById('view').dataset.runId;
+    return id && id !== b;
+  }, before, { timeout: 20000 });
+  return (await view()).runId;
+}
 
 before(async () => {
-  if (missing) return;
-  mkdirSync(artifacts, { recursive: true });
+  if (skip) return;
   url = await startServer();
-  const { chromium } = await import('playwright-core');
-  browser = await chromium.launch({
+  browser = await playwright.chromium.launch({
     executablePath: chromiumPath,
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-gl=angle', '--use-angle=swiftshader',
+           '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run',
+           '--disable-quic'],
   });
-  page = await browser.newPage({ viewport: { width: 1366, height: 800 } });
-  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page = await browser.newPage({ viewport });
+  page.on('console', (m) => {
+    if (m.type() === 'error') consoleErrors.push(`${m.text()} (${m.location().url || 'page'})`);
+  });
   page.on('pageerror', (e) => consoleErrors.push(e.message));
+  page.on('response', (r) => { if (r.status() >= 400) httpErrors.push(`${r.request().method()} ${r.url()}: ${r.status()}`); });
 });
 
 after(async () => {
   if (browser) await browser.close();
-  if (proc) proc.kill('SIGTERM');
+  if (proc) {
+    proc.removeAllListeners('exit');
+    const gone = new Promise((ok) => proc.once('exit', ok));
+    proc.kill('SIGTERM');
+    await Promise.race([gone, new Promise((ok) => setTimeout(ok, 10000))]);
+  }
   if (dataDir) rmSync(dataDir, { recursive: true, force: true });
 });
 
-test('the page loads the catalogue and previews E1', { skip: missing || false }, async () => {
+let previewPixels;
+
+test('a newcomer sees E1 previewed with clear defaults and a visible Start button', { skip, timeout: 60000 }, async () => {
   await page.goto(`${url}/`);
-  await page.waitForSelector('[data-path="params.K"] input', { timeout: 20000 });
-  await page.selectOption('[data-path="scene"] select', 'E1');
-  await page.waitForTimeout(1500);
-  assert.ok(await canvasVariance() > 5, 'the 3-D view is blank');
+  await page.waitForSelector('[data-start]:not([disabled])', { timeout: 20000 });
+  await page.waitForSelector('[data-note="preview"]', { timeout: 20000 });
+  assert.match(await page.textContent('#server-status'), /ok/);
+  assert.equal(await page.$eval('[data-path="scene"] select', (s) => s.value), 'E1');
+  assert.equal(await page.$eval('[data-path="algorithm"] select', (s) => s.value), 'exp_tau_rrt_star');
+  assert.match(await page.$eval('[data-path="algorithm"] select', (s) => s.selectedOptions[0].textContent), /EXP-τ-RRT\*/);
+  assert.ok(Number(await page.inputValue('[data-path="budget.time_max"] input')) > 0, 'no default time budget');
+  // Laptop layout: Start in view without scrolling, nothing wider than the window.
+  const start = await page.$('[data-start]');
+  const box = await start.boundingBox();
+  assert.ok(await start.isVisible() && box.y >= 0 && box.y + box.height <= viewport.height,
+            `Start button at y ${box.y}..${box.y + box.height}, viewport ${viewport.height}`);
+  const widths = await page.evaluate(() => ({ doc: document.documentElement.scrollWidth, win: window.innerWidth }));
+  assert.ok(widths.doc <= widths.win, `page ${widths.doc} px wide in a ${widths.win} px window`);
+  const canvas = await page.$eval('#view canvas', (c) => ({ w: c.clientWidth, h: c.clientHeight }));
+  assert.ok(canvas.w > 0.6 * viewport.width && canvas.h > 0.5 * viewport.height, `3-D view ${canvas.w}×${canvas.h}`);
+  await page.waitForTimeout(1000);
+  previewPixels = await viewPixels();
+  assert.ok(deviation(previewPixels) > 5, 'the 3-D view is blank');
   await shot('01_preview');
 });
 
-test('an E1 run with a small K streams voxels and energy and ends with a stop reason', { skip: missing || false }, async () => {
-  await page.fill('[data-path="params.K"] input', '10');
-  await page.fill('[data-path="budget.time_max"] input', '20');
-  await page.click('text=Start run');
-  await page.waitForFunction(() => window.tauex.explore.live && window.tauex.explore.live.voxels &&
-                               window.tauex.explore.live.voxels.counts().occupied > 0, null, { timeout: 120000 });
-  const first = await page.evaluate(() => window.tauex.explore.live.voxels.index.stateOf.size);
+test('an E1 run with a small K streams voxels and energy and ends with a stop reason', { skip, timeout: 150000 }, async () => {
+  await startSampling();
+  ids.tau = await startRun({ algorithm: 'exp_tau_rrt_star', K: 10, timeMax: 20, seed: 1 });
+  await page.waitForFunction(() => Number(document.getElementById('view').dataset.voxelsOccupied || 0) > 0, null,
+                             { timeout: 60000 });
   await shot('02_running');
-  await page.waitForSelector('[data-note="finished"]', { timeout: 300000 });
-  const end = await page.evaluate(() => ({ voxels: window.tauex.explore.live.voxels.index.stateOf.size,
-                                           energyPoints: window.tauex.explore.live.energyChart.length,
-                                           reason: document.querySelector('[data-note="finished"]').textContent }));
-  assert.ok(end.voxels >= first && end.voxels > 0, `voxels ${first} → ${end.voxels}`);
-  assert.ok(end.energyPoints > 0, 'the energy chart has no points');
-  assert.match(end.reason, /finished: \S+/);
-  assert.ok(await canvasVariance() > 5);
+  await page.waitForSelector('[data-note="finished"]', { timeout: 120000 });
+  const samples = await stopSampling();
+  const end = await view();
+  const run = await apiGet(`/runs/${ids.tau}`);
+
+  // Status and stop reason, in the view and in the side panel, as the server records them.
+  assert.equal(run.status, 'succeeded');
+  assert.match(run.stop_reason, /^(time_budget|energy_budget|max_iterations|no_informative_configuration)$/);
+  assert.ok((await page.textContent('[data-note="finished"]')).startsWith(`finished: ${run.stop_reason} — `));
+  assert.equal(await page.textContent('[data-run-status]'), 'succeeded');
+  assert.equal(await page.textContent('[data-stop-reason]'), run.stop_reason);
+  assert.ok(await page.isVisible('[data-stop-reason]'));
+
+  // The octree grew over several change frames, and every voxel is drawn.
+  const known = samples.map((s) => s.occupied + s.free).filter((n) => n > 0);
+  assert.ok(new Set(known).size >= 3, `voxel counts seen: ${[...new Set(known)].join(', ')}`);
+  assert.ok(known[known.length - 1] > known[0], `voxels ${known[0]} → ${known[known.length - 1]}`);
+  for (let i = 1; i < known.length; ++i) assert.ok(known[i] >= known[i - 1], 'known voxels never disappear');
+  assert.ok(Number(end.voxelFrames) >= 3, `${end.voxelFrames} voxel frames`);
+  assert.equal(end.voxelsDrawnOccupied, end.voxelsOccupied);
+  assert.equal(end.voxelsDrawnFree, end.voxelsFree);
+  // The streamed map equals the server's stored map, voxel for voxel.
+  const map = await apiGet(`/runs/${ids.tau}/map?format=voxels`);
+  const stored = { occupied: 0, free: 0 };
+  for (const v of map.voxels) {
+    if (v[3] === 2) ++stored.occupied;
+    if (v[3] === 1) ++stored.free;
+  }
+  assert.deepEqual({ occupied: Number(end.voxelsOccupied), free: Number(end.voxelsFree) }, stored);
+
+  // The energy chart gained points as the run went, ending at the server's energy.
+  const points = samples.map((s) => s.energyPoints).filter((n) => n > 0);
+  assert.ok(new Set(points).size >= 3, `energy chart sizes seen: ${[...new Set(points)].join(', ')}`);
+  const curve = await page.evaluate(() => {
+    const d = window.tauex.explore.live.energyChart.data;
+    return { t: d[0], e: d[1] };
+  });
+  for (let i = 1; i < curve.e.length; ++i) assert.ok(curve.e[i] >= curve.e[i - 1] - 1e-9, 'energy never decreases');
+  const last = curve.e[curve.e.length - 1];
+  assert.ok(Math.abs(last - run.metrics.energy) <= 1e-6 * Math.max(1, run.metrics.energy),
+            `chart ends at ${last}, the run at ${run.metrics.energy}`);
+
+  const px = await viewPixels();
+  assert.ok(deviation(px) > 5, 'the 3-D view is blank');
+  assert.ok(changed(previewPixels, px) > 0.01, 'the view looks as before the run');
   await shot('03_finished');
 });
 
-test('the runs list compares runs', { skip: missing || false }, async () => {
+test('the runs list compares two runs and replays one', { skip, timeout: 150000 }, async () => {
+  ids.d = await startRun({ algorithm: 'exp_d_rrt_star', K: 10, timeMax: 20, seed: 2 });
+  await page.waitForSelector('[data-note="finished"]', { timeout: 120000 });
   await page.click('[data-tab="runs"]');
-  await page.waitForSelector('tr[data-run]', { timeout: 20000 });
-  const boxes = await page.$$('tr[data-run] input[type=checkbox]');
-  for (const b of boxes.slice(0, 2)) await b.check();
+  await page.waitForFunction(() => document.querySelectorAll('tr[data-run][data-status="succeeded"]').length === 2,
+                             null, { timeout: 20000 });
+  for (const id of [ids.tau, ids.d]) await page.check(`tr[data-run="${id}"] input[type=checkbox]`);
   await page.click('text=Compare selected');
-  await page.waitForSelector('#charts .chart', { timeout: 20000 });
-  await shot('04_runs');
+  await page.waitForSelector('#charts .chart[data-curves]', { timeout: 20000 });
+  const charts = await page.$$eval('#charts .chart', (cs) => cs.map((c) => ({
+    title: c.querySelector('h4').textContent, curves: Number(c.dataset.curves),
+    points: (c.dataset.points || '').split(',').map(Number), legend: c.textContent })));
+  assert.equal(charts.length, 2);
+  assert.match(charts[0].title, /Explored volume against energy/);
+  for (const c of charts) {
+    assert.equal(c.curves, 2, `${c.title}: ${c.curves} curves`);
+    assert.ok(c.points.every((n) => n >= 3), `${c.title}: points ${c.points}`);
+    assert.ok(c.legend.includes(ids.tau) && c.legend.includes(ids.d), `${c.title}: legend names both runs`);
+  }
+  const traces = await Promise.all([ids.tau, ids.d].map((id) => apiGet(`/runs/${id}/trace`)));
+  assert.notDeepEqual(traces[0], traces[1], 'two different runs');
+  await shot('04_compare');
+
+  // Opening the first run replays it from its stored map and trajectory.
+  const live = await view();
+  await page.click(`tr[data-run="${ids.tau}"] td:nth-child(3)`);
+  await page.waitForFunction((id) => document.getElementById('view').dataset.runId === id &&
+                               /replaying/.test(document.querySelector('[data-note="finished"]')?.textContent || ''),
+                             ids.tau, { timeout: 20000 });
+  await page.waitForFunction(() => Number(document.getElementById('view').dataset.voxelsOccupied || 0) > 0, null,
+                             { timeout: 20000 });
+  const replay = await view();
+  assert.notEqual(live.runId, replay.runId);
+  assert.ok(Number(replay.energyPoints) >= 3);
+  assert.ok(deviation(await viewPixels()) > 5);
+  await shot('05_replay');
 });
 
-test('the plan playground plans with both costs', { skip: missing || false }, async () => {
+test('the plan playground plans with τ-RRT* and d-RRT* and shows both costs', { skip, timeout: 150000 }, async (t) => {
+  const probe = await fetch(`${url}/api/v1/plans`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: '{}' });
+  if (probe.status === 404) {
+    t.skip('this server has no POST /api/v1/plans yet');
+    return;
+  }
   await page.click('[data-tab="plan"]');
   await page.waitForSelector('[data-joint="goal.0"]', { timeout: 20000 });
   await page.fill('[data-path="iterations"] input', '300');
   await page.click('text=Plan with');
   await page.waitForSelector('[data-plan-results]', { timeout: 120000 });
-  const cells = await page.$$eval('[data-plan-results] tbody tr', (rows) => rows.map((r) => r.textContent));
-  assert.equal(cells.length, 5);
-  await shot('05_plan');
+  const table = await page.$$eval('[data-plan-results] tbody tr', (rows) => Object.fromEntries(rows.map((r) => [
+    r.dataset.row, Object.fromEntries([...r.querySelectorAll('td')].map((td) => [td.dataset.planner, td.textContent]))])));
+  for (const cost of ['ista', 'ed']) {
+    assert.equal(table.status[cost], 'solved', `${cost}: ${table.status[cost]}`);
+    for (const row of ['ista', 'ed', 'energy', 'planning_time']) {
+      assert.ok(Number(table[row][cost]) > 0, `${cost} ${row}: ${table[row][cost]}`);
+    }
+  }
+  assert.ok(await page.isVisible('[data-saving]'));
+  const px = await viewPixels();
+  assert.ok(deviation(px) > 5, 'the 3-D view is blank');
+  await shot('06_plan');
 });
 
-test('no console errors', { skip: missing || false }, () => {
+test('no console errors and no failed requests', { skip }, () => {
   assert.deepEqual(consoleErrors, []);
+  assert.deepEqual(httpErrors, []);
 });

@@ -27,15 +27,21 @@ export class LiveChart {
     const { box, plot } = frame(parent, title);
     this.box = box;
     this.data = [[], ...series.map(() => [])];
+    this.titleEl = box.querySelector('h4');
     this.plot = new uPlot({
       ...sizeOf(box),
       scales: { x: { time: false } },
+      legend: { live: false, show: series.length > 1 },
       axes: [{ label: x }, { label: series.length === 1 ? series[0].label : '' }],
       series: [{ label: x }, ...series.map((s, i) => ({ label: s.label, stroke: s.color || kPalette[i], width: 1.5,
                                                         points: { show: Boolean(s.points) } }))],
     }, this.data, plot);
     this.queued = false;
     new ResizeObserver(() => this.plot.setSize(sizeOf(box))).observe(box);
+  }
+
+  setTitle(text) {
+    this.titleEl.textContent = text;
   }
 
   /** Number of points so far. */
@@ -96,9 +102,13 @@ export class OverlayChart {
       return [pts.map((p) => p[0]), pts.map((p) => p[1])];
     });
     const data = tables.length ? uPlot.join(tables) : [[]];
+    // Read-only: curves drawn and points per curve (for tests and tools).
+    this.box.dataset.curves = String(curves.length);
+    this.box.dataset.points = tables.map((t) => t[0].length).join(',');
     this.plot = new uPlot({
       ...sizeOf(this.box),
       scales: { x: { time: false } },
+      legend: { live: false },
       axes: [{ label: this.xLabel }, { label: this.yLabel }],
       series: [{ label: this.xLabel },
                ...curves.map((c, i) => ({ label: c.label, stroke: kPalette[i % kPalette.length], width: 1.5, spanGaps: true }))],

@@ -6,8 +6,18 @@ import * as api from './api.js';
 import { LiveRun } from './live.js';
 import * as params from './params.js';
 import { runRequest, kTerminal } from './shapes.js';
-import { el, field, fmt, message, select, showFieldErrors } from './ui.js';
+import { el, field, fmt, kEnergyUnit, message, select, showFieldErrors } from './ui.js';
 import { ArmView } from './viewer.js';
+
+/** Readable names of the algorithms the server lists (it names them only by id). */
+const kTitles = {
+  exp_tau_rrt_star: 'EXP-τ-RRT* (Algorithm 5, ISTA cost)',
+  exp_tau_rrt: 'EXP-τ-RRT (ISTA cost, no rewiring)',
+  exp_d_rrt_star: 'EXP-d-RRT* (joint-distance cost)',
+  exp_tau_rrt_star_v: 'EXP-τ-RRT*-v (gain only)',
+  cover_rrt: 'Coverage: RRT walk (Algorithm 1)',
+  cover_optimal: 'Coverage: set cover + tour (Algorithm 2)',
+};
 
 export class ExplorePanel {
   constructor(app, root, { onRunStarted = () => {} } = {}) {
@@ -42,33 +52,35 @@ export class ExplorePanel {
     const firstScene = scenes.find((s) => s.id === 'E1') || scenes[0];
     this.sceneSel = select(scenes.map((x) => ({ value: x.id, label: x.name })), firstScene?.id, () => this.preview());
     const defaultAlg = algorithms.find((a) => a.name === 'exp_tau_rrt_star') || algorithms[0];
-    this.algSel = select(algorithms.map((a) => ({ value: a.name, label: a.title })), defaultAlg?.name,
+    const title = (a) => (a.title && a.title !== a.name ? a.title : kTitles[a.name] || a.name);
+    this.algSel = select(algorithms.map((a) => ({ value: a.name, label: title(a) })), defaultAlg?.name,
                          () => this.buildParams());
     this.algDoc = el('p', { class: 'doc' });
     this.paramBox = el('div');
+    this.paramSummary = el('summary', {}, 'Parameters');
+    this.paramDetails = el('details', { class: 'params', 'data-params': '' }, this.paramSummary, this.paramBox);
     this.energy = el('input', { type: 'number', step: 'any', min: '0', placeholder: 'no limit', value: '' });
     this.time = el('input', { type: 'number', step: 'any', min: '0', placeholder: 'no limit', value: '60' });
     this.seed = el('input', { type: 'number', step: '1', value: '1' });
     this.label = el('input', { type: 'text', placeholder: 'optional' });
-    this.startBtn = el('button', { class: 'primary', onclick: () => this.start() }, 'Start run');
+    this.startBtn = el('button', { class: 'primary', 'data-start': '', onclick: () => this.start() }, 'Start run');
+    this.runBox = el('div', { class: 'run-box' });
     this.form = el('div', {},
       field('Robot', this.robotSel, { path: 'robot' }),
       field('Scene', this.sceneSel, { path: 'scene' }),
       this.sceneDoc = el('p', { class: 'doc' }),
       field('Algorithm', this.algSel, { path: 'algorithm' }),
       this.algDoc,
-      this.paramBox,
-      el('h4', {}, 'Budget'),
+      this.paramDetails,
+      el('h4', {}, 'Budget (the run stops at the first one reached)'),
       el('div', { class: 'row' },
-        field('Energy', this.energy, { path: 'budget.energy_max', unit: 'J' }),
-        field('Time', this.time, { path: 'budget.time_max', unit: 's' })),
+        field('Energy J_max', this.energy, { path: 'budget.energy_max', unit: kEnergyUnit }),
+        field('Motion time T_max', this.time, { path: 'budget.time_max', unit: 's' })),
       el('div', { class: 'row' },
         field('Seed', this.seed, { path: 'seed' }),
         field('Label', this.label, { path: 'label' })),
-      this.formMsg = message('bad'),
-      this.startBtn);
-    this.runBox = el('div');
-    r.append(this.form, this.runBox);
+      el('div', { class: 'start-bar' }, this.formMsg = message('bad'), this.startBtn, this.runBox));
+    r.append(this.form);
     if (!algorithms.length) {
       this.startBtn.disabled = true;
       if (this.msg.hidden) this.msg.show('This server lists no exploration or coverage algorithms yet, so no run can be started; the preview still works.', 'info');
@@ -83,7 +95,8 @@ export class ExplorePanel {
     this.inputs = {};
     if (!a) return;
     this.algDoc.textContent = a.doc;
-    if (a.params.length) this.paramBox.append(el('h4', {}, 'Parameters'));
+    this.paramDetails.hidden = !a.params.length;
+    this.paramSummary.textContent = `Parameters (${a.params.length}, the server's defaults)`;
     for (const p of a.params) {
       let input;
       if (p.type === 'bool') {
@@ -161,15 +174,17 @@ export class ExplorePanel {
   /** Shows run `run` (a shapes.run-like object) live in the view. */
   async watch(run) {
     if (this.live) this.live.close();
-    const status = el('span', { 'data-run-status': '' }, run.status);
-    const reason = el('span', { 'data-stop-reason': '' }, run.stopReason || '');
-    const cancel = el('button', { class: 'small', onclick: () => api.cancelRun(run.id).catch((e) => this.formMsg.show(e.message)) }, 'Cancel');
+    const status = el('strong', { 'data-run-status': '' }, run.status);
+    const reason = el('strong', { 'data-stop-reason': '' }, run.stopReason || '');
+    const reasonLine = el('div', { hidden: !run.stopReason }, 'stopped: ', reason);
+    const cancel = el('button', { class: 'small', disabled: kTerminal.has(run.status),
+                                  onclick: () => api.cancelRun(run.id).catch((e) => this.formMsg.show(e.message)) }, 'Cancel');
     const links = el('div', { class: 'links' }, ...api.downloads(run.id).map((d) => el('a', { href: d.href, download: d.file }, d.label)));
-    this.runBox.replaceChildren(el('h4', {}, `Run ${run.id}`),
-      el('div', {}, 'status: ', status), el('div', {}, 'stop reason: ', reason), cancel, links);
+    this.runBox.replaceChildren(el('div', {}, `Run ${run.id}: `, status, ' ', cancel), reasonLine, links);
     this.live = new LiveRun(this.app, run, (s, info) => {
       status.textContent = s;
       reason.textContent = info.stopReason || '';
+      reasonLine.hidden = !info.stopReason;
       cancel.disabled = kTerminal.has(s);
       if (info.last) this.runBox.dataset.energy = fmt(info.last.energy);
     });

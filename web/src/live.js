@@ -5,10 +5,10 @@
 import * as api from './api.js';
 import { LiveChart } from './charts.js';
 import { StreamClient } from './stream_client.js';
-import { kTerminal } from './shapes.js';
+import { kTerminal, stopReasonText } from './shapes.js';
 import { VoxelState } from './stream_decoder.js';
 import { Playback } from './playback.js';
-import { fmt } from './ui.js';
+import { fmt, kEnergyUnit } from './ui.js';
 import { ArmView, FrustumView, toolPathLine } from './viewer.js';
 import { VoxelView } from './voxel_view.js';
 
@@ -59,8 +59,8 @@ export class LiveRun {
       { label: 'path', checked: true, onchange: (c) => { this.pathVisible = c; if (this.path) this.path.visible = c; } },
     ]);
     this.energyChart = new LiveChart(app.charts, { title: 'Energy spent against time', x: 't [s]',
-                                                   series: [{ label: 'energy [J]' }] });
-    this.volumeChart = new LiveChart(app.charts, { title: 'Explored volume against energy', x: 'energy [J]',
+                                                   series: [{ label: `energy [${kEnergyUnit}]` }] });
+    this.volumeChart = new LiveChart(app.charts, { title: 'Explored volume against energy', x: `energy [${kEnergyUnit}]`,
                                                    series: [{ label: 'explored [m³]', color: '#c0392b' }] });
     this.gainChart = new LiveChart(app.charts, { title: 'Predicted vs obtained gain per step', x: 'step',
                                                  series: [{ label: 'predicted [m³]', color: '#8e44ad', points: true },
@@ -95,7 +95,9 @@ export class LiveRun {
       this.app.note('trajectory', e.message, 'bad');
     }
     this.showProgress();
-    this.app.note('finished', `finished: ${this.run.stopReason || this.run.status} (replaying the executed trajectory)`, 'done');
+    const why = stopReasonText(this.run.stopReason);
+    this.app.note('finished', `finished: ${this.run.stopReason || this.run.status}${why ? ` — ${why}` : ''} ` +
+                  '(replaying the executed trajectory)', 'done');
   }
 
   /** Fills the charts from GET /runs/{id}/trace. */
@@ -107,7 +109,11 @@ export class LiveRun {
       this.app.note('trace', e.message, 'bad');
       return;
     }
-    for (let i = 0; i < tr.t.length; ++i) this.addMetrics({ t: tr.t[i], energy: tr.energy[i], explored: tr.explored[i] });
+    for (let i = 0; i < tr.t.length; ++i) {
+      this.addMetrics({ t: tr.t[i], step: tr.step[i], energy: tr.energy[i], explored: tr.explored[i] });
+    }
+    // The stored trace has no per-step gains: say so instead of showing an empty chart.
+    if (!this.gainChart.length) this.gainChart.setTitle('Predicted vs obtained gain per step (streamed live only)');
   }
 
   addMetrics(m) {
@@ -125,8 +131,26 @@ export class LiveRun {
   showProgress() {
     const c = this.voxels.counts();
     const m = this.last || {};
-    this.app.note('progress', `energy ${fmt(m.energy)} J · explored ${fmt(m.explored)} m³ · step ${m.step ?? '–'} · ` +
-                  `voxels: ${c.occupied} occupied, ${c.free} free`);
+    this.app.note('progress', `energy ${fmt(m.energy)} ${kEnergyUnit} · explored ${fmt(m.explored)} m³ · ` +
+                  `step ${m.step ?? '–'} · voxels: ${c.occupied} occupied, ${c.free} free`);
+    this.publish();
+  }
+
+  /**
+   * Read-only counters on the view element (data-* attributes) for tests and tools: voxels per
+   * state, instances drawn per state, voxel frames applied, points of the energy chart.
+   */
+  publish() {
+    const d = this.app.viewer.container.dataset;
+    const c = this.voxels.counts();
+    const drawn = this.voxels.drawnCounts();
+    d.runId = this.run.id;
+    d.voxelsOccupied = String(c.occupied);
+    d.voxelsFree = String(c.free);
+    d.voxelsDrawnOccupied = String(drawn.occupied);
+    d.voxelsDrawnFree = String(drawn.free);
+    d.voxelFrames = String(this.voxelFrames || 0);
+    d.energyPoints = String(this.energyChart.length);
   }
 
   onEvent(e) {
@@ -174,11 +198,13 @@ export class LiveRun {
 
   showFinished(reason, detail) {
     this.run.stopReason = reason || this.run.stopReason;
-    this.app.note('finished', `finished: ${this.run.stopReason || 'done'}${detail ? ` — ${detail}` : ''}`, 'done');
+    const why = detail || stopReasonText(this.run.stopReason);
+    this.app.note('finished', `finished: ${this.run.stopReason || 'done'}${why ? ` — ${why}` : ''}`, 'done');
     this.onChange(this.run.status, this.run);
   }
 
   onVoxels(frame) {
+    this.voxelFrames = (this.voxelFrames || 0) + 1;
     this.voxels.applyFrame(frame);
     this.showProgress();
   }
@@ -198,6 +224,9 @@ export class LiveRun {
 
   close() {
     this.closed = true;
+    const d = this.app.viewer.container.dataset;
+    for (const k of ['runId', 'voxelsOccupied', 'voxelsFree', 'voxelsDrawnOccupied', 'voxelsDrawnFree', 'voxelFrames',
+                     'energyPoints']) delete d[k];
     if (this.client) this.client.close();
     if (this.removeHook) this.removeHook();
     for (const o of this.objects) this.app.viewer.remove(o);

@@ -4,7 +4,7 @@
 
 import * as api from './api.js';
 import { planRequest } from './shapes.js';
-import { el, field, fmt, message, select } from './ui.js';
+import { el, field, fmt, kEnergyUnit, message, select } from './ui.js';
 import { ArmView, toolPathLine } from './viewer.js';
 
 const kPlanners = [
@@ -118,14 +118,17 @@ export class PlanPanel {
     }
     this.planBtn.disabled = false;
     const k = this.robot.kinematics;
-    const rows = [['status'], ['ISTA cost'], ['ED (joint distance) [rad]'], ['true energy [J]'], ['planning time [s]']];
+    const rows = [
+      { key: 'status', label: 'status', cell: (r, x) => r.error || x.status + (x.admissible === false ? ' (torque limit exceeded)' : '') },
+      { key: 'ista', label: `ISTA cost [${kEnergyUnit}]`, cell: (r, x) => fmt(x.ista) },
+      { key: 'ed', label: 'ED, joint distance [rad]', cell: (r, x) => fmt(x.ed) },
+      { key: 'energy', label: `true energy [${kEnergyUnit}]`, cell: (r, x) => fmt(x.energy) },
+      { key: 'duration', label: 'motion time [s]', cell: (r, x) => fmt(x.duration) },
+      { key: 'planning_time', label: 'planning time [s]', cell: (r, x) => fmt(x.planningTime) },
+      { key: 'tree_size', label: 'tree nodes', cell: (r, x) => fmt(x.treeSize, 6) },
+    ];
     for (const r of results) {
       const x = r.result || {};
-      rows[0].push(r.error || x.status);
-      rows[1].push(fmt(x.ista));
-      rows[2].push(fmt(x.ed));
-      rows[3].push(fmt(x.energy));
-      rows[4].push(fmt(x.planningTime));
       if (x.path && x.path.length >= 2) {
         const arm = new ArmView(k, this.scene.base, { color: r.color });
         this.animated.push({ arm, path: x.path });
@@ -133,9 +136,16 @@ export class PlanPanel {
         this.paths.push(this.app.viewer.add(toolPathLine(k, this.scene.base, x.path, r.color)));
       }
     }
+    const [tau, d] = results.map((r) => r.result || {});
+    const saving = Number.isFinite(tau.energy) && Number.isFinite(d.energy) && d.energy > 0 ? 1 - tau.energy / d.energy : null;
+    const swatch = (c) => el('span', { class: 'swatch', style: `background: #${c.toString(16).padStart(6, '0')}` });
     this.results.replaceChildren(el('table', { class: 'costs', 'data-plan-results': '' },
-      el('thead', {}, el('tr', {}, el('th'), ...results.map((r) => el('th', {}, r.label)))),
-      el('tbody', {}, ...rows.map((row) => el('tr', {}, ...row.map((c, i) => el(i ? 'td' : 'th', {}, String(c))))))));
+      el('thead', {}, el('tr', {}, el('th'), ...results.map((r) => el('th', { 'data-planner': r.cost }, swatch(r.color), r.label)))),
+      el('tbody', {}, ...rows.map((row) => el('tr', { 'data-row': row.key }, el('th', {}, row.label),
+        ...results.map((r) => el('td', { 'data-planner': r.cost }, String(row.cell(r, r.result || {})))))))),
+      saving === null ? null
+        : el('p', { class: 'doc', 'data-saving': String(saving) },
+             `τ-RRT*'s path takes ${fmt(Math.abs(100 * saving), 2)} % ${saving >= 0 ? 'less' : 'more'} true energy than d-RRT*'s.`));
     const errs = results.filter((r) => r.error).map((r) => `${r.label}: ${r.error}`);
     if (errs.length) this.msg.show(errs.join('; '));
     const t0 = performance.now();

@@ -3,7 +3,7 @@
 
 import * as api from './api.js';
 import { OverlayChart } from './charts.js';
-import { el, fmt, message } from './ui.js';
+import { el, fmt, kEnergyUnit, message } from './ui.js';
 
 export class RunsPanel {
   constructor(app, root, { onOpen }) {
@@ -17,8 +17,9 @@ export class RunsPanel {
     this.msg = this.msg || message('bad');
     const body = el('tbody');
     const table = el('table', { class: 'runs' },
-      el('thead', {}, el('tr', {}, el('th'), el('th', {}, 'status'), el('th', {}, 'algorithm'), el('th', {}, 'scene'),
-                                  el('th', {}, 'energy [J]'), el('th', {}, 'volume [m³]'))), body);
+      el('thead', {}, el('tr', {}, el('th'), el('th', {}, 'status'), el('th', {}, 'algorithm · scene'),
+                                  el('th', { class: 'num', title: `energy spent [${kEnergyUnit}]` }, 'energy'),
+                                  el('th', { class: 'num', title: 'explored volume [m³]' }, 'm³'))), body);
     const compare = el('button', { class: 'primary', onclick: () => this.compare() }, 'Compare selected');
     this.links = el('div', { class: 'links' });
     this.root.replaceChildren(el('h3', {}, 'Runs'),
@@ -33,13 +34,16 @@ export class RunsPanel {
     }
     this.msg.show('');
     this.runs = new Map(list.map((r) => [r.id, r]));
-    if (!list.length) body.append(el('tr', {}, el('td', { colspan: '6' }, 'No runs yet: start one in Explore.')));
+    if (!list.length) body.append(el('tr', {}, el('td', { colspan: '5' }, 'No runs yet: start one in Explore.')));
     for (const r of list) {
       const box = el('input', { type: 'checkbox', checked: this.selected.has(r.id), onclick: (e) => e.stopPropagation(),
                                 onchange: (e) => (e.target.checked ? this.selected.add(r.id) : this.selected.delete(r.id)) });
-      body.append(el('tr', { 'data-run': r.id, title: r.label || r.id, onclick: () => this.open(r) },
-        el('td', {}, box), el('td', {}, r.status), el('td', {}, r.algorithm), el('td', {}, r.scene),
-        el('td', {}, fmt(r.metrics.energy)), el('td', {}, fmt(r.metrics.explored))));
+      body.append(el('tr', { 'data-run': r.id, 'data-status': r.status, title: `${r.label || r.id}: click to open`,
+                             onclick: () => this.open(r) },
+        el('td', {}, box), el('td', {}, r.status, r.stopReason ? el('small', { class: 'reason' }, r.stopReason.replace(/_/g, '_\u200b')) : null),
+        // Zero-width spaces after underscores let long algorithm names wrap there.
+        el('td', {}, r.label ? el('div', {}, r.label) : null, `${r.algorithm.replace(/_/g, '_\u200b')} · ${r.scene}`),
+        el('td', { class: 'num' }, fmt(r.metrics.energy)), el('td', { class: 'num' }, fmt(r.metrics.explored))));
     }
   }
 
@@ -65,12 +69,13 @@ export class RunsPanel {
     }
     this.msg.show('');
     this.app.charts.replaceChildren();
-    const chart = new OverlayChart(this.app.charts, { title: 'Explored volume against energy', x: 'energy [J]', y: 'explored [m³]' });
+    const chart = new OverlayChart(this.app.charts, { title: 'Explored volume against energy', x: `energy [${kEnergyUnit}]`,
+                                                      y: 'explored [m³]' });
     chart.set(ids.map((id, i) => {
       const r = this.runs.get(id);
       return { label: `${r.label || id} (${r.algorithm}, ${r.scene})`, x: traces[i].energy, y: traces[i].explored };
     }));
-    const time = new OverlayChart(this.app.charts, { title: 'Energy spent against time', x: 't [s]', y: 'energy [J]' });
+    const time = new OverlayChart(this.app.charts, { title: 'Energy spent against time', x: 't [s]', y: `energy [${kEnergyUnit}]` });
     time.set(ids.map((id, i) => ({ label: this.runs.get(id).label || id, x: traces[i].t, y: traces[i].energy })));
   }
 }

@@ -119,6 +119,21 @@ export function run(r) {
   };
 }
 
+const kStopReasons = {
+  time_budget: 'the motion-time budget T_max is spent',
+  energy_budget: 'the energy budget J_max is spent',
+  max_iterations: 'the iteration limit is reached',
+  no_informative_configuration: 'no reachable view promises more than min_gain: explored as far as it can',
+  no_valid_start: 'the start configuration is not valid',
+  canceled: 'canceled',
+  failed: 'failed',
+};
+
+/** A stop reason in words for the page ('' when unknown). */
+export function stopReasonText(reason) {
+  return kStopReasons[reason] || '';
+}
+
 /** Terminal run states. */
 export const kTerminal = new Set(['succeeded', 'failed', 'canceled', 'cancelled', 'interrupted']);
 
@@ -234,19 +249,27 @@ export function streamEvent(text) {
 }
 
 /**
- * The result of POST /plans: {status, path: [q...], ista [J·s-ish cost], ed [rad], energy [J],
- * length [rad], duration [s], planningTime [s]}.
+ * The result of POST /plans (the keys of `tauex plan --json`): {found, status, path: [q...],
+ * ista [N²·m²·s], ed [rad], energy [N²·m²·s] (true energy of the simulated execution),
+ * admissible, duration [s], planningTime [s], treeSize, iterations}. Costs are null when no
+ * path was found.
  */
 export function planResult(r) {
   const costs = r.costs || {};
+  const path = r.path || r.waypoints || [];
+  const found = typeof r.found === 'boolean' ? r.found : path.length > 0;
   return {
-    status: r.status || (r.path && r.path.length ? 'solved' : 'no_path'),
-    path: r.path || r.waypoints || [],
+    found,
+    status: r.status || (found ? 'solved' : 'no_path'),
+    path,
     ista: num(r.ista ?? r.ista_cost ?? costs.ista),
-    ed: num(r.ed ?? r.euclidean ?? r.length ?? costs.ed),
+    ed: num(r.ed ?? r.euclidean ?? costs.ed),
     energy: num(r.energy ?? r.true_energy ?? costs.energy),
-    duration: num(r.duration ?? r.execution_time),
-    planningTime: num(r.planning_time ?? r.timing?.planning ?? r.time),
+    admissible: typeof r.admissible === 'boolean' ? r.admissible : null,
+    duration: num(r.duration_s ?? r.duration ?? r.execution_time),
+    planningTime: num(r.planning_time_s ?? r.planning_time ?? r.timing?.planning),
+    treeSize: num(r.tree_size),
+    iterations: num(r.iterations),
   };
 }
 

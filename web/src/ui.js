@@ -1,5 +1,8 @@
 // Small DOM helpers shared by the panels.
 
+/** Unit of energy throughout tauex: ∫τᵀτ dt of the simulated execution (squared torque × time). */
+export const kEnergyUnit = 'N²·m²·s';
+
 /** Creates an element: el('div', {class: 'x', onclick}, child, 'text', ...). */
 export function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);

@@ -100,6 +100,13 @@ export class VoxelView {
     this.meshes.get(state).visible = v;
   }
 
+  /** Instances each InstancedMesh draws {occupied, free, unknown} (its count, not the index's). */
+  drawnCounts() {
+    const out = {};
+    for (const s of kDrawnStates) out[kStyle[s].label] = this.meshes.get(s).count;
+    return out;
+  }
+
   /** Voxels drawn per state {occupied, free, unknown}. */
   counts() {
     const out = {};

@@ -39,6 +39,25 @@ test('algorithm parameters keep type, default, range, doc and unit', () => {
   assert.deepEqual(ok, { values: { K: 200, lambda: 0.25, reuse: false }, errors: [] });
 });
 
+test('stop reasons are explained in words, unknown ones left alone', () => {
+  assert.match(shapes.stopReasonText('time_budget'), /T_max/);
+  assert.match(shapes.stopReasonText('energy_budget'), /J_max/);
+  assert.equal(shapes.stopReasonText('something_new'), '');
+});
+
+test('plan results read the keys of tauex plan --json', () => {
+  const r = shapes.planResult({ found: true, status: 'solved', path: [[0, 0], [1, 1]], ista: 31.7, ed: 1.27, energy: 29.9,
+                                admissible: true, duration_s: 1.59, planning_time_s: 0.41, tree_size: 371, iterations: 500 });
+  assert.deepEqual(r, { found: true, status: 'solved', path: [[0, 0], [1, 1]], ista: 31.7, ed: 1.27, energy: 29.9,
+                        admissible: true, duration: 1.59, planningTime: 0.41, treeSize: 371, iterations: 500 });
+  const none = shapes.planResult({ found: false, status: 'no_path', path: [], ista: null, ed: null, energy: null });
+  assert.equal(none.found, false);
+  assert.equal(none.status, 'no_path');
+  assert.equal(none.energy, null);
+  assert.deepEqual(shapes.planRequest({ robot: 'arm6', scene: 'E1', start: [0], goal: [1], cost: 'ed', iterations: 300, seed: 2 }),
+                   { robot: 'arm6', scene: 'E1', start: [0], goal: [1], planner: 'rrt_star', cost: 'ed', iterations: 300, seed: 2 });
+});
+
 test('budget: positive numbers or empty', () => {
   assert.deepEqual(params.readBudget('50', ''), { budget: { energy_max: 50 }, errors: [] });
   assert.deepEqual(params.readBudget('-1', 'x').errors.map((e) => e.path), ['budget.energy_max', 'budget.time_max']);
