@@ -67,8 +67,12 @@ export class App {
   /** Replaces the view toggles with [{label, checked, onchange(bool)}]. */
   setToggles(list) {
     this.togglesEl.replaceChildren(...list.map((t) => {
-      const box = el('input', { type: 'checkbox', checked: t.checked, onchange: (e) => t.onchange(e.target.checked) });
+      const box = el('input', { type: 'checkbox', checked: t.checked, onchange: (e) => {
+        t.onchange(e.target.checked);
+        this.viewer.invalidate();
+      } });
       t.onchange(t.checked);
+      this.viewer.invalidate();
       return el('label', { 'data-toggle': t.label }, box, ` ${t.label}`);
     }));
   }

@@ -45,10 +45,11 @@ export class LiveRun {
     this.playback = new Playback();
     this.removeHook = v.onFrame((nowMs) => {
       const q = this.playback.at(nowMs / 1000);
-      if (q && q.length === this.k.dof()) {
-        this.arm.setPose(q);
-        this.frustum.setPose(q);
-      }
+      if (!q || q.length !== this.k.dof() || (this.shownQ && q.every((x, i) => x === this.shownQ[i]))) return false;
+      this.shownQ = q.slice();
+      this.arm.setPose(q);
+      this.frustum.setPose(q);
+      return true;
     });
     app.setToggles([
       { label: 'obstacles', checked: true, onchange: (c) => v.setObstaclesVisible(c) },
@@ -84,6 +85,7 @@ export class LiveRun {
       const map = await api.mapVoxels(this.run.id);
       this.voxels.reset(map.resolution);
       this.voxels.applyFrame(map.frame);
+      this.app.viewer.invalidate();
     } catch (e) {
       this.app.note('map', e.message, 'bad');
     }
@@ -157,10 +159,12 @@ export class LiveRun {
     switch (e.type) {
       case 'hello':
         this.voxels.reset(e.resolution);  // a snapshot follows
+        this.app.viewer.invalidate();
         this.app.note('stream', '');
         break;
       case 'resync':
         this.voxels.reset();
+        this.app.viewer.invalidate();
         this.app.note('stream', 'fell behind: rebuilding from a fresh snapshot');
         break;
       case 'snapshot':
@@ -206,6 +210,7 @@ export class LiveRun {
   onVoxels(frame) {
     this.voxelFrames = (this.voxelFrames || 0) + 1;
     this.voxels.applyFrame(frame);
+    this.app.viewer.invalidate();
     this.showProgress();
   }
 

@@ -89,6 +89,7 @@ export class PlanPanel {
                                       this.q[which][i] = Number(e.target.value);
                                       out.textContent = this.q[which][i].toFixed(2);
                                       this.arms[which].setPose(this.q[which]);
+                                      app.viewer.invalidate();
                                     } });
         return el('label', { class: 'slider' }, el('span', {}, j.name), input, out);
       }))));

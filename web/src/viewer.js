@@ -71,13 +71,29 @@ export class Viewer {
 
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
+    // Renders on demand: when invalidate() was called, a frame hook reported a change (any
+    // return value but false), the camera moved, or at least once a second as a safety net.
+    // Software WebGL (no GPU) then costs nothing while the picture stands still.
+    this.dirty = true;
+    this.lastRender = -Infinity;
+    this.frames = 0;
     const loop = (now) => {
-      for (const hook of this.frameHooks) hook(now);
-      this.controls.update();
-      this.renderer.render(this.scene, this.camera);
+      for (const hook of this.frameHooks) if (hook(now) !== false) this.dirty = true;
+      if (this.controls.update()) this.dirty = true;
+      if (this.dirty || now - this.lastRender > 1000) {
+        this.dirty = false;
+        this.lastRender = now;
+        ++this.frames;
+        this.renderer.render(this.scene, this.camera);
+      }
       this.raf = requestAnimationFrame(loop);
     };
     this.raf = requestAnimationFrame(loop);
+  }
+
+  /** Asks for a new frame (after changing anything drawn outside add/remove/showScene). */
+  invalidate() {
+    this.dirty = true;
   }
 
   /** World point → three.js coordinates (through the world group). */
@@ -91,6 +107,7 @@ export class Viewer {
     this.camera.position.copy(this.toThree(eye));
     this.controls.target.copy(this.toThree(target));
     this.controls.update();
+    this.invalidate();
   }
 
   resize() {
@@ -98,6 +115,7 @@ export class Viewer {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.invalidate();
   }
 
   /** Adds a callback run before each frame with the rAF time [ms]; returns its remover. */
@@ -109,12 +127,14 @@ export class Viewer {
   /** Adds an object to the world (z-up) group. */
   add(object) {
     this.world.add(object);
+    this.invalidate();
     return object;
   }
 
   remove(object) {
     if (!object) return;
     this.world.remove(object);
+    this.invalidate();
     object.traverse((o) => {
       if (o.geometry) o.geometry.dispose();
     });
@@ -125,6 +145,7 @@ export class Viewer {
    * (needs the robot for its default radius) and the coverage goal if any.
    */
   showScene(scene, robot) {
+    this.invalidate();
     this.world.remove(this.sceneGroup);
     this.sceneGroup = new THREE.Group();
     this.world.add(this.sceneGroup);
@@ -170,6 +191,7 @@ export class Viewer {
 
   setObstaclesVisible(v) {
     if (this.obstacles) this.obstacles.visible = v;
+    this.invalidate();
   }
 }
 
