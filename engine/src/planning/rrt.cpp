@@ -19,6 +19,8 @@ void TreePlanner::resetTree(const VecX& root) {
   }
   nn_->add(root);
   goal_nodes_.clear();
+  terms_.clear();
+  if (track_terms_) terms_.push_back(cost_->endpointTerm(root));
 }
 
 int TreePlanner::addNode(const VecX& q, int parent, double edge_cost) {
@@ -26,6 +28,7 @@ int TreePlanner::addNode(const VecX& q, int parent, double edge_cost) {
   const std::size_t k = nn_->add(q);
   assert(k == static_cast<std::size_t>(i));
   (void)k;
+  if (track_terms_) terms_.push_back(cost_->endpointTerm(q));
   return i;
 }
 
@@ -115,6 +118,7 @@ RrtStar::RrtStar(std::shared_ptr<const ValidityChecker> checker,
   const double measure = (upper_ - lower_).prod();
   gamma_ = settings_.rewire_factor *
            std::pow(2.0 * (1.0 + 1.0 / d) * (measure / unitBallVolume(dimension())), 1.0 / d);
+  track_terms_ = cost_->hasEndpointTerm() && !cost_->symmetric();
 }
 
 double RrtStar::neighborhoodRadius(std::size_t n) const {
@@ -129,53 +133,88 @@ int RrtStar::extend(const VecX& sample) {
   if ((q_new - tree_.node(near).q).squaredNorm() < 1e-24) return -1;
   if (!checker_->isMotionValid(tree_.node(near).q, q_new)) return -1;
 
-  // Parent choice: least cost(nbr) + c(nbr → new) over neighbours with a valid motion. The
-  // nearest node is always a candidate and its motion is known valid.
+  // Parent choice: least cost(nbr) + c(nbr → new) over neighbours with a valid motion (ties:
+  // lower node index). The nearest node is always a candidate and its motion is known valid.
+  // Candidates are costed in the order of their lower bounds cost(nbr) + h(nbr) ≤ total, and
+  // only while a bound does not exceed the best total not known to be invalid; motions are
+  // checked lazily, best total first.
   nn_->withinRadius(q_new, neighborhoodRadius(tree_.size() + 1), nbrs_);
   candidates_.clear();
   bool near_seen = false;
+  const auto add_candidate = [&](int i, int valid) {
+    const double bound = tree_.node(i).cost + nodeTerm(i);
+    candidates_.push_back({i, 0.0, 0.0, valid, bound, false});
+  };
   for (const auto& [idx, dist] : nbrs_) {
     const int i = static_cast<int>(idx);
-    const double c = cost_->edgeCost(tree_.node(i).q, q_new);
     const bool is_near = i == near;
     near_seen = near_seen || is_near;
-    candidates_.push_back({i, c, tree_.node(i).cost + c, is_near ? 1 : -1});
+    add_candidate(i, is_near ? 1 : -1);
   }
-  if (!near_seen) {
-    const double c = cost_->edgeCost(tree_.node(near).q, q_new);
-    candidates_.push_back({near, c, tree_.node(near).cost + c, 1});
-  }
-  std::vector<std::size_t> order(candidates_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return candidates_[a].total < candidates_[b].total ||
-           (candidates_[a].total == candidates_[b].total &&
+  if (!near_seen) add_candidate(near, 1);
+  const auto cost_candidate = [&](Candidate& cand) {
+    const TreeNode& t = tree_.node(cand.node);
+    cand.edge_cost = track_terms_ ? cost_->edgeCostFromTerm(t.q, nodeTerm(cand.node), q_new)
+                                  : cost_->edgeCost(t.q, q_new);
+    cand.total = t.cost + cand.edge_cost;
+    cand.costed = true;
+  };
+  order_.resize(candidates_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return candidates_[a].bound < candidates_[b].bound ||
+           (candidates_[a].bound == candidates_[b].bound &&
             candidates_[a].node < candidates_[b].node);
   });
+  std::size_t next = 0;  // candidates order_[0, next) are costed
   const Candidate* parent = nullptr;
-  for (std::size_t k : order) {
-    Candidate& cand = candidates_[k];
-    if (cand.valid < 0)
-      cand.valid = checker_->isMotionValid(tree_.node(cand.node).q, q_new) ? 1 : 0;
-    if (cand.valid == 1) {
-      parent = &cand;
-      break;
+  while (parent == nullptr) {
+    Candidate* best = nullptr;
+    for (std::size_t k = 0; k < next; ++k) {
+      Candidate& cand = candidates_[order_[k]];
+      if (cand.valid == 0) continue;
+      if (best == nullptr || cand.total < best->total ||
+          (cand.total == best->total && cand.node < best->node)) {
+        best = &cand;
+      }
     }
+    if (next < order_.size() &&
+        (best == nullptr || candidates_[order_[next]].bound <= best->total)) {
+      cost_candidate(candidates_[order_[next++]]);
+      continue;
+    }
+    assert(best != nullptr);  // the nearest node is valid
+    // Every candidate not yet costed has total ≥ bound > best->total.
+    if (best->valid < 0) {
+      best->valid = checker_->isMotionValid(tree_.node(best->node).q, q_new) ? 1 : 0;
+    }
+    if (best->valid == 1) parent = best;
   }
-  assert(parent != nullptr);  // the nearest node is valid
   const int parent_node = parent->node;
   const int n = addNode(q_new, parent_node, parent->edge_cost);
 
   // Rewiring: a neighbour moves under the new node if cost(new) + c(new → nbr) is lower.
   const bool symmetric = cost_->symmetric();
+  const bool has_term = cost_->hasEndpointTerm();
+  const double cost_new = tree_.node(n).cost;
+  const double term_new = nodeTerm(n);
   for (Candidate& cand : candidates_) {
     if (cand.node == parent_node) continue;
     const TreeNode& nbr = tree_.node(cand.node);
-    // Edge costs are non-negative, so a neighbour that is no dearer than the new node cannot
-    // improve through it: skip the (possibly expensive) cost evaluation.
-    if (tree_.node(n).cost >= nbr.cost) continue;
-    const double c = symmetric ? cand.edge_cost : cost_->edgeCost(q_new, nbr.q);
-    const double through_new = tree_.node(n).cost + c;
+    // c(new → nbr) ≥ h(new) ≥ 0, so a neighbour no dearer than cost(new) + h(new) cannot
+    // improve through the new node: skip the (possibly expensive) cost evaluation.
+    if (cost_new + term_new >= nbr.cost) continue;
+    double c = 0.0;
+    if (cand.costed && symmetric) {
+      c = cand.edge_cost;
+    } else if (cand.costed && has_term) {
+      c = cand.edge_cost + term_new - nodeTerm(cand.node);
+    } else if (track_terms_) {
+      c = cost_->edgeCostFromTerm(q_new, term_new, nbr.q);
+    } else {
+      c = cost_->edgeCost(q_new, nbr.q);
+    }
+    const double through_new = cost_new + c;
     if (!(through_new < nbr.cost - 1e-12 * std::max(1.0, std::abs(nbr.cost)))) continue;
     if (cand.valid < 0) cand.valid = checker_->isMotionValid(q_new, nbr.q) ? 1 : 0;
     if (cand.valid == 1) tree_.reparent(cand.node, n, c);

@@ -79,6 +79,41 @@ TEST_F(IstaTest, PathCostIsAdditive) {
   EXPECT_NEAR(pathCost(ista_, head) + pathCost(ista_, tail), pathCost(ista_, path), 1e-12 * sum);
 }
 
+TEST_F(IstaTest, EndpointTermGivesTheReverseEdgeFromTheForwardOne) {
+  ASSERT_TRUE(ista_.hasEndpointTerm());
+  Rng rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const VecX a = randomConfiguration(rng), b = randomConfiguration(rng);
+    const double h_a = ista_.endpointTerm(a), h_b = ista_.endpointTerm(b);
+    EXPECT_NEAR(h_a, 0.1 * rnea_.gravity(a).squaredNorm(), 1e-12 * (1.0 + h_a));
+    const double forward = ista_.edgeCost(a, b), reverse = ista_.edgeCost(b, a);
+    // c(b→a) = c(a→b) + h(b) − h(a), against the direct evaluation.
+    EXPECT_NEAR(forward + h_b - h_a, reverse, 1e-9 * reverse);
+    // h(a) is a lower bound of every edge leaving a.
+    EXPECT_LE(h_a, forward);
+    // Supplying h(a) gives the same edge cost with one inverse-dynamics call fewer.
+    EXPECT_NEAR(ista_.edgeCostFromTerm(a, h_a, b), forward, 1e-14 * forward);
+    EXPECT_NEAR(ista_.edgeCostFromTerm(b, h_b, a), reverse, 1e-14 * reverse);
+  }
+  // Also for short edges and other sample counts, including m = 2 (the edge is h(a) alone).
+  for (int m : {2, 3, 7}) {
+    IstaOptions options;
+    options.samples = m;
+    options.dt = 0.05;
+    const IstaCost c(model_, options);
+    for (int trial = 0; trial < 20; ++trial) {
+      const VecX a = randomConfiguration(rng);
+      const VecX b = a + 0.01 * (randomConfiguration(rng) - a);
+      const double h_a = c.endpointTerm(a), h_b = c.endpointTerm(b);
+      EXPECT_NEAR(c.edgeCost(a, b) + h_b - h_a, c.edgeCost(b, a), 1e-9 * c.edgeCost(b, a));
+      EXPECT_NEAR(c.edgeCostFromTerm(a, h_a, b), c.edgeCost(a, b), 1e-14 * c.edgeCost(a, b));
+      if (m == 2) {
+        EXPECT_NEAR(c.edgeCost(a, b), h_a, 1e-14 * h_a);
+      }
+    }
+  }
+}
+
 TEST_F(IstaTest, BadOptionsAreRejected) {
   IstaOptions options;
   options.samples = 1;

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "tauex/core/random.hpp"
+#include "tauex/cost/factory.hpp"
+#include "tauex/cost/ista.hpp"
 #include "tauex/io/robot_io.hpp"
 #include "tauex/io/scene_io.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
@@ -45,6 +47,40 @@ class ClimbCost final : public cost::EdgeCost {
   }
   bool symmetric() const override { return false; }
 };
+
+// An asymmetric cost with an endpoint term h(a) = 0.05 (1.5 + a[1]): c(a→b) = |b − a| + h(a),
+// so c(b→a) = c(a→b) + h(b) − h(a), as ISTA with h = Δt|g|². With `expose` false the planner
+// is not told about h and evaluates every edge directly.
+class HoldCost final : public cost::EdgeCost {
+ public:
+  explicit HoldCost(bool expose) : expose_(expose) {}
+  std::string name() const override { return "hold"; }
+  double edgeCost(const VecX& a, const VecX& b) const override {
+    ++evaluations_;
+    return (b - a).norm() + hold(a);
+  }
+  bool symmetric() const override { return false; }
+  bool hasEndpointTerm() const override { return expose_; }
+  double endpointTerm(const VecX& q) const override { return expose_ ? hold(q) : 0.0; }
+  long evaluations() const { return evaluations_; }
+
+ private:
+  static double hold(const VecX& q) { return 0.05 * (1.5 + q[1]); }
+  bool expose_;
+  mutable long evaluations_ = 0;
+};
+
+// Same parents everywhere, cumulative costs equal up to rounding.
+void expectSameTree(const SearchTree& a, const SearchTree& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const TreeNode& x = a.node(static_cast<int>(i));
+    const TreeNode& y = b.node(static_cast<int>(i));
+    EXPECT_EQ(x.q, y.q) << "node " << i;
+    EXPECT_EQ(x.parent, y.parent) << "node " << i;
+    EXPECT_NEAR(x.cost, y.cost, 1e-9 * std::max(1.0, std::abs(y.cost))) << "node " << i;
+  }
+}
 
 PlannerSettings settings2d(long long iterations) {
   PlannerSettings s;
@@ -119,6 +155,26 @@ TEST(RrtStarTest, AsymmetricCostKeepsTreeConsistentAfterRewiring) {
   });
   ASSERT_NE(first, best.end());
   EXPECT_LT(best.back(), *first);
+}
+
+TEST(RrtStarTest, EndpointTermShortcutsGrowTheSameTreeAsDirectEvaluation) {
+  auto checker = std::make_shared<WallChecker>(0.3, false);
+  auto direct = std::make_shared<HoldCost>(false);
+  auto shortcut = std::make_shared<HoldCost>(true);
+  const PlannerSettings s = settings2d(1500);
+  RrtStar a(checker, direct, VecX::Constant(2, -1), VecX::Constant(2, 1), s);
+  RrtStar b(checker, shortcut, VecX::Constant(2, -1), VecX::Constant(2, 1), s);
+  Rng rng_a(11), rng_b(11);
+  const Eigen::Vector2d start(-0.8, -0.8), goal(0.8, 0.8);
+  const PlanResult ra = a.solve(start, goal, rng_a);
+  const PlanResult rb = b.solve(start, goal, rng_b);
+  ASSERT_EQ(ra.status, PlanStatus::kSolved);
+  ASSERT_EQ(rb.status, PlanStatus::kSolved);
+  expectSameTree(a.tree(), b.tree());
+  EXPECT_NEAR(ra.cost, rb.cost, 1e-9 * ra.cost);
+  expectConsistentTree(b.tree(), *direct, s.step);
+  // Reverse edges come from the forward ones: fewer evaluations.
+  EXPECT_LT(shortcut->evaluations(), direct->evaluations());
 }
 
 TEST(RrtStarTest, ImpossibleGoalReturnsNoPathAtTheIterationLimit) {
@@ -234,6 +290,44 @@ TEST_F(ArmPlanningTest, BestCostNeverIncreasesAndPathIsFreeAtFinerResolution) {
   EXPECT_LE((r.path.back() - goal_).norm(), 0.2);
   for (std::size_t i = 1; i < r.path.size(); ++i) {
     EXPECT_TRUE(fine.isMotionValid(r.path[i - 1], r.path[i])) << "edge " << i;
+  }
+}
+
+// ISTA with its endpoint term hidden: the planner evaluates every edge directly, both ways.
+class DirectIsta final : public cost::EdgeCost {
+ public:
+  explicit DirectIsta(std::shared_ptr<const cost::IstaCost> ista) : ista_(std::move(ista)) {}
+  std::string name() const override { return "ista_direct"; }
+  double edgeCost(const VecX& a, const VecX& b) const override { return ista_->edgeCost(a, b); }
+  bool symmetric() const override { return false; }
+  bool hasEndpointTerm() const override { return false; }
+
+ private:
+  std::shared_ptr<const cost::IstaCost> ista_;
+};
+
+TEST_F(ArmPlanningTest, TauRrtStarWithEndpointTermsMatchesDirectEvaluation) {
+  auto ista = std::make_shared<const cost::IstaCost>(model_);
+  auto direct = std::make_shared<const DirectIsta>(ista);
+  PlannerSettings s;
+  s.iterations = 800;
+  for (std::uint64_t seed : {1u, 2u}) {
+    RrtStar a(checker_, direct, model_->lowerLimits(), model_->upperLimits(), s);
+    RrtStar b(checker_, ista, model_->lowerLimits(), model_->upperLimits(), s);
+    Rng rng_a(seed), rng_b(seed);
+    const PlanResult ra = a.solve(start_, goal_, rng_a);
+    const PlanResult rb = b.solve(start_, goal_, rng_b);
+    ASSERT_EQ(ra.status, rb.status);
+    expectSameTree(a.tree(), b.tree());
+    // Every edge cost of the shortcut tree equals the direct evaluation of ISTA.
+    for (std::size_t i = 1; i < b.tree().size(); ++i) {
+      const TreeNode& n = b.tree().node(static_cast<int>(i));
+      const double c = ista->edgeCost(b.tree().node(n.parent).q, n.q);
+      EXPECT_NEAR(n.edge_cost, c, 1e-9 * c) << "node " << i;
+    }
+    if (rb.found()) {
+      EXPECT_NEAR(rb.cost, cost::pathCost(*ista, rb.path), 1e-9 * rb.cost);
+    }
   }
 }
 

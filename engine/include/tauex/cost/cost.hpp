@@ -26,6 +26,27 @@ class EdgeCost {
 
   /// The cost of the empty path, ĉ₀ (0 by default; eq. 5.14 uses a small ε > 0).
   virtual double initialCost() const { return 0.0; }
+
+  /// Whether the cost has an endpoint term h (see endpointTerm) with
+  ///   c(b → a) = c(a → b) + h(b) − h(a)   and   0 ≤ h(a) ≤ c(a → b)   for all a, b,
+  /// so that a planner caching h per node obtains reverse edge costs from forward ones and a
+  /// lower bound on every edge leaving a node. Symmetric costs have one (h = 0); ISTA has
+  /// h(q) = Δt·|g(q)|² (its first torque sample is the gravity hold at the start).
+  virtual bool hasEndpointTerm() const { return symmetric(); }
+
+  /// h(q) of hasEndpointTerm() in the cost's units (0 by default; meaningful only when
+  /// hasEndpointTerm()). \param q planning configuration [rad].
+  virtual double endpointTerm(const VecX& q) const {
+    (void)q;
+    return 0.0;
+  }
+
+  /// edgeCost(from, to) when h(from) = endpointTerm(from) is already known; implementations may
+  /// use it to save work and return the same value up to rounding. Default: edgeCost(from, to).
+  virtual double edgeCostFromTerm(const VecX& from, double from_term, const VecX& to) const {
+    (void)from_term;
+    return edgeCost(from, to);
+  }
 };
 
 /// Euclidean distance in joint space, |to − from| [rad]: the "d" of d-RRT*.

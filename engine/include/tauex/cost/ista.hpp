@@ -2,10 +2,12 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tauex/cost/cost.hpp"
 #include "tauex/robot/rnea.hpp"
 #include "tauex/robot/robot_model.hpp"
+#include "tauex/trajectory/quintic.hpp"
 
 namespace tauex::cost {
 
@@ -31,14 +33,26 @@ class IstaCost final : public EdgeCost {
   double edgeCost(const VecX& from, const VecX& to) const override;
   bool symmetric() const override { return false; }
   double initialCost() const override { return options_.epsilon; }
+  bool hasEndpointTerm() const override { return true; }
+  /// h(q) = Δt·|g(q)|² [N²·m²·s]: Ĵ(b→a) = Ĵ(a→b) + h(b) − h(a) exactly (the reverse quintic
+  /// visits the same states with q̇ negated, which leaves τ unchanged, one sample later), and
+  /// Ĵ(a→b) ≥ h(a) (the i = 0 term). \param q size dof() [rad] (asserted).
+  double endpointTerm(const VecX& q) const override;
+  /// Ĵ(from→to) = from_term + the samples i = 1 … m−2 (one inverse-dynamics call fewer).
+  double edgeCostFromTerm(const VecX& from, double from_term, const VecX& to) const override;
 
   const IstaOptions& options() const { return options_; }
   const robot::RobotModel& model() const { return *model_; }
 
  private:
   std::shared_ptr<const robot::RobotModel> model_;
+  // Σ_{i=first}^{m−2} τ(t_i)ᵀτ(t_i) Δt along the quintic from → to.
+  double sampleSum(const VecX& from, const VecX& to, int first, double initial) const;
+
   robot::Rnea rnea_;
   IstaOptions options_;
+  // Per sample i: q = from + p·Δq, q̇ = dp·Δq, q̈ = ddp·Δq (dp, ddp already divided by t_f, t_f²).
+  std::vector<trajectory::QuinticBlend> blends_;
 };
 
 }  // namespace tauex::cost

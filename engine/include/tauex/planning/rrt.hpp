@@ -50,9 +50,19 @@ class TreePlanner : public Planner {
   /// Adds a node to the tree and the nearest-neighbour index.
   int addNode(const VecX& q, int parent, double edge_cost);
 
+  /// h(q) of the cost (EdgeCost::endpointTerm) for node i, if terms are tracked, else 0.
+  double nodeTerm(int i) const {
+    return terms_.empty() ? 0.0 : terms_[static_cast<std::size_t>(i)];
+  }
+
   SearchTree tree_;
   std::unique_ptr<NearestNeighbors> nn_;
   std::vector<int> goal_nodes_;
+  /// Set by planners that use the cost's endpoint term: then resetTree/addNode cache h per node.
+  bool track_terms_ = false;
+
+ private:
+  std::vector<double> terms_;
 };
 
 /// RRT (LaValle): each new node joins the nearest tree node; stops at the first path.
@@ -72,8 +82,12 @@ class Rrt final : public TreePlanner {
 /// collision-free neighbours (costs sorted first, motions checked lazily in that order); a
 /// neighbour is rewired through the new node when cost(new) + c(new→nbr) is lower — the two
 /// directions differ for asymmetric costs such as ISTA — and the change of cost is carried to all
-/// its descendants. Edge costs must be non-negative (ED, ISTA and the true energy are): rewiring
-/// skips neighbours no dearer than the new node without costing the edge. With ISTA this is
+/// its descendants. Edge costs must be non-negative (ED, ISTA and the true energy are). Exact
+/// shortcuts that leave the result unchanged (up to rounding): with a cost that has an endpoint
+/// term h (EdgeCost::hasEndpointTerm: ED, ISTA), h is cached per node, c(nbr→new) is costed
+/// only for neighbours whose lower bound cost(nbr) + h(nbr) does not exceed the best valid
+/// candidate so far, rewiring skips neighbours with cost(nbr) ≤ cost(new) + h(new), and
+/// c(new→nbr) = c(nbr→new) + h(new) − h(nbr) without a second evaluation. With ISTA this is
 /// τ-RRT*, with ED d-RRT*.
 class RrtStar final : public TreePlanner {
  public:
@@ -99,8 +113,11 @@ class RrtStar final : public TreePlanner {
     double edge_cost;  // c(nbr → new)
     double total;      // cost(nbr) + c(nbr → new)
     int valid;         // -1 unknown, 0 invalid, 1 valid motion
+    double bound;      // lower bound of total: cost(nbr) + h(nbr)
+    bool costed;       // whether edge_cost and total are computed
   };
   std::vector<Candidate> candidates_;
+  std::vector<std::size_t> order_;
 };
 
 }  // namespace tauex::planning
