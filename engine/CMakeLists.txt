@@ -85,4 +85,5 @@ tauex_add_module(exploration
 tauex_add_module(experiments
   SOURCES src/experiments/statistics.cpp src/experiments/svg_plot.cpp
           src/experiments/protocols.cpp src/experiments/illustrations.cpp
-  DEPENDS tauex::planning tauex::cost)
+          src/experiments/exploration_study.cpp src/experiments/exploration_study_results.cpp
+  DEPENDS tauex::planning tauex::cost tauex::exploration)

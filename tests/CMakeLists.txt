@@ -95,6 +95,10 @@ tauex_add_unit_test(experiments_test
           unit/experiments/protocols_test.cpp unit/experiments/illustrations_test.cpp
   LIBS tauex::experiments tauex::io)
 
+tauex_add_unit_test(exploration_study_test
+  SOURCES unit/experiments/exploration_study_test.cpp
+  LIBS tauex::experiments tauex::io)
+
 tauex_add_unit_test(coverage_planner_test
   SOURCES unit/coverage/goal_region_test.cpp unit/coverage/coverage_planner_test.cpp
   LIBS tauex::coverage tauex::io)

@@ -1,0 +1,505 @@
+#include "tauex/experiments/exploration_study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "tauex/core/error.hpp"
+#include "tauex/experiments/protocols.hpp"
+
+namespace tauex::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> splitOn(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, separator)) parts.push_back(part);
+  if (!text.empty() && text.back() == separator) parts.emplace_back();
+  return parts;
+}
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+double parseReal(const std::string& item, const std::string& where) {
+  const std::string s = trimmed(item);
+  char* end = nullptr;
+  const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+  TAUEX_CHECK(!s.empty() && end == s.c_str() + s.size() && std::isfinite(v),
+              ErrorCode::kInvalidArgument, where, "'" + item + "' is not a finite number");
+  return v;
+}
+
+std::uint64_t parseSeed(const std::string& item, const std::string& where) {
+  const std::string s = trimmed(item);
+  const bool digits = !s.empty() && s.size() <= 19 && std::all_of(s.begin(), s.end(), [](char c) {
+    return c >= '0' && c <= '9';
+  });
+  TAUEX_CHECK(digits, ErrorCode::kInvalidArgument, where,
+              "'" + item + "' is not a non-negative integer seed");
+  return std::stoull(s);
+}
+
+/// 17 significant digits: reading the text back gives the same double.
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+void writeFileAtomically(const fs::path& path, const std::string& text) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, path.parent_path().string(),
+              "cannot create directory: " + ec.message());
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, tmp.string(), "cannot write");
+    out << text;
+    out.flush();
+    TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, tmp.string(), "write failed");
+  }
+  fs::rename(tmp, path, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, path.string(), "cannot rename into place: " + ec.message());
+}
+
+std::string traceText(const StudyRunTrace& t) {
+  std::ostringstream os;
+  os << "# tauex exploration study run\n"
+     << "# algorithm," << t.key.algorithm << "\n"
+     << "# scene," << t.key.scene << "\n"
+     << "# seed," << t.key.seed << "\n"
+     << "# config," << t.config << "\n"
+     << "# stop_reason," << t.stop_reason << "\n"
+     << "# steps," << t.steps << "\n"
+     << "# energy," << exact(t.energy) << "\n"
+     << "# energy_max," << exact(t.energy_max) << "\n"
+     << "# time_s," << exact(t.time_s) << "\n"
+     << "# explored," << exact(t.explored) << "\n"
+     << "# wall_time_s," << exact(t.wall_time_s) << "\n"
+     << "energy,explored,t,step\n";
+  for (const auto& p : t.points) {
+    os << exact(p.energy) << ',' << exact(p.explored) << ',' << exact(p.t) << ',' << p.step << '\n';
+  }
+  return os.str();
+}
+
+/// Collects the sensings and the end of one run.
+class TraceSink : public EventSink {
+ public:
+  explicit TraceSink(StudyRunTrace& trace) : trace_(trace) {}
+  void onEvent(const Event& event) override {
+    if (const auto* s = std::get_if<ScanApplied>(&event)) {
+      trace_.points.push_back({s->energy, s->volumes.explored, s->t, s->step});
+    }
+  }
+
+ private:
+  StudyRunTrace& trace_;
+};
+
+bool sameTraceApartFromTiming(StudyRunTrace a, StudyRunTrace b) {
+  a.wall_time_s = b.wall_time_s = 0.0;
+  return traceText(a) == traceText(b);
+}
+
+}  // namespace
+
+bool ExplorationStudyDefinition::operator==(const ExplorationStudyDefinition& o) const {
+  return algorithms == o.algorithms && scenes == o.scenes && seeds == o.seeds &&
+         budgets == o.budgets && energy_unit == o.energy_unit && params == o.params;
+}
+
+std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& where) {
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const std::string& item : splitOn(text, ',')) {
+    const auto dash = item.find('-');
+    std::uint64_t lo = 0, hi = 0;
+    if (dash == std::string::npos) {
+      lo = hi = parseSeed(item, where);
+    } else {
+      lo = parseSeed(item.substr(0, dash), where);
+      hi = parseSeed(item.substr(dash + 1), where);
+      TAUEX_CHECK(lo <= hi, ErrorCode::kInvalidArgument, where,
+                  "range '" + item + "' runs backwards");
+      TAUEX_CHECK(hi - lo < 100000, ErrorCode::kInvalidArgument, where,
+                  "range '" + item + "' has more than 100000 seeds");
+    }
+    for (std::uint64_t s = lo;; ++s) {
+      TAUEX_CHECK(seen.insert(s).second, ErrorCode::kInvalidArgument, where,
+                  "seed " + std::to_string(s) + " is given twice");
+      seeds.push_back(s);
+      if (s == hi) break;
+    }
+  }
+  TAUEX_CHECK(!seeds.empty(), ErrorCode::kInvalidArgument, where, "needs at least one seed");
+  return seeds;
+}
+
+std::vector<double> parseBudgetList(const std::string& text, const std::string& where) {
+  std::vector<double> budgets;
+  if (text.find(':') != std::string::npos) {
+    const std::vector<std::string> parts = splitOn(text, ':');
+    TAUEX_CHECK(parts.size() == 3, ErrorCode::kInvalidArgument, where,
+                "'" + text + "' is not START:STOP:STEP");
+    const double start = parseReal(parts[0], where), stop = parseReal(parts[1], where),
+                 step = parseReal(parts[2], where);
+    TAUEX_CHECK(start >= 0, ErrorCode::kInvalidArgument, where, "budgets must be >= 0");
+    TAUEX_CHECK(step > 0, ErrorCode::kInvalidArgument, where, "STEP must be positive");
+    TAUEX_CHECK(stop >= start, ErrorCode::kInvalidArgument, where, "STOP is below START");
+    const double count = std::floor((stop - start) / step + 1e-9) + 1;
+    TAUEX_CHECK(count <= 10000, ErrorCode::kInvalidArgument, where,
+                "more than 10000 budgets in the grid");
+    for (long i = 0; i < static_cast<long>(count); ++i) {
+      // Grid points by multiplication, not accumulation, so "0:10:0.1" ends at 10 exactly.
+      const double v = start + step * static_cast<double>(i);
+      budgets.push_back(std::abs(v - stop) < 1e-9 * std::max(1.0, stop) ? stop : v);
+    }
+    return budgets;
+  }
+  for (const std::string& item : splitOn(text, ',')) {
+    const double v = parseReal(item, where);
+    TAUEX_CHECK(v >= 0, ErrorCode::kInvalidArgument, where, "budgets must be >= 0");
+    TAUEX_CHECK(budgets.empty() || v > budgets.back(), ErrorCode::kInvalidArgument, where,
+                "budgets must be strictly increasing");
+    budgets.push_back(v);
+  }
+  TAUEX_CHECK(!budgets.empty(), ErrorCode::kInvalidArgument, where, "needs at least one budget");
+  return budgets;
+}
+
+StudyShard parseShard(const std::string& text, const std::string& where) {
+  const auto slash = text.find('/');
+  TAUEX_CHECK(slash != std::string::npos, ErrorCode::kInvalidArgument, where,
+              "'" + text + "' is not I/N");
+  const std::uint64_t i = parseSeed(text.substr(0, slash), where);
+  const std::uint64_t n = parseSeed(text.substr(slash + 1), where);
+  TAUEX_CHECK(n >= 1 && n <= 100000, ErrorCode::kInvalidArgument, where,
+              "N must be in [1, 100000]");
+  TAUEX_CHECK(i < n, ErrorCode::kInvalidArgument, where, "I must be in [0, N)");
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
+std::vector<std::pair<std::string, double>> parseParamOverrides(const std::string& text,
+                                                                const std::string& where) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& item : splitOn(text, ',')) {
+    const auto eq = item.find('=');
+    TAUEX_CHECK(eq != std::string::npos && eq > 0, ErrorCode::kInvalidArgument, where,
+                "'" + item + "' is not name=value");
+    const std::string name = trimmed(item.substr(0, eq));
+    for (const auto& p : out) {
+      TAUEX_CHECK(p.first != name, ErrorCode::kInvalidArgument, where,
+                  "parameter '" + name + "' is given twice");
+    }
+    out.emplace_back(name, parseReal(item.substr(eq + 1), where + " " + name));
+  }
+  return out;
+}
+
+void validateStudy(const ExplorationStudyDefinition& d,
+                   const std::vector<AlgorithmInfo>& available) {
+  TAUEX_CHECK(!d.algorithms.empty(), ErrorCode::kInvalidArgument, "algorithms",
+              "needs at least one algorithm");
+  std::set<std::string> names;
+  for (const auto& a : d.algorithms) {
+    findAlgorithm(available, a, "exploration");
+    TAUEX_CHECK(names.insert(a).second, ErrorCode::kInvalidArgument, "algorithms",
+                "'" + a + "' is given twice");
+  }
+  TAUEX_CHECK(!d.scenes.empty(), ErrorCode::kInvalidArgument, "scenes", "needs at least one scene");
+  std::set<std::string> scenes(d.scenes.begin(), d.scenes.end());
+  TAUEX_CHECK(scenes.size() == d.scenes.size(), ErrorCode::kInvalidArgument, "scenes",
+              "a scene is given twice");
+  for (const auto& s : d.scenes) {
+    const bool plain = !s.empty() && s.find('/') == std::string::npos && s != "." && s != "..";
+    TAUEX_CHECK(plain, ErrorCode::kInvalidArgument, "scenes", "'" + s + "' is not a scene name");
+  }
+  TAUEX_CHECK(!d.seeds.empty(), ErrorCode::kInvalidArgument, "seeds", "needs at least one seed");
+  std::set<std::uint64_t> seeds(d.seeds.begin(), d.seeds.end());
+  TAUEX_CHECK(seeds.size() == d.seeds.size(), ErrorCode::kInvalidArgument, "seeds",
+              "a seed is given twice");
+  TAUEX_CHECK(!d.budgets.empty(), ErrorCode::kInvalidArgument, "budgets",
+              "needs at least one budget");
+  for (std::size_t i = 0; i < d.budgets.size(); ++i) {
+    TAUEX_CHECK(std::isfinite(d.budgets[i]) && d.budgets[i] >= 0, ErrorCode::kInvalidArgument,
+                "budgets", "budgets must be finite and >= 0");
+    TAUEX_CHECK(i == 0 || d.budgets[i] > d.budgets[i - 1], ErrorCode::kInvalidArgument, "budgets",
+                "budgets must be strictly increasing");
+  }
+  TAUEX_CHECK(std::isfinite(d.energy_unit) && d.energy_unit > 0, ErrorCode::kInvalidArgument,
+              "energy_unit", "must be a positive number of N²·m²·s");
+  for (const auto& [name, value] : d.params) {
+    bool declared = false;
+    for (const auto& a : d.algorithms) {
+      ParamSet p(findAlgorithm(available, a, "exploration").params);
+      if (!p.has(name)) continue;
+      declared = true;
+      p.setNumber(name, value, "params");  // range and type check
+    }
+    TAUEX_CHECK(declared, ErrorCode::kInvalidParameter, "params." + name,
+                "no algorithm of the study declares this parameter");
+  }
+}
+
+std::vector<StudyRunKey> studyRuns(const ExplorationStudyDefinition& d) {
+  std::vector<StudyRunKey> runs;
+  for (const auto& a : d.algorithms) {
+    for (const auto& s : d.scenes) {
+      for (const auto seed : d.seeds) runs.push_back({a, s, seed});
+    }
+  }
+  return runs;
+}
+
+std::vector<StudyRunKey> shardRuns(const ExplorationStudyDefinition& d, const StudyShard& shard) {
+  TAUEX_CHECK(shard.count >= 1 && shard.index >= 0 && shard.index < shard.count,
+              ErrorCode::kInvalidArgument, "shard", "needs 0 <= I < N");
+  const std::vector<StudyRunKey> all = studyRuns(d);
+  std::vector<StudyRunKey> mine;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(shard.count)) == shard.index) {
+      mine.push_back(all[i]);
+    }
+  }
+  return mine;
+}
+
+exploration::RunRequest studyRequest(const ExplorationStudyDefinition& d,
+                                     const std::vector<AlgorithmInfo>& available,
+                                     const StudyRunKey& key, const std::string& robot) {
+  exploration::RunRequest r;
+  r.kind = "exploration";
+  r.robot = robot;
+  r.scene = key.scene;
+  r.algorithm = key.algorithm;
+  r.params = ParamSet(findAlgorithm(available, key.algorithm, "exploration").params);
+  for (const auto& [name, value] : d.params) {
+    if (r.params.has(name)) r.params.setNumber(name, value, "params");
+  }
+  r.budget.energy_max = d.budgets.back() * d.energy_unit;
+  r.seed = key.seed;
+  r.label = "study " + key.algorithm + " " + key.scene + " " + std::to_string(key.seed);
+  return r;
+}
+
+std::string requestFingerprint(const exploration::RunRequest& r) {
+  std::ostringstream os;
+  os << "robot=" << r.robot << ";scene=" << r.scene << ";algorithm=" << r.algorithm
+     << ";seed=" << r.seed << ";energy_max=" << exact(r.budget.energy_max)
+     << ";time_max=" << exact(r.budget.time_max);
+  for (const auto& spec : r.params.specs()) {
+    os << ';' << spec.name << '=';
+    switch (spec.type) {
+      case ParamType::kString: os << r.params.getString(spec.name); break;
+      case ParamType::kBool: os << (r.params.getBool(spec.name) ? "true" : "false"); break;
+      default: os << exact(r.params.getDouble(spec.name));
+    }
+  }
+  return os.str();
+}
+
+std::string runFilePath(const std::string& dir, const StudyRunKey& key) {
+  return (fs::path(dir) / "runs" / key.algorithm / key.scene / (std::to_string(key.seed) + ".csv"))
+      .string();
+}
+
+void writeRunTrace(const std::string& path, const StudyRunTrace& trace) {
+  writeFileAtomically(path, traceText(trace));
+}
+
+StudyRunTrace readRunTrace(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  TAUEX_CHECK(static_cast<bool>(in), ErrorCode::kIoError, path, "cannot read");
+  StudyRunTrace t;
+  std::map<std::string, std::string> header;
+  std::string line;
+  bool columns = false;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string where = path + ":" + std::to_string(line_no);
+    if (!columns) {
+      if (line.rfind("# ", 0) == 0) {
+        const auto comma = line.find(',');
+        if (comma != std::string::npos) header[line.substr(2, comma - 2)] = line.substr(comma + 1);
+        continue;
+      }
+      TAUEX_CHECK(line == "energy,explored,t,step", ErrorCode::kParseError, where,
+                  "expected the column header energy,explored,t,step");
+      columns = true;
+      continue;
+    }
+    const std::vector<std::string> f = splitOn(line, ',');
+    TAUEX_CHECK(f.size() == 4, ErrorCode::kParseError, where, "expected 4 fields");
+    TracePoint p;
+    p.energy = parseReal(f[0], where);
+    p.explored = parseReal(f[1], where);
+    p.t = parseReal(f[2], where);
+    p.step = static_cast<int>(parseReal(f[3], where));
+    t.points.push_back(p);
+  }
+  TAUEX_CHECK(columns, ErrorCode::kParseError, path, "no column header: not a study run file");
+  auto get = [&](const std::string& key) -> const std::string& {
+    const auto it = header.find(key);
+    TAUEX_CHECK(it != header.end(), ErrorCode::kParseError, path,
+                "header line '" + key + "' is missing");
+    return it->second;
+  };
+  t.key.algorithm = get("algorithm");
+  t.key.scene = get("scene");
+  t.key.seed = parseSeed(get("seed"), path + ": seed");
+  t.config = get("config");
+  t.stop_reason = get("stop_reason");
+  t.steps = static_cast<int>(parseReal(get("steps"), path + ": steps"));
+  t.energy = parseReal(get("energy"), path + ": energy");
+  t.energy_max = parseReal(get("energy_max"), path + ": energy_max");
+  t.time_s = parseReal(get("time_s"), path + ": time_s");
+  t.explored = parseReal(get("explored"), path + ": explored");
+  t.wall_time_s = parseReal(get("wall_time_s"), path + ": wall_time_s");
+  return t;
+}
+
+double exploredAt(const StudyRunTrace& trace, double energy) {
+  double explored = 0.0;
+  for (std::size_t i = 0; i < trace.points.size(); ++i) {
+    double e = trace.points[i].energy;
+    const bool stop_sensing = i + 1 == trace.points.size() && trace.stop_reason == "energy_budget";
+    if (stop_sensing) e = std::min(e, trace.energy_max);
+    if (e > energy) break;
+    explored = std::max(explored, trace.points[i].explored);
+  }
+  return explored;
+}
+
+StudyRunner explorerRunner() {
+  return
+      [](const exploration::ExplorationSetup& setup, EventSink& sink, const CancelToken* cancel) {
+        exploration::Explorer explorer(setup);
+        return explorer.run(sink, cancel);
+      };
+}
+
+StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& shard,
+                         const StudyEnvironment& env, const std::string& dir, int jobs,
+                         const StudyProgress& progress, const CancelToken* cancel) {
+  validateStudy(d, env.algorithms);
+  for (const auto& s : d.scenes) {
+    TAUEX_CHECK(env.scenes.count(s) == 1 && env.scenes.at(s) != nullptr, ErrorCode::kUnknownScene,
+                "scenes", "scene '" + s + "' is not available");
+    const std::string& robot = env.scenes.at(s)->robot;
+    TAUEX_CHECK(env.robots.count(robot) == 1 && env.robots.at(robot) != nullptr,
+                ErrorCode::kUnknownRobot, "scenes",
+                "robot '" + robot + "' of scene '" + s + "' is not available");
+  }
+  const StudyRunner runner = env.runner ? env.runner : explorerRunner();
+  const std::vector<StudyRunKey> runs = shardRuns(d, shard);
+
+  StudyRunSummary summary;
+  summary.runs = static_cast<long>(runs.size());
+  std::vector<StudyRunKey> todo;
+  std::vector<exploration::RunRequest> requests;
+  for (const auto& key : runs) {
+    const auto& scene = env.scenes.at(key.scene);
+    exploration::RunRequest request = studyRequest(d, env.algorithms, key, scene->robot);
+    const std::string path = runFilePath(dir, key);
+    if (fs::exists(path)) {
+      const StudyRunTrace done = readRunTrace(path);
+      TAUEX_CHECK(done.config == requestFingerprint(request) && done.key == key,
+                  ErrorCode::kInvalidArgument, path,
+                  "was made by a different study (other parameters or budgets); use another "
+                  "--out directory or remove it");
+      ++summary.skipped;
+      continue;
+    }
+    todo.push_back(key);
+    requests.push_back(std::move(request));
+  }
+
+  std::mutex mutex;
+  long done = summary.skipped;
+  if (progress && !runs.empty()) progress(done, summary.runs, runs.front());
+  parallelFor(static_cast<long>(todo.size()), jobs, [&](long i) {
+    const StudyRunKey& key = todo[static_cast<std::size_t>(i)];
+    exploration::ExplorationSetup setup;
+    setup.scene = env.scenes.at(key.scene);
+    setup.robot = env.robots.at(setup.scene->robot);
+    setup.request = requests[static_cast<std::size_t>(i)];
+    setup.threads = 1;
+    StudyRunTrace trace;
+    trace.key = key;
+    trace.config = requestFingerprint(setup.request);
+    trace.energy_max = setup.request.budget.energy_max;
+    TraceSink sink(trace);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Finished fin = runner(setup, sink, cancel);
+    trace.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // A canceled run is not a result: it is not written, so a resumed study runs it again.
+    if (fin.reason == "canceled") return;
+    trace.stop_reason = fin.reason;
+    trace.steps = fin.steps;
+    trace.energy = fin.energy;
+    trace.time_s = fin.t;
+    trace.explored = fin.volumes.explored;
+    writeRunTrace(runFilePath(dir, key), trace);
+    std::lock_guard<std::mutex> lock(mutex);
+    ++summary.ran;
+    ++done;
+    if (progress) progress(done, summary.runs, key);
+  });
+  return summary;
+}
+
+std::vector<StudyRunKey> missingRuns(const ExplorationStudyDefinition& d, const std::string& dir) {
+  std::vector<StudyRunKey> missing;
+  for (const auto& key : studyRuns(d)) {
+    if (!fs::exists(runFilePath(dir, key))) missing.push_back(key);
+  }
+  return missing;
+}
+
+long mergeRunFiles(const ExplorationStudyDefinition& d, const std::vector<std::string>& shard_dirs,
+                   const std::string& out_dir) {
+  std::vector<std::string> sources;
+  for (const auto& shard : shard_dirs) {
+    TAUEX_CHECK(fs::is_directory(shard), ErrorCode::kIoError, shard, "is not a directory");
+    std::error_code ec;
+    if (!fs::equivalent(fs::path(shard), fs::path(out_dir), ec)) sources.push_back(shard);
+  }
+  for (const auto& key : studyRuns(d)) {
+    const std::string target = runFilePath(out_dir, key);
+    for (const auto& shard : sources) {
+      const std::string source = runFilePath(shard, key);
+      if (!fs::exists(source)) continue;
+      const StudyRunTrace trace = readRunTrace(source);
+      if (fs::exists(target)) {
+        TAUEX_CHECK(sameTraceApartFromTiming(readRunTrace(target), trace),
+                    ErrorCode::kInvalidArgument, source,
+                    "differs from " + target + " (the shards were made by different studies)");
+        continue;
+      }
+      writeRunTrace(target, trace);
+    }
+  }
+  return static_cast<long>(studyRuns(d).size() - missingRuns(d, out_dir).size());
+}
+
+}  // namespace tauex::experiments

@@ -1,0 +1,349 @@
+// Aggregation and output of the exploration study: statistics per budget, thresholds, the
+// CSV tables and the SVG figures.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tauex/core/error.hpp"
+#include "tauex/experiments/exploration_study.hpp"
+#include "tauex/experiments/svg_plot.hpp"
+
+namespace tauex::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::array<double, 3> kFractions = {0.90, 0.95, 0.99};
+
+// Table 5.1's variants of Algorithm 5, in the dissertation's legend order.
+const std::vector<std::string>& algorithm5Variants() {
+  static const std::vector<std::string> v = {"exp_tau_rrt_star", "exp_d_rrt_star",
+                                             "exp_tau_rrt_star_v", "exp_tau_rrt"};
+  return v;
+}
+
+bool isVariant(const std::string& algorithm) {
+  const auto& v = algorithm5Variants();
+  return std::find(v.begin(), v.end(), algorithm) != v.end();
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, path.string(), "cannot write");
+  out << text;
+  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, path.string(), "write failed");
+}
+
+const StudyCurve& curveOf(const StudyResults& r, const std::string& algorithm,
+                          const std::string& scene) {
+  for (const auto& c : r.curves) {
+    if (c.algorithm == algorithm && c.scene == scene) return c;
+  }
+  throw Error(ErrorCode::kInvalidArgument, "results", "no curve of " + algorithm + " in " + scene);
+}
+
+constexpr const char* kCurveHeader = "algorithm,scene,budget_units,energy,mean,std,ci95,n\n";
+
+void curveRows(std::ostringstream& os, const StudyCurve& c, double max_budget) {
+  for (const auto& p : c.points) {
+    if (p.budget > max_budget) break;
+    os << c.algorithm << ',' << c.scene << ',' << num(p.budget) << ',' << num(p.energy) << ','
+       << num(p.volume.mean) << ',' << num(p.volume.std) << ',' << num(p.volume.ci95) << ','
+       << p.volume.n << '\n';
+  }
+}
+
+// A colour per algorithm of the study, the same in every figure.
+std::string colorOf(const ExplorationStudyDefinition& d, const std::string& algorithm) {
+  static const std::vector<std::string> palette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                   "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                                                   "#7f7f7f", "#bcbd22"};
+  const auto it = std::find(d.algorithms.begin(), d.algorithms.end(), algorithm);
+  const auto i = static_cast<std::size_t>(it - d.algorithms.begin());
+  return palette[i % palette.size()];
+}
+
+std::string figureSvg(const StudyResults& r, const StudyFigure& f) {
+  const ExplorationStudyDefinition& d = r.definition;
+  std::vector<PlotSeries> bands, lines;
+  int n_min = 1 << 30, n_max = 0;
+  for (const auto& a : f.algorithms) {
+    const StudyCurve& c = curveOf(r, a, f.scene);
+    PlotSeries mean = makeSeries(a);
+    PlotSeries lo = makeSeries(""), hi = makeSeries("");
+    mean.color = lo.color = hi.color = colorOf(d, a);
+    lo.width = hi.width = 0.8;
+    lo.marker_radius = hi.marker_radius = 0.0;
+    mean.marker_radius = 2.0;
+    for (const auto& p : c.points) {
+      if (p.budget > f.max_budget) break;
+      mean.x.push_back(p.budget);
+      mean.y.push_back(p.volume.mean);
+      lo.x.push_back(p.budget);
+      lo.y.push_back(p.volume.mean - p.volume.ci95);
+      hi.x.push_back(p.budget);
+      hi.y.push_back(p.volume.mean + p.volume.ci95);
+      n_min = std::min(n_min, p.volume.n);
+      n_max = std::max(n_max, p.volume.n);
+    }
+    bands.push_back(lo);
+    bands.push_back(hi);
+    lines.push_back(mean);
+  }
+  bands.insert(bands.end(), lines.begin(), lines.end());
+  PlotOptions o;
+  o.title =
+      (f.title.empty() ? std::string() : f.title + ": ") + "mean explored volume in " + f.scene;
+  o.x_label = "J_max [energy units of " + num(d.energy_unit) + " N²·m²·s]";
+  o.y_label = "explored volume [m³]";
+  o.x_min = d.budgets.front();
+  o.x_max = f.max_budget;
+  o.y_min = 0.0;
+  o.width = 720;
+  o.height = 480;
+  o.notes = {"n = " +
+                 (n_min == n_max ? std::to_string(n_min)
+                                 : std::to_string(n_min) + "-" + std::to_string(n_max)) +
+                 " seeds per curve; thin lines: 95 % confidence interval of the mean",
+             "one run per seed to J_max = " + num(d.budgets.back()) +
+                 " units; volume when the energy crossed each J_max"};
+  return svgPlot(bands, o);
+}
+
+}  // namespace
+
+double studentT975(int dof) {
+  TAUEX_CHECK(dof >= 1, ErrorCode::kInvalidArgument, "dof", "must be at least 1");
+  static const double table[30] = {12.7062047, 4.30265273, 3.18244631, 2.77644511, 2.57058184,
+                                   2.44691185, 2.36462425, 2.30600414, 2.26215716, 2.22813885,
+                                   2.20098516, 2.17881283, 2.16036866, 2.14478669, 2.13144955,
+                                   2.11990530, 2.10981558, 2.10092204, 2.09302405, 2.08596345,
+                                   2.07961384, 2.07387307, 2.06865761, 2.06389856, 2.05953855,
+                                   2.05552944, 2.05183052, 2.04840714, 2.04522964, 2.04227246};
+  if (dof <= 30) return table[dof - 1];
+  // Cornish–Fisher expansion of the t quantile around the normal one.
+  const double z = 1.959963984540054, v = dof;
+  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
+  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
+}
+
+SampleStats sampleStats(const std::vector<double>& values) {
+  TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, "values", "needs at least one value");
+  SampleStats s;
+  s.n = static_cast<int>(values.size());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / s.n;
+  if (s.n < 2) return s;
+  double ss = 0.0;
+  for (double v : values) ss += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(ss / (s.n - 1));
+  s.ci95 = studentT975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
+  return s;
+}
+
+StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
+                            const std::vector<StudyRunTrace>& traces) {
+  StudyResults r;
+  r.definition = d;
+  const std::vector<StudyRunKey> keys = studyRuns(d);
+  for (const auto& key : keys) {
+    const StudyRunTrace* found = nullptr;
+    for (const auto& t : traces) {
+      if (!(t.key == key)) continue;
+      TAUEX_CHECK(found == nullptr, ErrorCode::kInvalidArgument, "runs",
+                  "run " + key.algorithm + "/" + key.scene + "/" + std::to_string(key.seed) +
+                      " is given twice");
+      found = &t;
+    }
+    TAUEX_CHECK(
+        found != nullptr, ErrorCode::kInvalidArgument, "runs",
+        "run " + key.algorithm + "/" + key.scene + "/" + std::to_string(key.seed) + " is missing");
+    r.runs.push_back(*found);
+    r.run_wall_time_s += found->wall_time_s;
+  }
+  const double e_max = d.budgets.back() * d.energy_unit;
+  for (const auto& scene : d.scenes) {
+    double reference = 0.0;
+    for (const auto& algorithm : d.algorithms) {
+      std::vector<const StudyRunTrace*> cell;
+      for (const auto& t : r.runs) {
+        if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
+      }
+      StudyCurve c;
+      c.algorithm = algorithm;
+      c.scene = scene;
+      for (const auto* t : cell) ++c.stop_reasons[t->stop_reason];
+      for (const double b : d.budgets) {
+        std::vector<double> volumes;
+        for (const auto* t : cell) volumes.push_back(exploredAt(*t, b * d.energy_unit));
+        c.points.push_back({b, b * d.energy_unit, sampleStats(volumes)});
+      }
+      reference = std::max(reference, c.points.back().volume.mean);
+      r.curves.push_back(std::move(c));
+    }
+    r.reference_volume[scene] = reference;
+  }
+  // Thresholds, after every algorithm of the scene is known (the reference is their maximum).
+  for (const auto& scene : d.scenes) {
+    const double reference = r.reference_volume[scene];
+    for (const auto& algorithm : d.algorithms) {
+      std::vector<const StudyRunTrace*> cell;
+      for (const auto& t : r.runs) {
+        if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
+      }
+      std::set<double> breaks = {0.0};
+      for (const auto* t : cell) {
+        for (std::size_t i = 0; i < t->points.size(); ++i) {
+          double e = t->points[i].energy;
+          if (i + 1 == t->points.size() && t->stop_reason == "energy_budget") {
+            e = std::min(e, t->energy_max);
+          }
+          if (e <= e_max) breaks.insert(e);
+        }
+      }
+      std::vector<std::pair<double, double>> mean_curve;  // (energy, mean volume)
+      for (const double e : breaks) {
+        double sum = 0.0;
+        for (const auto* t : cell) sum += exploredAt(*t, e);
+        mean_curve.emplace_back(e, sum / static_cast<double>(cell.size()));
+      }
+      for (const double f : kFractions) {
+        StudyThreshold th;
+        th.algorithm = algorithm;
+        th.scene = scene;
+        th.fraction = f;
+        for (const auto& [e, v] : mean_curve) {
+          if (reference > 0 && v >= f * reference) {
+            th.reached = true;
+            th.energy = e;
+            th.budget = e / d.energy_unit;
+            break;
+          }
+        }
+        r.thresholds.push_back(th);
+      }
+    }
+  }
+  return r;
+}
+
+StudyResults loadStudyResults(const ExplorationStudyDefinition& d, const std::string& dir) {
+  const std::vector<StudyRunKey> missing = missingRuns(d, dir);
+  if (!missing.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < missing.size() && i < 5; ++i) {
+      list += (i ? ", " : "") + missing[i].algorithm + "/" + missing[i].scene + "/" +
+              std::to_string(missing[i].seed);
+    }
+    if (missing.size() > 5) list += ", ...";
+    throw Error(ErrorCode::kInvalidArgument, dir,
+                std::to_string(missing.size()) + " of " + std::to_string(studyRuns(d).size()) +
+                    " runs are missing (" + list + ")");
+  }
+  std::vector<StudyRunTrace> traces;
+  for (const auto& key : studyRuns(d)) traces.push_back(readRunTrace(runFilePath(dir, key)));
+  return aggregateStudy(d, traces);
+}
+
+std::vector<StudyFigure> studyFigures(const ExplorationStudyDefinition& d) {
+  std::vector<std::string> variants, others;
+  for (const auto& v : algorithm5Variants()) {
+    if (std::find(d.algorithms.begin(), d.algorithms.end(), v) != d.algorithms.end()) {
+      variants.push_back(v);
+    }
+  }
+  for (const auto& a : d.algorithms) {
+    if (!isVariant(a)) others.push_back(a);
+  }
+  const bool has_reference =
+      std::find(d.algorithms.begin(), d.algorithms.end(), "exp_tau_rrt_star") != d.algorithms.end();
+  std::vector<StudyFigure> figures;
+  for (const auto& scene : d.scenes) {
+    if (!variants.empty()) {
+      StudyFigure f;
+      const std::string number = scene == "E1"   ? "5_5"
+                                 : scene == "E2" ? "5_6"
+                                 : scene == "E3" ? "5_7"
+                                                 : "";
+      f.name = (number.empty() ? "" : "fig" + number + "_") + "variants_" + scene;
+      f.title = number.empty() ? "" : "Fig. " + std::string(1, number[0]) + "." + number.substr(2);
+      f.scene = scene;
+      f.algorithms = variants;
+      // The dissertation's variant figures show J_max up to 10 units.
+      f.max_budget = d.budgets.back();
+      for (const double b : d.budgets) {
+        if (b >= 10.0) {
+          f.max_budget = b;
+          break;
+        }
+      }
+      figures.push_back(f);
+    }
+    if (!others.empty()) {
+      StudyFigure f;
+      f.name = (scene == "E1" ? "fig5_8_" : "") + std::string("baselines_") + scene;
+      f.title = scene == "E1" ? "Fig. 5.8" : "";
+      f.scene = scene;
+      if (has_reference) f.algorithms.push_back("exp_tau_rrt_star");
+      f.algorithms.insert(f.algorithms.end(), others.begin(), others.end());
+      f.max_budget = d.budgets.back();
+      figures.push_back(f);
+    }
+  }
+  return figures;
+}
+
+void writeStudyTables(const StudyResults& r, const std::string& dir) {
+  const fs::path out(dir);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, dir, "cannot create directory: " + ec.message());
+  const ExplorationStudyDefinition& d = r.definition;
+
+  std::ostringstream curves;
+  curves << kCurveHeader;
+  for (const auto& c : r.curves) curveRows(curves, c, d.budgets.back());
+  writeText(out / "curves.csv", curves.str());
+
+  std::ostringstream th;
+  th << "scene,algorithm,fraction,reference_volume,reached,energy,budget_units\n";
+  for (const auto& t : r.thresholds) {
+    th << t.scene << ',' << t.algorithm << ',' << num(t.fraction) << ','
+       << num(r.reference_volume.at(t.scene)) << ',' << (t.reached ? 1 : 0) << ','
+       << (t.reached ? num(t.energy) : "") << ',' << (t.reached ? num(t.budget) : "") << '\n';
+  }
+  writeText(out / "thresholds.csv", th.str());
+
+  std::ostringstream runs;
+  runs << "algorithm,scene,seed,stop_reason,steps,energy,time_s,explored\n";
+  for (const auto& t : r.runs) {
+    runs << t.key.algorithm << ',' << t.key.scene << ',' << t.key.seed << ',' << t.stop_reason
+         << ',' << t.steps << ',' << num(t.energy) << ',' << num(t.time_s) << ',' << num(t.explored)
+         << '\n';
+  }
+  writeText(out / "runs.csv", runs.str());
+
+  for (const auto& f : studyFigures(d)) {
+    std::ostringstream csv;
+    csv << kCurveHeader;
+    for (const auto& a : f.algorithms) curveRows(csv, curveOf(r, a, f.scene), f.max_budget);
+    writeText(out / (f.name + ".csv"), csv.str());
+    writeText(out / (f.name + ".svg"), figureSvg(r, f));
+  }
+}
+
+}  // namespace tauex::experiments
