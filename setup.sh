@@ -25,6 +25,7 @@ packages=(
   libnanoflann-dev liblemon-dev libompl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format-14
+  chromium  # headless browser driven by the end-to-end test of the web client (tests/e2e)
 )
 
 as_root() {

@@ -142,6 +142,17 @@ if(NODE_EXECUTABLE)
                        ENVIRONMENT "TAUEX_BIN=$<TARGET_FILE:tauex>;TAUEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 
+# End-to-end test of the browser client (tests/e2e): the client built from web/ and served by
+# the real `tauex serve`, driven by Debian's Chromium headless through playwright-core. Needs
+# the npm packages of web/ and tests/e2e and the chromium package (setup.sh installs them);
+# reported as skipped (exit code 77) when one is missing. Screenshots: e2e-artifacts/.
+if(NODE_EXECUTABLE)
+  add_test(NAME e2e COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/client.test.mjs
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+  set_tests_properties(e2e PROPERTIES LABELS e2e TIMEOUT 420 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "TAUEX_BIN=$<TARGET_FILE:tauex>;TAUEX_E2E_SKIP_CODE=77;TAUEX_E2E_ARTIFACTS=${CMAKE_BINARY_DIR}/e2e-artifacts")
+endif()
+
 if(TAUEX_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
