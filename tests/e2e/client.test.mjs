@@ -330,6 +330,20 @@ test('the plan playground plans with τ-RRT* and d-RRT* and shows both costs', {
     }
   }
   assert.ok(await page.isVisible('[data-saving]'));
+  // The server's answers equal `tauex plan --json` for the same query (same seed, same path).
+  const { request, results } = await page.evaluate(() => window.tauex.plan.lastPlans);
+  for (const r of results) {
+    const cli = spawnSync(server, ['plan', '--scene', request.scene, '--robot', request.robot, `--start=${request.start.join(',')}`,
+                                   `--goal=${request.goal.join(',')}`, '--cost', r.cost, '--iterations', String(request.iterations),
+                                   '--seed', String(request.seed), '--json'], { encoding: 'utf8', timeout: 120000 });
+    assert.equal(cli.status, 0, cli.stderr);
+    const want = JSON.parse(cli.stdout);
+    assert.deepEqual(r.result.path, want.path, `${r.cost}: path`);
+    for (const key of ['ista', 'ed', 'energy']) {
+      assert.ok(Math.abs(r.result[key] - want[key]) <= 1e-9 * Math.abs(want[key]), `${r.cost} ${key}: ${r.result[key]} vs ${want[key]}`);
+    }
+    assert.equal(r.result.treeSize, want.tree_size);
+  }
   const px = await viewPixels();
   assert.ok(deviation(px) > 5, 'the 3-D view is blank');
   await shot('06_plan');

@@ -60,8 +60,9 @@ export class PlanPanel {
     const k = robot.kinematics;
     const limits = k.limits();
     const start = (scene.json.start || robot.json.home || limits.map(() => 0)).slice();
-    // A default goal reaching forward over the table, within the joint limits.
-    const reach = [0.2, 1.3, 0.0, 1.0, 0.0, 0.0];
+    // A default goal with the arm raised to the side (clamped to the joint limits): from E1's
+    // start, τ-RRT* and d-RRT* find visibly different paths to it.
+    const reach = [2.0, 0.5, -1.0, 1.0, 0.0, 0.0];
     const goal = start.map((v, i) => Math.min(limits[i][1], Math.max(limits[i][0], reach[i] ?? v)));
     this.q = { start, goal };
     this.arms = { start: new ArmView(k, scene.base, { color: 0x1e88e5, opacity: 0.55 }),
@@ -118,6 +119,7 @@ export class PlanPanel {
       }
     }
     this.planBtn.disabled = false;
+    this.lastPlans = { request: base, results };  // read-only, for tests and tools
     const k = this.robot.kinematics;
     const rows = [
       { key: 'status', label: 'status', cell: (r, x) => r.error || x.status + (x.admissible === false ? ' (torque limit exceeded)' : '') },

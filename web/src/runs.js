@@ -71,11 +71,12 @@ export class RunsPanel {
     this.app.charts.replaceChildren();
     const chart = new OverlayChart(this.app.charts, { title: 'Explored volume against energy', x: `energy [${kEnergyUnit}]`,
                                                       y: 'explored [m³]' });
-    chart.set(ids.map((id, i) => {
+    const label = (id) => {
       const r = this.runs.get(id);
-      return { label: `${r.label || id} (${r.algorithm}, ${r.scene})`, x: traces[i].energy, y: traces[i].explored };
-    }));
+      return `${r.label || id} (${r.algorithm}, ${r.scene})`;
+    };
+    chart.set(ids.map((id, i) => ({ label: label(id), x: traces[i].energy, y: traces[i].explored })));
     const time = new OverlayChart(this.app.charts, { title: 'Energy spent against time', x: 't [s]', y: `energy [${kEnergyUnit}]` });
-    time.set(ids.map((id, i) => ({ label: this.runs.get(id).label || id, x: traces[i].t, y: traces[i].energy })));
+    time.set(ids.map((id, i) => ({ label: label(id), x: traces[i].t, y: traces[i].energy })));
   }
 }
