@@ -219,12 +219,29 @@ test('a newcomer sees E1 previewed with clear defaults and a visible Start butto
 });
 
 test('an E1 run with a small K streams voxels and energy and ends with a stop reason', { skip, timeout: 150000 }, async () => {
+  // Streams go through a proxy that drops the first one after its first voxel change frame
+  // (mid-run), as a flaky network would.
+  const sockets = [];
+  await page.routeWebSocket(/\/api\/v1\/runs\/[^/]+\/stream/, (ws) => {
+    const first = sockets.length === 0;
+    sockets.push(ws);
+    let binary = 0;
+    ws.connectToServer().onMessage((m) => {
+      if (!first || binary < 2) ws.send(m);
+      if (first && typeof m !== 'string' && ++binary === 2) ws.close({ code: 4000, reason: 'dropped by the e2e test' });
+    });
+  });
   await startSampling();
   ids.tau = await startRun({ algorithm: 'exp_tau_rrt_star', K: 10, timeMax: 20, seed: 1 });
   await page.waitForFunction(() => Number(document.getElementById('view').dataset.voxelsOccupied || 0) > 0, null,
                              { timeout: 60000 });
   await shot('02_running');
+  // The client reconnects and rebuilds the map without losing the picture.
+  await page.waitForFunction(() => Number(document.getElementById('view').dataset.streamConnections || 0) >= 2, null,
+                             { timeout: 30000 });
+  assert.equal(sockets.length, 2, 'one reconnection');
   await page.waitForSelector('[data-note="finished"]', { timeout: 120000 });
+  await page.unrouteAll({ behavior: 'ignoreErrors' });
   const samples = await stopSampling();
   const end = await view();
   const run = await apiGet(`/runs/${ids.tau}`);
@@ -238,10 +255,13 @@ test('an E1 run with a small K streams voxels and energy and ends with a stop re
   assert.ok(await page.isVisible('[data-stop-reason]'));
 
   // The octree grew over several change frames, and every voxel is drawn.
-  const known = samples.map((s) => s.occupied + s.free).filter((n) => n > 0);
+  const all = samples.map((s) => s.occupied + s.free);
+  const known = all.slice(all.findIndex((n) => n > 0));
   assert.ok(new Set(known).size >= 3, `voxel counts seen: ${[...new Set(known)].join(', ')}`);
   assert.ok(known[known.length - 1] > known[0], `voxels ${known[0]} → ${known[known.length - 1]}`);
-  for (let i = 1; i < known.length; ++i) assert.ok(known[i] >= known[i - 1], 'known voxels never disappear');
+  for (let i = 1; i < known.length; ++i) {
+    assert.ok(known[i] >= known[i - 1], `known voxels never disappear, not even on reconnection: ${known[i - 1]} → ${known[i]}`);
+  }
   assert.ok(Number(end.voxelFrames) >= 3, `${end.voxelFrames} voxel frames`);
   assert.equal(end.voxelsDrawnOccupied, end.voxelsOccupied);
   assert.equal(end.voxelsDrawnFree, end.voxelsFree);

@@ -1,12 +1,13 @@
 // A run in the 3-D view and the charts: the arm animated from the stream's joint samples, the
 // octree from voxel change frames, the sensor frustum, the chosen path, the metrics curves and
-// the stop reason. Reconnects rebuild the map from the snapshot that follows `hello`/`resync`.
+// the stop reason. Reconnects rebuild the map from the snapshot that follows `hello`/`resync`:
+// the old map stays on screen until the snapshot frame replaces it in one step.
 
 import * as api from './api.js';
 import { LiveChart } from './charts.js';
 import { StreamClient } from './stream_client.js';
 import { kTerminal, stopReasonText } from './shapes.js';
-import { VoxelState } from './stream_decoder.js';
+import { FrameKind, VoxelState } from './stream_decoder.js';
 import { Playback } from './playback.js';
 import { fmt, kEnergyUnit } from './ui.js';
 import { ArmView, FrustumView, toolPathLine } from './viewer.js';
@@ -158,13 +159,10 @@ export class LiveRun {
   onEvent(e) {
     switch (e.type) {
       case 'hello':
-        this.voxels.reset(e.resolution);  // a snapshot follows
-        this.app.viewer.invalidate();
+        this.resolution = e.resolution;  // a snapshot frame with the whole map follows
         this.app.note('stream', '');
         break;
       case 'resync':
-        this.voxels.reset();
-        this.app.viewer.invalidate();
         this.app.note('stream', 'fell behind: rebuilding from a fresh snapshot');
         break;
       case 'snapshot':
@@ -209,12 +207,19 @@ export class LiveRun {
 
   onVoxels(frame) {
     this.voxelFrames = (this.voxelFrames || 0) + 1;
+    if (frame.kind === FrameKind.kSnapshot) {
+      this.voxels.reset(this.resolution ?? this.voxels.resolution);
+    }
     this.voxels.applyFrame(frame);
     this.app.viewer.invalidate();
     this.showProgress();
   }
 
   onStreamState(state, detail) {
+    if (state === 'open') {
+      this.connections = (this.connections || 0) + 1;
+      this.app.viewer.container.dataset.streamConnections = String(this.connections);
+    }
     if (state === 'open' || state === 'connecting' || state === 'closed') this.app.note('stream', '');
     else this.app.note('stream', detail || state, 'bad');
   }
@@ -231,7 +236,7 @@ export class LiveRun {
     this.closed = true;
     const d = this.app.viewer.container.dataset;
     for (const k of ['runId', 'voxelsOccupied', 'voxelsFree', 'voxelsDrawnOccupied', 'voxelsDrawnFree', 'voxelFrames',
-                     'energyPoints']) delete d[k];
+                     'energyPoints', 'streamConnections']) delete d[k];
     if (this.client) this.client.close();
     if (this.removeHook) this.removeHook();
     for (const o of this.objects) this.app.viewer.remove(o);
