@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.hpp"
+#include "cli/exploration_study_cli.hpp"
 #include "cli/output.hpp"
 
 #include "tauex/core/error.hpp"
@@ -23,6 +24,8 @@ constexpr const char* kUsage =
     R"(usage: tauex experiment NAME --out DIR [--paths N] [--instances N] [--iterations K]
                         [--seed S] [--threads N] [--speeds v1,v2,...] [--max-speed V]
                         [--scenes-dir DIR] [--quiet]
+       tauex experiment exploration --out DIR [...]   (tauex experiment exploration --help)
+       tauex experiment merge OUT DIR...
 
 Runs one of the chapter-3 experiments on four_spheres with arm6 and writes results.json, a CSV
 and an SVG plot into DIR. Instances run on --threads worker threads; instance i is seeded from
@@ -41,6 +44,8 @@ and an SVG plot into DIR. Instances run on --threads worker threads; instance i 
                  sphere; shoulder + elbow lowering the arm in an empty scene) at 1000 and 5000
                  iterations (or --iterations K); SVG of tree and path with each path's energy
                  at 0.8 rad/s.
+  exploration    Figs. 5.5-5.8: the chapter-5 study on E1/E2/E3 (its own flags: tauex
+                 experiment exploration --help); merge joins its shards.
 
   --out DIR          output directory (created)
   --seed S           random seed (default 1)
@@ -372,6 +377,8 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
 }
 
 int run(const std::vector<std::string>& argv) {
+  if (!argv.empty() && argv.front() == "exploration") return runExplorationStudyCommand(argv);
+  if (!argv.empty() && argv.front() == "merge") return runStudyMergeCommand(argv);
   const Args args(argv,
                   {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
                    "max-speed", "scenes-dir"},
@@ -381,12 +388,14 @@ int run(const std::vector<std::string>& argv) {
     return 0;
   }
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
-              "expected one experiment name: ista-quality, energy-table or illustrations (see "
-              "tauex experiment --help)");
+              "expected one experiment name: ista-quality, energy-table, illustrations, "
+              "exploration or merge, first (see tauex experiment --help)");
   const std::string name = args.positionals()[0];
   TAUEX_CHECK(name == "ista-quality" || name == "energy-table" || name == "illustrations",
               ErrorCode::kInvalidArgument, "experiment",
-              "unknown experiment '" + name + "' (ista-quality, energy-table, illustrations)");
+              "unknown experiment '" + name +
+                  "' (ista-quality, energy-table, illustrations, exploration, merge; the name "
+                  "comes first)");
   const auto out_dir = args.option("out");
   TAUEX_CHECK(out_dir.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
   const std::filesystem::path out(*out_dir);
@@ -413,7 +422,8 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command experimentCommand() {
-  return {"experiment", "run a chapter-3 experiment (ista-quality, energy-table, illustrations)",
+  return {"experiment",
+          "run an experiment (ista-quality, energy-table, illustrations; exploration, merge)",
           kUsage, &run};
 }
 
