@@ -80,6 +80,7 @@ tauex_add_module(sensor
 tauex_add_module(exploration
   SOURCES src/exploration/map_validity_checker.cpp
           src/exploration/algorithms.cpp src/exploration/explorer.cpp
+          src/exploration/view_planner.cpp
   DEPENDS tauex::map tauex::sensor tauex::planning tauex::cost)
 
 tauex_add_module(experiments

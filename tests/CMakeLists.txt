@@ -75,6 +75,10 @@ tauex_add_unit_test(exploration_explorer_test
   SOURCES unit/exploration/explorer_test.cpp
   LIBS tauex::exploration tauex::io)
 
+tauex_add_unit_test(exploration_view_planner_test
+  SOURCES unit/exploration/view_planner_test.cpp
+  LIBS tauex::exploration tauex::io)
+
 tauex_add_unit_test(geometry_collision_test
   SOURCES unit/geometry/collision_test.cpp
   LIBS tauex::io fcl)
@@ -114,6 +118,12 @@ add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
 set_tests_properties(cli_smoke PROPERTIES LABELS unit)
+
+# Same seed, any thread count: `tauex run` writes byte-identical traces and maps.
+add_test(NAME cli_run_determinism COMMAND ${CMAKE_COMMAND}
+  -DTAUEX=$<TARGET_FILE:tauex> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_run_determinism
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_determinism.cmake)
+set_tests_properties(cli_run_determinism PROPERTIES LABELS unit TIMEOUT 120)
 
 # Formatting: every tracked C++ file must be clang-format-14 clean.
 find_program(CLANG_FORMAT NAMES clang-format-14 clang-format)

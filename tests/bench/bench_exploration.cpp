@@ -1,14 +1,21 @@
 // Map, sensor and gain-prediction costs on scene E1 with arm6, side by side with the same rays
-// through OctoMap's own insertPointCloud / castRay + computeRayKeys.
+// through OctoMap's own insertPointCloud / castRay + computeRayKeys; one iteration of
+// Algorithm 5 (K = 3000 tree + utility of every node) and a whole E1 run to its natural stop.
 #include <cmath>
 #include <memory>
+#include <string>
+#include <variant>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
+#include <sys/resource.h>
 
 #include "tauex/core/random.hpp"
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/explorer.hpp"
 #include "tauex/exploration/map_validity_checker.hpp"
+#include "tauex/exploration/view_planner.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/map/occupancy_map.hpp"
 #include "tauex/robot/kinematics.hpp"
@@ -225,6 +232,165 @@ BENCHMARK(BM_PredictionAccuracy)
     ->Arg(50)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// The default parameters of an exploration algorithm.
+ParamSet defaults(const std::string& algorithm) {
+  return ParamSet(
+      findAlgorithm(exploration::explorationAlgorithms(), algorithm, "exploration").params);
+}
+
+// Peak resident set size of this process so far [MiB].
+double peakRssMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// One iteration of Algorithm 5 (exp_tau_rrt_star, defaults: K = 3000, 16 × 16 gain pattern) on
+// E1, the first one of a run: from the home configuration after the first scan, grow τ-RRT* in
+// the map's free space and score every node (predicted gain + ISTA path cost) — the same
+// ViewPlanner::choose the Explorer calls. Argument: gain-prediction threads. Counters: the
+// split in ms (map snapshot for collision checking, tree growth, gain prediction, utilities +
+// best path) averaged over the iterations.
+void BM_Algorithm5Iteration(benchmark::State& state) {
+  World& w = world();
+  map::OccupancyMap m(sensor::mapConfigFor(w.scene));
+  const VecX home = w.model->home();
+  m.integrateScan(w.sensor.scan(home));
+  const exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star",
+                                         defaults("exp_tau_rrt_star"),
+                                         static_cast<int>(state.range(0)));
+  exploration::ViewTimings sum;
+  exploration::ViewChoice choice;
+  for (auto _ : state) {
+    Rng rng(1);
+    choice = planner.choose(m.grid(), home, rng);
+    sum.checker_s += choice.timings.checker_s;
+    sum.tree_s += choice.timings.tree_s;
+    sum.gain_s += choice.timings.gain_s;
+    sum.utility_s += choice.timings.utility_s;
+  }
+  const double k = 1e3 / static_cast<double>(state.iterations());
+  state.counters["checker_ms"] = sum.checker_s * k;
+  state.counters["tree_ms"] = sum.tree_s * k;
+  state.counters["gain_ms"] = sum.gain_s * k;
+  state.counters["utility_ms"] = sum.utility_s * k;
+  state.counters["tree_size"] = choice.tree_size;
+  state.counters["best_gain_m3"] = choice.predicted_gain;
+  state.counters["threads"] = planner.threads();
+}
+BENCHMARK(BM_Algorithm5Iteration)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(3)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// Counts a run's scans and keeps the last configuration it moved to.
+struct CountingSink : EventSink {
+  long scans = 0;
+  VecX q;
+  void onEvent(const Event& e) override {
+    scans += std::holds_alternative<ScanApplied>(e);
+    if (const auto* m = std::get_if<RobotMoved>(&e); m != nullptr && !m->q.empty()) q = m->q.back();
+  }
+};
+
+exploration::ExplorationSetup e1Setup(const io::Catalog& catalog) {
+  exploration::ExplorationSetup setup;
+  setup.robot = catalog.robot("arm6");
+  setup.scene = catalog.scene("E1").scene;
+  setup.request.scene = "E1";
+  setup.request.algorithm = "exp_tau_rrt_star";
+  setup.request.params = defaults("exp_tau_rrt_star");
+  setup.request.seed = 1;
+  setup.threads = 0;
+  return setup;
+}
+
+// The map and configuration of the E1 run (seed 1, defaults) after its first 20 iterations,
+// when much of the reachable space is free and the tree keeps most of its K samples.
+struct MidRun {
+  map::DenseGrid grid;
+  VecX q;
+  double explored = 0;
+};
+
+const MidRun& midRun() {
+  static const MidRun mid = [] {
+    const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
+    exploration::ExplorationSetup setup = e1Setup(catalog);
+    setup.request.params.setNumber("max_iterations", 20);
+    exploration::Explorer explorer(setup);
+    CountingSink sink;
+    explorer.run(sink);
+    return MidRun{explorer.map().grid(), sink.q, explorer.map().volumes().explored};
+  }();
+  return mid;
+}
+
+// An iteration of Algorithm 5 later in the same E1 run (after 20 iterations, see MidRun), as
+// BM_Algorithm5Iteration. Argument: gain-prediction threads.
+void BM_Algorithm5IterationMidRun(benchmark::State& state) {
+  World& w = world();
+  const MidRun& mid = midRun();
+  const exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star",
+                                         defaults("exp_tau_rrt_star"),
+                                         static_cast<int>(state.range(0)));
+  exploration::ViewTimings sum;
+  exploration::ViewChoice choice;
+  for (auto _ : state) {
+    Rng rng(1);
+    choice = planner.choose(mid.grid, mid.q, rng);
+    sum.checker_s += choice.timings.checker_s;
+    sum.tree_s += choice.timings.tree_s;
+    sum.gain_s += choice.timings.gain_s;
+    sum.utility_s += choice.timings.utility_s;
+  }
+  const double k = 1e3 / static_cast<double>(state.iterations());
+  state.counters["checker_ms"] = sum.checker_s * k;
+  state.counters["tree_ms"] = sum.tree_s * k;
+  state.counters["gain_ms"] = sum.gain_s * k;
+  state.counters["utility_ms"] = sum.utility_s * k;
+  state.counters["tree_size"] = choice.tree_size;
+  state.counters["explored_m3"] = mid.explored;
+  state.counters["threads"] = planner.threads();
+}
+BENCHMARK(BM_Algorithm5IterationMidRun)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(3)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+// A whole E1 run of exp_tau_rrt_star to its natural stop with the defaults (seed 1, no budget,
+// gain prediction on all cores): wall time (real_time), CPU time of the process, and the peak
+// resident memory of the process (run this case alone, --benchmark_filter=BM_ExplorationRunE1,
+// for the run's own peak).
+void BM_ExplorationRunE1(benchmark::State& state) {
+  const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
+  Finished fin;
+  CountingSink sink;
+  for (auto _ : state) {
+    exploration::Explorer explorer(e1Setup(catalog));
+    fin = explorer.run(sink);
+  }
+  state.SetLabel(fin.reason);
+  state.counters["iterations"] = fin.steps;
+  state.counters["scans"] = static_cast<double>(sink.scans);
+  state.counters["explored_m3"] = fin.volumes.explored;
+  state.counters["unknown_m3"] = fin.volumes.unknown;
+  state.counters["energy"] = fin.energy;
+  state.counters["simulated_s"] = fin.t;
+  state.counters["peak_rss_MiB"] = peakRssMiB();
+}
+BENCHMARK(BM_ExplorationRunE1)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tauex/core/cancel.hpp"
+#include "tauex/core/params.hpp"
+#include "tauex/core/random.hpp"
+#include "tauex/cost/cost.hpp"
+#include "tauex/map/dense_grid.hpp"
+#include "tauex/planning/planner.hpp"
+#include "tauex/planning/search_tree.hpp"
+#include "tauex/robot/robot_model.hpp"
+#include "tauex/sensor/gain_predictor.hpp"
+
+namespace tauex::exploration {
+
+/// Wall-clock split of one ViewPlanner::choose call [s] (for benchmarks; no result depends on
+/// it).
+struct ViewTimings {
+  double checker_s = 0.0;  ///< snapshot of the map for collision checking (MapValidityChecker)
+  double tree_s = 0.0;     ///< growing the K-sample tree in the map's free space
+  double gain_s = 0.0;     ///< predicted gain of every tree node
+  double utility_s = 0.0;  ///< utilities of every node, the best node and its path
+  double total() const { return checker_s + tree_s + gain_s + utility_s; }
+};
+
+/// How a choice ended.
+enum class ViewStatus {
+  kChosen,          ///< a node with utility > 0 was found
+  kNotInformative,  ///< no node's predicted gain exceeds min_gain
+  kInvalidStart,    ///< the current configuration collides with the map (unknown blocks)
+  kCanceled,        ///< the cancel token was set while the tree grew
+};
+
+/// The outcome of one iteration's choice (lines 3–9 of Algorithm 5).
+struct ViewChoice {
+  ViewStatus status = ViewStatus::kNotInformative;
+  int best = -1;              ///< chosen tree node (-1 unless kChosen)
+  std::vector<VecX> path;     ///< root (the current configuration) … best node [rad]
+  double predicted_gain = 0;  ///< v of the best node [m³]
+  double predicted_cost = 0;  ///< c = ε + cost of the tree path to it (ISTA or ED)
+  double utility = 0;         ///< U = v^α·c^(α−1), or v for exp_tau_rrt_star_v
+  int tree_size = 0;          ///< nodes in the tree, root included
+  ViewTimings timings;
+};
+
+/// One iteration's choice of Algorithm 5 and its variants (Table 5.1), shared by Explorer and
+/// the benchmarks: snapshot the map's dense grid into a MapValidityChecker (unknown blocks),
+/// grow the variant's tree (RRT* or RRT, ISTA or ED cost, params K, step, rewire_factor) from
+/// the current configuration, predict the gain v of every node on `threads` threads and pick
+/// the node of largest utility U = v^α·c^(α−1) with c = ε + cost of its tree path (v alone
+/// for exp_tau_rrt_star_v) among the nodes with v > min_gain; ties go to the lower node index.
+/// Every node's gain depends only on the node and the grid, so the choice does not depend on
+/// the thread count. Immutable; choose() may run concurrently on different grids and Rngs.
+class ViewPlanner {
+ public:
+  /// \param X_WB robot base pose in W
+  /// \param algorithm one of exp_tau_rrt_star, exp_tau_rrt, exp_d_rrt_star, exp_tau_rrt_star_v
+  /// \param params the algorithm's parameters (its declaration's defaults filled in)
+  /// \param threads threads that predict gains (0: all cores)
+  /// \throws tauex::Error (unknown_algorithm) for another algorithm, (invalid_argument) if
+  ///         robot is null, (invalid_parameter) for parameters out of range.
+  ViewPlanner(std::shared_ptr<const robot::RobotModel> robot, const Pose& X_WB,
+              const std::string& algorithm, const ParamSet& params, int threads = 0);
+
+  /// Grows the tree from q [rad] in the free space of `grid`, scores every node, returns the
+  /// best. Draws every sample from `rng`.
+  ViewChoice choose(const map::DenseGrid& grid, const VecX& q, Rng& rng,
+                    const CancelToken* cancel = nullptr) const;
+
+  /// Predicted gain [m³] of every node of `tree` on `grid` (index i: node i).
+  std::vector<double> predictGains(const map::DenseGrid& grid,
+                                   const planning::SearchTree& tree) const;
+
+  const sensor::GainPredictor& predictor() const { return predictor_; }
+  const std::shared_ptr<const cost::EdgeCost>& edgeCost() const { return edge_cost_; }
+  /// Threads predictGains uses (≥ 1).
+  int threads() const { return threads_; }
+
+ private:
+  std::shared_ptr<const robot::RobotModel> robot_;
+  Pose X_WB_;
+  std::string planner_;  ///< "rrt_star" or "rrt"
+  bool utility_;         ///< U = v^α c^(α−1), else v alone
+  double alpha_, epsilon_, min_gain_;
+  planning::PlannerSettings settings_;
+  sensor::GainPredictor predictor_;
+  std::shared_ptr<const cost::EdgeCost> edge_cost_;
+  int threads_;
+};
+
+}  // namespace tauex::exploration

@@ -1,0 +1,174 @@
+#include "tauex/exploration/view_planner.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/explorer.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/io/event_json.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+#include "tauex/sensor/scene_ray_caster.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::exploration {
+namespace {
+
+// Collects every event of a run.
+struct Recorder : EventSink {
+  std::vector<Event> events;
+  void onEvent(const Event& e) override { events.push_back(e); }
+};
+
+ParamSet defaults(const std::string& algorithm) {
+  return ParamSet(findAlgorithm(explorationAlgorithms(), algorithm, "exploration").params);
+}
+
+class ViewPlannerTest : public ::testing::Test {
+ protected:
+  io::Catalog catalog_ = io::Catalog::load(testing::scenesDir());
+  std::shared_ptr<const robot::RobotModel> robot_ = catalog_.robot("arm6");
+
+  // A small room in front of the arm with a crate in it (as in explorer_test.cpp).
+  std::shared_ptr<const geometry::Scene> tinyScene() const {
+    geometry::Scene s = *catalog_.scene("E1").scene;
+    s.id = "tiny";
+    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
+    geometry::Obstacle crate;
+    crate.type = geometry::ShapeType::kBox;
+    crate.size = Vec3(0.2, 0.2, 0.2);
+    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
+    s.obstacles = {crate};
+    return std::make_shared<const geometry::Scene>(s);
+  }
+
+  ExplorationSetup setup(int threads, const std::string& algorithm = "exp_tau_rrt_star") const {
+    ExplorationSetup st;
+    st.robot = robot_;
+    st.scene = tinyScene();
+    st.request.scene = st.scene->id;
+    st.request.algorithm = algorithm;
+    st.request.params = defaults(algorithm);
+    st.request.params.setNumber("K", 200);
+    st.request.params.setNumber("max_iterations", 3);
+    st.request.params.setNumber("min_gain", 0.02);
+    st.request.seed = 11;
+    st.threads = threads;
+    return st;
+  }
+
+  // The map of a run after its first scan (at the start configuration).
+  map::OccupancyMap firstScanMap(const geometry::Scene& scene, const ParamSet& params) const {
+    map::OccupancyMap m(sensor::mapConfigFor(scene, params.getDouble("resolution")));
+    const sensor::RangeSensor sensor(robot_, std::make_shared<sensor::SceneRayCaster>(scene),
+                                     scene.X_WB);
+    m.integrateScan(sensor.scan(robot_->home()));
+    return m;
+  }
+};
+
+TEST_F(ViewPlannerTest, GainsAndChoiceDoNotDependOnTheThreadCount) {
+  ExplorationSetup st = setup(1);
+  st.request.params.setNumber("K", 1000);
+  const map::OccupancyMap m = firstScanMap(*st.scene, st.request.params);
+  std::vector<ViewChoice> choices;
+  for (int threads : {1, 2, 3, 7}) {
+    const ViewPlanner planner(robot_, st.scene->X_WB, st.request.algorithm, st.request.params,
+                              threads);
+    EXPECT_EQ(planner.threads(), threads);
+    Rng rng(5);
+    choices.push_back(planner.choose(m.grid(), robot_->home(), rng));
+  }
+  ASSERT_EQ(choices[0].status, ViewStatus::kChosen);
+  EXPECT_GT(choices[0].tree_size, 4 * 32);  // more blocks of nodes than threads
+  for (const ViewChoice& c : choices) {
+    EXPECT_EQ(c.status, choices[0].status);
+    EXPECT_EQ(c.best, choices[0].best);
+    EXPECT_EQ(c.tree_size, choices[0].tree_size);
+    // Bitwise equal, not merely close.
+    EXPECT_EQ(c.predicted_gain, choices[0].predicted_gain);
+    EXPECT_EQ(c.predicted_cost, choices[0].predicted_cost);
+    EXPECT_EQ(c.utility, choices[0].utility);
+    ASSERT_EQ(c.path.size(), choices[0].path.size());
+    for (std::size_t i = 0; i < c.path.size(); ++i) EXPECT_EQ(c.path[i], choices[0].path[i]);
+  }
+}
+
+TEST_F(ViewPlannerTest, ChoiceIsTheNodeOfLargestUtility) {
+  // Cross-check choose() against the utility recomputed from its parts: every node's gain from
+  // predictGains on a tree grown the same way, and U = v^α c^(α−1) of the chosen path.
+  const ExplorationSetup st = setup(2);
+  const map::OccupancyMap m = firstScanMap(*st.scene, st.request.params);
+  const ViewPlanner planner(robot_, st.scene->X_WB, st.request.algorithm, st.request.params, 2);
+  Rng rng(5);
+  const ViewChoice c = planner.choose(m.grid(), robot_->home(), rng);
+  ASSERT_EQ(c.status, ViewStatus::kChosen);
+  EXPECT_TRUE(testing::matricesNear(c.path.front(), robot_->home(), 0.0));
+  EXPECT_NEAR(planner.predictor().predict(m.grid(), c.path.back()), c.predicted_gain, 1e-12);
+  EXPECT_GT(c.predicted_gain, 0.02);
+  const double alpha = st.request.params.getDouble("alpha");
+  EXPECT_NEAR(c.utility, std::pow(c.predicted_gain, alpha) * std::pow(c.predicted_cost, alpha - 1),
+              1e-12 * c.utility);
+  // The path's cost is ε plus the ISTA cost of its edges.
+  double cost = st.request.params.getDouble("epsilon");
+  for (std::size_t i = 1; i < c.path.size(); ++i) {
+    cost += planner.edgeCost()->edgeCost(c.path[i - 1], c.path[i]);
+  }
+  EXPECT_NEAR(c.predicted_cost, cost, 1e-9 * cost);
+  // No gain in the tree beats an unobstructed view of unknown space.
+  EXPECT_LE(c.predicted_gain, planner.predictor().maxGain() + 1e-9);
+}
+
+TEST_F(ViewPlannerTest, FirstPlanOfARunIsTheViewPlannersChoice) {
+  ExplorationSetup st = setup(2);
+  st.request.params.setNumber("max_iterations", 1);
+  Recorder rec;
+  Explorer(st).run(rec);
+  const PlanChosen* plan = nullptr;
+  for (const auto& e : rec.events) {
+    if ((plan = std::get_if<PlanChosen>(&e)) != nullptr) break;
+  }
+  ASSERT_NE(plan, nullptr);
+  const map::OccupancyMap m = firstScanMap(*st.scene, st.request.params);
+  const ViewPlanner planner(robot_, st.scene->X_WB, st.request.algorithm, st.request.params, 1);
+  Rng rng(st.request.seed);
+  const ViewChoice c = planner.choose(m.grid(), robot_->home(), rng);
+  ASSERT_EQ(c.status, ViewStatus::kChosen);
+  EXPECT_EQ(plan->predicted_gain, c.predicted_gain);
+  EXPECT_EQ(plan->predicted_cost, c.predicted_cost);
+  EXPECT_EQ(plan->utility, c.utility);
+  EXPECT_EQ(plan->tree_size, c.tree_size);
+  ASSERT_EQ(plan->path.size(), c.path.size());
+  for (std::size_t i = 0; i < c.path.size(); ++i) EXPECT_EQ(plan->path[i], c.path[i]);
+}
+
+TEST_F(ViewPlannerTest, RunsAreEventForEventEqualForOneThreeAndAllThreads) {
+  std::vector<std::string> reference;
+  for (int threads : {1, 3, 0}) {
+    Recorder rec;
+    const Finished fin = Explorer(setup(threads)).run(rec);
+    EXPECT_GE(fin.steps, 1);
+    std::vector<std::string> dumped;
+    for (const auto& e : rec.events) dumped.push_back(io::eventToJson(e).dump());
+    if (reference.empty()) {
+      reference = dumped;
+      continue;
+    }
+    ASSERT_EQ(dumped.size(), reference.size()) << threads << " threads";
+    for (std::size_t i = 0; i < dumped.size(); ++i) {
+      EXPECT_EQ(dumped[i], reference[i]) << threads << " threads, event " << i;
+    }
+  }
+}
+
+TEST_F(ViewPlannerTest, ViewPlannerRejectsOtherAlgorithms) {
+  TAUEX_EXPECT_ERROR(ViewPlanner(robot_, Pose::Identity(), "rf", defaults("exp_tau_rrt_star")),
+                     ErrorCode::kUnknownAlgorithm, "algorithm");
+  TAUEX_EXPECT_ERROR(
+      ViewPlanner(nullptr, Pose::Identity(), "exp_tau_rrt_star", defaults("exp_tau_rrt_star")),
+      ErrorCode::kInvalidArgument, "robot");
+}
+
+}  // namespace
+}  // namespace tauex::exploration
