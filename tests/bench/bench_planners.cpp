@@ -4,7 +4,11 @@
 // region, goal bias and r-disc neighbourhood, 3000 iterations from the same start/goal pairs.
 // Counters: planner iterations per CPU second (the machine is shared, so wall time is noisy),
 // best cost after 3000 iterations, tree size; and state-validity checks per second of our
-// checker.
+// checker. After the benchmarks, a paired comparison of the best costs per start/goal pair
+// (mean ratio ours / OMPL with its standard error, and how many pairs each planner won).
+#include <cmath>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,7 +38,7 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 constexpr long long kIterations = 3000;
-constexpr int kInstances = 5;
+constexpr int kInstances = 20;
 
 struct Problem {
   std::shared_ptr<const robot::RobotModel> model;
@@ -147,6 +151,46 @@ struct Totals {
   double iterations = 0, best_cost_sum = 0, solved = 0, tree = 0;
 };
 
+// Best cost per pair (NaN: not solved) of each run "planner/cost", for the paired comparison.
+std::map<std::string, std::vector<double>>& bestCosts() {
+  static std::map<std::string, std::vector<double>> costs;
+  return costs;
+}
+
+void recordBest(const std::string& run, int instance, double cost) {
+  auto& v = bestCosts()[run];
+  v.resize(kInstances, std::nan(""));
+  v[static_cast<std::size_t>(instance)] = cost;
+}
+
+void printPairedComparison() {
+  for (const char* c : {"ed", "ista"}) {
+    const auto ours = bestCosts().find(std::string("tauex_rrt_star/") + c);
+    const auto ompl = bestCosts().find(std::string("ompl_rrt_star/") + c);
+    if (ours == bestCosts().end() || ompl == bestCosts().end()) continue;
+    double sum = 0, sum2 = 0, n = 0;
+    int ours_lower = 0, ompl_lower = 0;
+    for (int i = 0; i < kInstances; ++i) {
+      const double a = ours->second[static_cast<std::size_t>(i)];
+      const double b = ompl->second[static_cast<std::size_t>(i)];
+      if (!std::isfinite(a) || !std::isfinite(b)) continue;
+      const double r = a / b;
+      sum += r;
+      sum2 += r * r;
+      n += 1;
+      ours_lower += a < b ? 1 : 0;
+      ompl_lower += b < a ? 1 : 0;
+    }
+    if (n < 2) continue;
+    const double mean = sum / n;
+    const double se = std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1)) / n);
+    std::printf(
+        "paired best cost %-4s: ours/OMPL mean %.4f ± %.4f (s.e.), %d pairs ours lower, "
+        "%d OMPL lower, %d pairs solved by both\n",
+        c, mean, se, ours_lower, ompl_lower, static_cast<int>(n));
+  }
+}
+
 void report(benchmark::State& state, const Totals& t) {
   state.counters["planner_it_per_s"] =
       benchmark::Counter(t.iterations, benchmark::Counter::kIsRate);
@@ -176,6 +220,7 @@ void BM_TauexRrtStar(benchmark::State& state, const std::string& cost_name) {
         t.best_cost_sum += r.cost;
         t.solved += 1.0;
       }
+      recordBest("tauex_rrt_star/" + cost_name, i, r.found() ? r.cost : std::nan(""));
     }
   }
   report(state, t);
@@ -231,6 +276,8 @@ void BM_OmplRrtStar(benchmark::State& state, const std::string& cost_name) {
         t.best_cost_sum += raw->bestCost().value();
         t.solved += 1.0;
       }
+      recordBest("ompl_rrt_star/" + cost_name, i,
+                 pdef->hasExactSolution() ? raw->bestCost().value() : std::nan(""));
     }
   }
   report(state, t);
@@ -277,4 +324,11 @@ const bool kRegistered = [] {
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printPairedComparison();
+  return 0;
+}
