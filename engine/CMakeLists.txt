@@ -81,6 +81,8 @@ tauex_add_module(exploration
   SOURCES src/exploration/map_validity_checker.cpp
           src/exploration/algorithms.cpp src/exploration/explorer.cpp
           src/exploration/view_planner.cpp
+          src/exploration/execution.cpp src/exploration/rf.cpp src/exploration/mer.cpp
+          src/exploration/set.cpp
   DEPENDS tauex::map tauex::sensor tauex::planning tauex::cost)
 
 tauex_add_module(experiments

@@ -42,6 +42,95 @@ std::vector<ParamSpec> algorithm5Params(bool ista, bool utility) {
   return p;
 }
 
+// Parameters of the baselines (rf, mer, set) that the shared execution reads, with Algorithm 5's
+// defaults so that every algorithm senses and moves alike.
+std::vector<ParamSpec> baselineParams() {
+  return {
+      ParamSpec::real("speed", 0.5, 0.05, 3.0,
+                      "average joint speed at which chosen paths are executed", "rad/s"),
+      ParamSpec::real("resolution", 0.04, 0.02, 0.2, "octree cell size", "m"),
+      ParamSpec::integer("gain_stride", 3, 1, 25,
+                         "gain prediction casts every gain_stride-th sensor ray in each "
+                         "direction of the image"),
+      ParamSpec::real("min_gain", 0.01, 0.0, 1.0,
+                      "a configuration is informative when its predicted gain exceeds this", "m^3"),
+      ParamSpec::real("sense_step", 0.0, 0.0, 3.0,
+                      "also sense every sense_step of joint-space travel along a path (0: only at "
+                      "path vertices and at the end)",
+                      "rad"),
+      ParamSpec::integer("max_iterations", 500, 1, 100000,
+                         "stop after this many plan-move-sense iterations"),
+      ParamSpec::real("step", 1.0, 0.01, 3.0,
+                      "extension step of the RRT (ED) that reaches targets no straight segment "
+                      "reaches",
+                      "rad"),
+      ParamSpec::integer("plan_iterations", 3000, 10, 100000,
+                         "sample limit of that RRT (Algorithm 5's K)"),
+  };
+}
+
+std::vector<ParamSpec> withBaseline(std::vector<ParamSpec> own) {
+  std::vector<ParamSpec> p = baselineParams();
+  p.insert(p.end(), own.begin(), own.end());
+  return p;
+}
+
+// Kruse et al. (1996) give no values that carry over to this robot; the weights, step sizes and
+// sample count are ours.
+std::vector<ParamSpec> rfParams() {
+  return withBaseline({
+      ParamSpec::real("w_gain", 1.0, 0.0, 1000.0,
+                      "rating weight of the predicted new information (ours)", "1/m^3"),
+      ParamSpec::real("w_dist", 0.05, 0.0, 1000.0,
+                      "rating weight of the ED distance from the current configuration (ours)",
+                      "1/rad"),
+      ParamSpec::real("fd_step", 0.05, 0.001, 1.0,
+                      "finite-difference step of the rating gradient (ours)", "rad"),
+      ParamSpec::real("line_step", 0.1, 0.005, 1.0,
+                      "spacing of the configurations examined along the gradient (ours)", "rad"),
+      ParamSpec::integer("line_points", 8, 1, 100,
+                         "configurations examined along the gradient per climb step (ours)"),
+      ParamSpec::integer("climb_steps", 10, 1, 1000,
+                         "gradient steps per iteration before the robot moves (ours)"),
+      ParamSpec::integer("samples", 500, 1, 100000,
+                         "random valid configurations rated at a local maximum; none with "
+                         "positive rating ends the run (ours)"),
+  });
+}
+
+// Wang & Gupta (2007) state no sample counts for this setting; ours, with Algorithm 5's K as the
+// roadmap's size.
+std::vector<ParamSpec> merParams() {
+  return withBaseline({
+      ParamSpec::integer("samples_per_iteration", 200, 1, 100000,
+                         "valid samples added to the roadmap each iteration (ours)"),
+      ParamSpec::integer("max_nodes", 3000, 10, 100000,
+                         "largest roadmap (milestones, ours: Algorithm 5's K)"),
+      ParamSpec::integer("neighbors", 10, 1, 100,
+                         "nearest milestones each new one is joined to (PRM's k)"),
+      ParamSpec::real("min_entropy", 0.01, 0.0, 1000.0,
+                      "a milestone is informative when its expected entropy reduction exceeds "
+                      "this (ours)",
+                      "bit*m^3"),
+  });
+}
+
+// Freda et al. (2008) tune delta and rho to their robot; the values here are ours.
+std::vector<ParamSpec> setParams() {
+  return withBaseline({
+      ParamSpec::integer("K", 300, 10, 100000,
+                         "samples of the local RRT (and of the lazy tree) each iteration (ours)"),
+      ParamSpec::real("delta", 1.0, 0.05, 10.0,
+                      "radius of the joint-space n-ball the local trees grow in (ours)", "rad"),
+      ParamSpec::real("rho", 0.5, 0.01, 5.0,
+                      "admissible configurations keep the sensor within rho of its current "
+                      "position (ours)",
+                      "m"),
+      ParamSpec::real("local_step", 0.25, 0.01, 3.0, "extension step of the local trees (ours)",
+                      "rad"),
+  });
+}
+
 std::vector<AlgorithmInfo> makeAll() {
   return {
       {"exp_tau_rrt_star", "exploration", "EXP-τ-RRT*",
@@ -56,6 +145,20 @@ std::vector<AlgorithmInfo> makeAll() {
       {"exp_tau_rrt_star_v", "exploration", "EXP-τ-RRT*-v",
        "Algorithm 5 without the utility: go where the predicted gain v is largest",
        algorithm5Params(true, false)},
+      {"rf", "exploration", "RF",
+       "Rating functions (Kruse et al. 1996): climb the rating w_gain·v − w_dist·ED through safe "
+       "configurations; at a local maximum jump to a random configuration of positive rating "
+       "(straight segment or RRT)",
+       rfParams()},
+      {"mer", "exploration", "MER",
+       "Maximal expected entropy reduction (Wang & Gupta 2007): incremental PRM over the free "
+       "space, go along the roadmap to the milestone whose view removes the most entropy",
+       merParams()},
+      {"set", "exploration", "SET",
+       "Sensor-based exploration tree with local growth (Freda et al. 2008): local RRT in an "
+       "n-ball, move to the most informative admissible configuration, lazy tree as fallback, "
+       "backtrack along the exploration tree",
+       setParams()},
   };
 }
 

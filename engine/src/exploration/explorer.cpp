@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "exploration/execution.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/core/random.hpp"
 #include "tauex/cost/energy.hpp"
@@ -31,53 +32,22 @@ Variant variantOf(const std::string& algorithm) {
   if (algorithm == "exp_tau_rrt") return {"rrt", "ista", true};
   if (algorithm == "exp_d_rrt_star") return {"rrt_star", "ed", true};
   if (algorithm == "exp_tau_rrt_star_v") return {"rrt_star", "ista", false};
+  // The baselines (rf, mer, set) run on the same session; they plan with RRT under ED.
+  if (baselineRun(algorithm) != nullptr) return {"rrt", "ed", false};
   throw Error(ErrorCode::kUnknownAlgorithm, "algorithm",
               "'" + algorithm + "' is not a variant of Algorithm 5");
 }
 
 }  // namespace
 
-struct Explorer::Impl {
-  ExplorationSetup setup;
+struct Explorer::Impl : RunSession {
   Variant variant;
-  const ParamSet& p() const { return setup.request.params; }
-
-  map::OccupancyMap map;
-  std::shared_ptr<const sensor::SceneRayCaster> world;
-  sensor::RangeSensor sensor;
-  sensor::GainPredictor predictor;
   std::shared_ptr<const cost::EdgeCost> edge_cost;
-  Rng rng;
-
-  EventSink* sink = nullptr;
-  const CancelToken* cancel = nullptr;
-  int step = 0;             // index of the current iteration (plan-move-sense)
-  int completed_steps = 0;  // iterations that chose and executed a path
-  double t = 0.0;           // simulated time [s]
-  double energy = 0.0;      // true energy so far
-  VecX q;                   // current configuration
 
   explicit Impl(ExplorationSetup s)
-      : setup(std::move(s)),
+      : RunSession(std::move(s)),
         variant(variantOf(setup.request.algorithm)),
-        map(sensor::mapConfigFor(*setup.scene, setup.request.params.getDouble("resolution"))),
-        world(std::make_shared<sensor::SceneRayCaster>(*setup.scene)),
-        sensor(setup.robot, world, setup.scene->X_WB),
-        predictor(setup.robot, setup.scene->X_WB, gainOptions(setup)),
-        edge_cost(makeEdgeCost(setup, variant)),
-        rng(setup.request.seed) {
-    q = Eigen::Map<const VecX>(setup.scene->start.data(),
-                               static_cast<Eigen::Index>(setup.scene->start.size()));
-  }
-
-  static sensor::GainOptions gainOptions(const ExplorationSetup& s) {
-    const auto& spec = s.robot->sensor();
-    const int stride = static_cast<int>(s.request.params.getInt("gain_stride"));
-    sensor::GainOptions o;
-    o.pattern_rows = std::max(1, spec.rows / stride);
-    o.pattern_cols = std::max(1, spec.cols / stride);
-    return o;
-  }
+        edge_cost(makeEdgeCost(setup, variant)) {}
 
   static std::shared_ptr<const cost::EdgeCost> makeEdgeCost(const ExplorationSetup& s,
                                                             const Variant& v) {
@@ -88,34 +58,6 @@ struct Explorer::Impl {
       }
     }
     return cost::makeCost(v.cost, s.robot, cp);
-  }
-
-  void emit(const Event& e) const { sink->onEvent(e); }
-
-  // Senses at the current configuration, integrates the scan, emits ScanApplied.
-  void sense(double predicted_gain) {
-    const double explored_before = map.volumes().explored;
-    ScanApplied e;
-    e.step = step;
-    e.t = t;
-    e.changes = map.integrateScan(sensor.scan(q));
-    e.volumes = map.volumes();
-    e.predicted_gain = predicted_gain;
-    e.obtained_gain = e.volumes.explored - explored_before;
-    e.energy = energy;
-    emit(e);
-  }
-
-  Finished finish(const std::string& reason, const std::string& message = "") {
-    Finished f;
-    f.reason = reason;
-    f.steps = completed_steps;
-    f.t = t;
-    f.energy = energy;
-    f.volumes = map.volumes();
-    f.message = message;
-    emit(f);
-    return f;
   }
 
   // Predicted gain of every tree node, on `threads` threads (deterministic: each node's value
@@ -145,100 +87,6 @@ struct Explorer::Impl {
     for (std::size_t b = 0; b < n; b += chunk) pool.emplace_back(work, b, std::min(n, b + chunk));
     for (auto& th : pool) th.join();
     return gains;
-  }
-
-  // Executes `path` from the current configuration, sensing at every vertex after the first
-  // (and every sense_step of travel); stops at a budget, mid-path. Emits, per stretch of motion
-  // up to a sensing point: RobotMoved, EnergySpent, ScanApplied. Returns the stop reason or "".
-  std::string executeAndSense(const std::vector<VecX>& path, double predicted_gain) {
-    const Budget& budget = setup.request.budget;
-    const double t0 = t, e0 = energy;
-    struct Sample {
-      double t;  // since the start of this path [s]
-      VecX q;
-      double energy;  // spent on this path so far
-    };
-    std::vector<Sample> samples;
-    std::string stop;
-    cost::ExecutionOptions opt;
-    opt.speed = p().getDouble("speed");
-    opt.record_every = 0;
-    opt.on_step = [&](double ts, const VecX& qs, double es) {
-      samples.push_back({ts, qs, es});
-      if (e0 + es >= budget.energy_max) {
-        stop = "energy_budget";
-        return false;
-      }
-      if (t0 + ts >= budget.time_max) {
-        stop = "time_budget";
-        return false;
-      }
-      if (cancel != nullptr && cancel->canceled()) {
-        stop = "canceled";
-        return false;
-      }
-      return true;
-    };
-    const cost::ExecutionResult r = cost::executePath(*setup.robot, path, opt);
-    // The controller reports each step before it acts; the state the motion ends in (at
-    // end_time, where the last vertex is reached) comes with the result.
-    if (samples.empty() || r.end_time > samples.back().t) {
-      samples.push_back({r.end_time, r.final_q, r.energy});
-    }
-
-    // Sensing times along the reference: every sense_step of travel and every vertex.
-    const double sense_step = p().getDouble("sense_step");
-    std::vector<double> sense_times;
-    for (std::size_t k = 1; k < r.vertex_times.size() && k < path.size(); ++k) {
-      const double ta = r.vertex_times[k - 1], tb = r.vertex_times[k];
-      const double len = (path[k] - path[k - 1]).norm();
-      if (sense_step > 0 && len > sense_step) {
-        const int n = static_cast<int>(std::ceil(len / sense_step)) - 1;
-        for (int i = 1; i <= n; ++i) sense_times.push_back(ta + (tb - ta) * i / (n + 1));
-      }
-      sense_times.push_back(tb);
-    }
-    // Stream about 50 joint samples per simulated second.
-    const double sample_period = 0.02;
-    RobotMoved moved;
-    double last_sample_t = -1.0;
-    std::size_t next = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const Sample& s = samples[i];
-      const bool last = i + 1 == samples.size();
-      q = s.q;
-      t = t0 + s.t;
-      energy = e0 + s.energy;
-      if (s.t - last_sample_t >= sample_period - 1e-12 || last) {
-        moved.t.push_back(t);
-        moved.q.push_back(q);
-        last_sample_t = s.t;
-      }
-      bool due = false;
-      while (next < sense_times.size() && sense_times[next] <= s.t + 1e-9) {
-        due = true;
-        ++next;
-      }
-      // An interrupted motion senses where it stopped.
-      if (last && !stop.empty()) due = true;
-      if (!due) continue;
-      if (moved.t.empty() || moved.t.back() != t) {
-        moved.t.push_back(t);
-        moved.q.push_back(q);
-      }
-      moved.step = step;
-      emit(moved);
-      moved = RobotMoved{};
-      EnergySpent spent;
-      spent.step = step;
-      spent.t = t;
-      spent.energy = energy;
-      emit(spent);
-      // The prediction was made for the end of the path.
-      const bool at_end = next >= sense_times.size();
-      sense(at_end ? predicted_gain : 0.0);
-    }
-    return stop;
   }
 
   Finished run() {
@@ -316,6 +164,9 @@ Explorer::~Explorer() = default;
 Finished Explorer::run(EventSink& sink, const CancelToken* cancel) {
   impl_->sink = &sink;
   impl_->cancel = cancel;
+  if (const BaselineRun baseline = baselineRun(impl_->setup.request.algorithm)) {
+    return baseline(*impl_);
+  }
   return impl_->run();
 }
 

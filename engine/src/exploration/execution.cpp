@@ -1,0 +1,254 @@
+#include "exploration/execution.hpp"
+
+#include <cmath>
+
+#include "tauex/core/error.hpp"
+#include "tauex/cost/energy.hpp"
+#include "tauex/cost/factory.hpp"
+#include "tauex/planning/rrt.hpp"
+#include "tauex/robot/collision_geometry.hpp"
+#include "tauex/robot/kinematics.hpp"
+
+namespace tauex::exploration {
+namespace {
+
+sensor::GainOptions gainOptions(const ExplorationSetup& s) {
+  const auto& spec = s.robot->sensor();
+  const int stride = static_cast<int>(s.request.params.getInt("gain_stride"));
+  sensor::GainOptions o;
+  o.pattern_rows = std::max(1, spec.rows / stride);
+  o.pattern_cols = std::max(1, spec.cols / stride);
+  return o;
+}
+
+}  // namespace
+
+RunSession::RunSession(ExplorationSetup s)
+    : setup(std::move(s)),
+      map(sensor::mapConfigFor(*setup.scene, setup.request.params.getDouble("resolution"))),
+      world(std::make_shared<sensor::SceneRayCaster>(*setup.scene)),
+      sensor(setup.robot, world, setup.scene->X_WB),
+      predictor(setup.robot, setup.scene->X_WB, gainOptions(setup)),
+      rng(setup.request.seed) {
+  q = Eigen::Map<const VecX>(setup.scene->start.data(),
+                             static_cast<Eigen::Index>(setup.scene->start.size()));
+}
+
+void RunSession::sense(double predicted_gain) {
+  const double explored_before = map.volumes().explored;
+  ScanApplied e;
+  e.step = step;
+  e.t = t;
+  e.changes = map.integrateScan(sensor.scan(q));
+  e.volumes = map.volumes();
+  e.predicted_gain = predicted_gain;
+  e.obtained_gain = e.volumes.explored - explored_before;
+  e.energy = energy;
+  emit(e);
+}
+
+Finished RunSession::finish(const std::string& reason, const std::string& message) {
+  Finished f;
+  f.reason = reason;
+  f.steps = completed_steps;
+  f.t = t;
+  f.energy = energy;
+  f.volumes = map.volumes();
+  f.message = message;
+  emit(f);
+  return f;
+}
+
+std::string RunSession::executeAndSense(const std::vector<VecX>& path, double predicted_gain) {
+  const Budget& budget = setup.request.budget;
+  const double t0 = t, e0 = energy;
+  struct Sample {
+    double t;  // since the start of this path [s]
+    VecX q;
+    double energy;  // spent on this path so far
+  };
+  std::vector<Sample> samples;
+  std::string stop;
+  cost::ExecutionOptions opt;
+  opt.speed = p().getDouble("speed");
+  opt.record_every = 0;
+  opt.on_step = [&](double ts, const VecX& qs, double es) {
+    samples.push_back({ts, qs, es});
+    if (e0 + es >= budget.energy_max) {
+      stop = "energy_budget";
+      return false;
+    }
+    if (t0 + ts >= budget.time_max) {
+      stop = "time_budget";
+      return false;
+    }
+    if (cancel != nullptr && cancel->canceled()) {
+      stop = "canceled";
+      return false;
+    }
+    return true;
+  };
+  const cost::ExecutionResult r = cost::executePath(*setup.robot, path, opt);
+  // The controller reports each step before it acts; the state the motion ends in (at
+  // end_time, where the last vertex is reached) comes with the result.
+  if (samples.empty() || r.end_time > samples.back().t) {
+    samples.push_back({r.end_time, r.final_q, r.energy});
+  }
+
+  // Sensing times along the reference: every sense_step of travel and every vertex.
+  const double sense_step = p().getDouble("sense_step");
+  std::vector<double> sense_times;
+  for (std::size_t k = 1; k < r.vertex_times.size() && k < path.size(); ++k) {
+    const double ta = r.vertex_times[k - 1], tb = r.vertex_times[k];
+    const double len = (path[k] - path[k - 1]).norm();
+    if (sense_step > 0 && len > sense_step) {
+      const int n = static_cast<int>(std::ceil(len / sense_step)) - 1;
+      for (int i = 1; i <= n; ++i) sense_times.push_back(ta + (tb - ta) * i / (n + 1));
+    }
+    sense_times.push_back(tb);
+  }
+  // Stream about 50 joint samples per simulated second.
+  const double sample_period = 0.02;
+  RobotMoved moved;
+  double last_sample_t = -1.0;
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    const bool last = i + 1 == samples.size();
+    q = s.q;
+    t = t0 + s.t;
+    energy = e0 + s.energy;
+    if (s.t - last_sample_t >= sample_period - 1e-12 || last) {
+      moved.t.push_back(t);
+      moved.q.push_back(q);
+      last_sample_t = s.t;
+    }
+    bool due = false;
+    while (next < sense_times.size() && sense_times[next] <= s.t + 1e-9) {
+      due = true;
+      ++next;
+    }
+    // An interrupted motion senses where it stopped.
+    if (last && !stop.empty()) due = true;
+    if (!due) continue;
+    if (moved.t.empty() || moved.t.back() != t) {
+      moved.t.push_back(t);
+      moved.q.push_back(q);
+    }
+    moved.step = step;
+    emit(moved);
+    moved = RobotMoved{};
+    EnergySpent spent;
+    spent.step = step;
+    spent.t = t;
+    spent.energy = energy;
+    emit(spent);
+    // The prediction was made for the end of the path.
+    const bool at_end = next >= sense_times.size();
+    sense(at_end ? predicted_gain : 0.0);
+  }
+  return stop;
+}
+
+std::shared_ptr<MapValidityChecker> RunSession::checker() const {
+  return std::make_shared<MapValidityChecker>(setup.robot, setup.scene->X_WB, map.grid());
+}
+
+int RunSession::threadCount() const {
+  const int threads =
+      setup.threads > 0 ? setup.threads : static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(threads, 1, 64);
+}
+
+std::vector<double> RunSession::predictGains(const std::vector<VecX>& qs) const {
+  std::vector<double> gains(qs.size(), 0.0);
+  const auto& grid = map.grid();
+  parallelFor(qs.size(), [&](std::size_t i) {
+    gains[i] = predictor.predict(grid, qs[i]);
+  });
+  return gains;
+}
+
+BaselineRun baselineRun(const std::string& algorithm) {
+  if (algorithm == "rf") return &runRatingFunctions;
+  if (algorithm == "mer") return &runMaxEntropyReduction;
+  if (algorithm == "set") return &runSensorExplorationTree;
+  return nullptr;
+}
+
+namespace baseline {
+
+std::shared_ptr<const cost::EdgeCost> edCost(const RunSession& s) {
+  return cost::makeCost("ed", s.setup.robot, ParamSet(cost::costParams("ed")));
+}
+
+std::vector<VecX> connect(RunSession& s, const std::shared_ptr<const MapValidityChecker>& checker,
+                          const VecX& from, const VecX& to) {
+  if (checker->isMotionValid(from, to)) return {from, to};
+  planning::PlannerSettings settings;
+  settings.step = s.p().getDouble("step");
+  settings.iterations = s.p().getInt("plan_iterations");
+  const auto& model = *s.setup.robot;
+  auto planner = planning::makePlanner("rrt", checker, edCost(s), model.lowerLimits(),
+                                       model.upperLimits(), settings);
+  const planning::PlanResult r = planner->solve(from, to, s.rng, s.cancel);
+  if (!r.found()) return {};
+  std::vector<VecX> path = r.path;
+  if ((path.back() - to).norm() > 1e-12) {
+    if (!checker->isMotionValid(path.back(), to)) return {};
+    path.push_back(to);
+  }
+  return path;
+}
+
+std::vector<VecX> sampleValid(RunSession& s, const MapValidityChecker& checker, std::size_t n,
+                              std::size_t attempts) {
+  const VecX& lo = s.setup.robot->lowerLimits();
+  const VecX& hi = s.setup.robot->upperLimits();
+  std::vector<VecX> out;
+  VecX x(lo.size());
+  for (std::size_t a = 0; a < attempts && out.size() < n; ++a) {
+    for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = s.rng.uniform(lo[j], hi[j]);
+    if (checker.isValid(x)) out.push_back(x);
+  }
+  return out;
+}
+
+bool planningRoot(const RunSession& s, const MapValidityChecker& checker, VecX& root) {
+  if (checker.isValid(s.q)) {
+    root = s.q;
+    return true;
+  }
+  if (s.target.size() == s.q.size() && (s.target - s.q).norm() <= 0.05 &&
+      checker.isValid(s.target)) {
+    root = s.target;
+    return true;
+  }
+  return false;
+}
+
+double pathLength(const std::vector<VecX>& path) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
+  return len;
+}
+
+std::string move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
+                 double predicted_cost, double utility, int tree_size) {
+  PlanChosen plan;
+  plan.step = s.step;
+  plan.path = path;
+  plan.predicted_gain = predicted_gain;
+  plan.predicted_cost = predicted_cost;
+  plan.utility = utility;
+  plan.tree_size = tree_size;
+  s.emit(plan);
+  const std::string stop = s.executeAndSense(path, predicted_gain);
+  ++s.completed_steps;
+  s.target = path.back();
+  return stop;
+}
+
+}  // namespace baseline
+
+}  // namespace tauex::exploration

@@ -1,0 +1,215 @@
+// mer: maximal expected entropy reduction (Wang & Gupta 2007, after Yu & Gupta 2004;
+// dissertation sec. 5.4.2).
+//
+// A sensor-based incremental PRM over C_free of the current map (unknown blocks): each
+// iteration adds the current configuration and up to samples_per_iteration valid samples (until
+// the roadmap holds max_nodes), each joined to its `neighbors` nearest valid milestones by valid
+// straight motions; milestones no longer valid in the map are dropped. The expected entropy
+// reduction ER(s) of a milestone's sensor pose is approximated by the sum of the marginal
+// entropies of the cells the sensor would observe, each weighted by the volume of the view that
+// lies in it (the rays of the gain prediction pattern, stopped at the first occupied cell, by the
+// robot's own links and at max range; the occupied cell that stops a ray is observed). A cell's
+// occupancy probability p comes from the octree (unknown cells: p = 0.5); its entropy counts above
+// the floor the map can reach: OctoMap clamps the log-odds, so a cell at its clamping bound cannot
+// become more certain and contributes nothing — H(p) − H(bound of p's side), bits, and for
+// p = 0.5 the lower floor of the two sides (our choice: the plain marginal entropy never reaches
+// zero and MER would never stop). ER is in bit·m³. The robot moves along the roadmap's shortest
+// path (ED edge weights, Dijkstra) to the reachable milestone of largest ER; the run stops when
+// none exceeds min_entropy.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include <octomap/OcTree.h>
+
+#include "exploration/execution.hpp"
+#include "tauex/planning/nearest_neighbors.hpp"
+#include "tauex/robot/collision_geometry.hpp"
+#include "tauex/robot/kinematics.hpp"
+
+namespace tauex::exploration {
+namespace {
+
+double entropyBits(double p) {
+  if (p <= 0.0 || p >= 1.0) return 0.0;
+  return -(p * std::log2(p) + (1.0 - p) * std::log2(1.0 - p));
+}
+
+// Reducible entropy [bit] of every grid cell (see the file comment).
+std::vector<float> cellEntropies(const map::OccupancyMap& m) {
+  const auto& grid = m.grid();
+  const auto& cfg = m.config();
+  const double h_lo = entropyBits(cfg.clamping_min), h_hi = entropyBits(cfg.clamping_max);
+  const auto unknown = static_cast<float>(1.0 - std::min(h_lo, h_hi));
+  std::vector<float> w(static_cast<std::size_t>(grid.numCells()), unknown);
+  const octomap::OcTree& tree = m.octree();
+  for (int i = 0; i < grid.numCells(); ++i) {
+    if (grid.state(i) == VoxelState::kUnknown) continue;
+    const auto k = grid.key(grid.unravel(i));
+    const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(k[0], k[1], k[2]));
+    double h = 0.0;
+    if (node != nullptr) {
+      const double pr = node->getOccupancy();
+      h = std::max(0.0, entropyBits(pr) - (pr > 0.5 ? h_hi : h_lo));
+    }
+    w[static_cast<std::size_t>(i)] = static_cast<float>(h);
+  }
+  return w;
+}
+
+// ER [bit·m³] of the sensor at q: Σ over the prediction pattern's sectors of the cells' entropy
+// times the sector volume inside each cell.
+double expectedEntropyReduction(const RunSession& s, const std::vector<float>& w, const VecX& q) {
+  const auto& model = *s.setup.robot;
+  const auto& grid = s.map.grid();
+  const auto& pattern = s.predictor.pattern();
+  thread_local std::vector<robot::WorldCapsule> capsules, occluders;
+  robot::worldCapsules(model, s.setup.scene->X_WB, q, capsules);
+  const Pose X_WS = s.sensor.sensorPose(q);
+  const Vec3 o = X_WS.translation();
+  sensor::occludingCapsules(capsules, o, occluders);
+  const double max_range = model.sensor().max_range;
+  double sum = 0.0;
+  for (const Vec3& dir_S : pattern.directions) {
+    const Vec3 d = X_WS.linear() * dir_S;
+    double z_end = max_range;
+    for (const auto& c : occluders) {
+      z_end = std::min(z_end, sensor::rayCapsuleEntry(o, d, c.p0, c.p1, c.radius));
+    }
+    grid.traverse(o, d, 0.0, z_end, [&](int li, double z_in, double z_out) {
+      sum += static_cast<double>(w[static_cast<std::size_t>(li)]) *
+             (z_out * z_out * z_out - z_in * z_in * z_in);
+      return grid.state(li) != VoxelState::kOccupied;
+    });
+  }
+  return pattern.pixel_area * sum / 3.0;
+}
+
+struct Roadmap {
+  std::vector<VecX> q;
+  std::vector<char> alive;
+  std::vector<std::vector<int>> adj;
+};
+
+}  // namespace
+
+Finished runMaxEntropyReduction(RunSession& s) {
+  const ParamSet& p = s.p();
+  const auto per_iteration = static_cast<std::size_t>(p.getInt("samples_per_iteration"));
+  const auto max_nodes = static_cast<std::size_t>(p.getInt("max_nodes"));
+  const auto neighbors = static_cast<std::size_t>(p.getInt("neighbors"));
+  const double min_entropy = p.getDouble("min_entropy");
+  const long long max_iterations = p.getInt("max_iterations");
+  const auto& model = *s.setup.robot;
+
+  Roadmap rm;
+  planning::NearestNeighbors nn(model.dof());
+  std::vector<std::pair<std::size_t, double>> near;
+
+  s.sense(0.0);
+  for (s.step = 1; s.step <= max_iterations; ++s.step) {
+    if (s.canceled()) return s.finish("canceled");
+    const std::shared_ptr<const MapValidityChecker> checker = s.checker();
+    VecX q0;
+    if (!baseline::planningRoot(s, *checker, q0)) {
+      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
+                      "the current configuration is in collision with the map");
+    }
+    // Milestones that the map now blocks leave the roadmap.
+    for (std::size_t i = 0; i < rm.q.size(); ++i) {
+      if (rm.alive[i] && !checker->isValid(rm.q[i])) rm.alive[i] = 0;
+    }
+    auto addMilestone = [&](const VecX& x) {
+      const int id = static_cast<int>(rm.q.size());
+      nn.nearestK(x, neighbors, near);
+      rm.q.push_back(x);
+      rm.alive.push_back(1);
+      rm.adj.emplace_back();
+      for (const auto& [j, dist] : near) {
+        if (!rm.alive[j] || !(dist > 0.0) || !checker->isMotionValid(rm.q[j], x)) continue;
+        rm.adj[static_cast<std::size_t>(id)].push_back(static_cast<int>(j));
+        rm.adj[j].push_back(id);
+      }
+      nn.add(x);
+      return id;
+    };
+    const int start = addMilestone(q0);
+    if (rm.q.size() < max_nodes) {
+      const std::size_t want = std::min(per_iteration, max_nodes - rm.q.size());
+      for (const VecX& x : baseline::sampleValid(s, *checker, want, 100 * want)) addMilestone(x);
+    }
+
+    // Shortest paths (ED) from the current configuration; edges checked again on the way.
+    const std::size_t n = rm.q.size();
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<int> prev(n, -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    dist[static_cast<std::size_t>(start)] = 0.0;
+    open.push({0.0, start});
+    while (!open.empty()) {
+      const auto [d, u] = open.top();
+      open.pop();
+      const auto uu = static_cast<std::size_t>(u);
+      if (d > dist[uu]) continue;
+      for (const int v : rm.adj[uu]) {
+        const auto vv = static_cast<std::size_t>(v);
+        if (!rm.alive[vv]) continue;
+        const double nd = d + (rm.q[vv] - rm.q[uu]).norm();
+        if (nd < dist[vv]) {
+          dist[vv] = nd;
+          prev[vv] = u;
+          open.push({nd, v});
+        }
+      }
+    }
+    std::vector<int> reachable;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (static_cast<int>(i) != start && std::isfinite(dist[i])) {
+        reachable.push_back(static_cast<int>(i));
+      }
+    }
+    const std::vector<float> w = cellEntropies(s.map);
+    std::vector<double> er(reachable.size(), 0.0);
+    s.parallelFor(reachable.size(), [&](std::size_t i) {
+      er[i] = expectedEntropyReduction(s, w, rm.q[static_cast<std::size_t>(reachable[i])]);
+    });
+    // Milestones by decreasing ER; the first whose roadmap path is still valid.
+    std::vector<std::size_t> order(reachable.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return er[a] > er[b];
+    });
+    std::vector<VecX> path;
+    double best_er = 0.0;
+    int tries = 0;
+    for (const std::size_t i : order) {
+      if (!(er[i] > min_entropy) || tries >= 5) break;
+      ++tries;
+      std::vector<VecX> cand;
+      for (int k = reachable[i]; k >= 0; k = prev[static_cast<std::size_t>(k)]) {
+        cand.push_back(rm.q[static_cast<std::size_t>(k)]);
+      }
+      std::reverse(cand.begin(), cand.end());
+      bool ok = true;
+      for (std::size_t k = 1; k < cand.size() && ok; ++k) {
+        ok = checker->isMotionValid(cand[k - 1], cand[k]);
+      }
+      if (ok) {
+        path = std::move(cand);
+        best_er = er[i];
+        break;
+      }
+    }
+    if (path.empty()) return s.finish("no_informative_configuration");
+    const double gain = s.predictor.predict(s.map.grid(), path.back());
+    const std::string stop =
+        baseline::move(s, path, gain, baseline::pathLength(path), best_er, static_cast<int>(n));
+    if (!stop.empty()) return s.finish(stop);
+  }
+  return s.finish("max_iterations");
+}
+
+}  // namespace tauex::exploration

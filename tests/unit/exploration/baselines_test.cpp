@@ -1,0 +1,242 @@
+// The exploration baselines rf, mer and set, run through the Explorer like Algorithm 5.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/explorer.hpp"
+#include "tauex/exploration/map_validity_checker.hpp"
+#include "tauex/io/catalog.hpp"
+#include "tauex/io/event_json.hpp"
+#include "tauex/robot/collision_geometry.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::exploration {
+namespace {
+
+struct Recorder : EventSink {
+  std::vector<Event> events;
+  void onEvent(const Event& e) override { events.push_back(e); }
+  template <typename T>
+  std::vector<T> all() const {
+    std::vector<T> out;
+    for (const auto& e : events) {
+      if (const auto* x = std::get_if<T>(&e)) out.push_back(*x);
+    }
+    return out;
+  }
+};
+
+// Whether the capsule meets a grid cell that is unknown (closed boxes; outside the grid: no).
+bool meetsUnknown(const map::DenseGrid& grid, const robot::WorldCapsule& c) {
+  const double res = grid.resolution();
+  const Vec3 lo = (c.p0.cwiseMin(c.p1) - Vec3::Constant(c.radius) - grid.origin()) / res;
+  const Vec3 hi = (c.p0.cwiseMax(c.p1) + Vec3::Constant(c.radius) - grid.origin()) / res;
+  for (int z = std::max(0, static_cast<int>(std::floor(lo.z())));
+       z <= std::min(grid.size(2) - 1, static_cast<int>(std::floor(hi.z()))); ++z) {
+    for (int y = std::max(0, static_cast<int>(std::floor(lo.y())));
+         y <= std::min(grid.size(1) - 1, static_cast<int>(std::floor(hi.y()))); ++y) {
+      for (int x = std::max(0, static_cast<int>(std::floor(lo.x())));
+           x <= std::min(grid.size(0) - 1, static_cast<int>(std::floor(hi.x()))); ++x) {
+        if (grid.state(x, y, z) != VoxelState::kUnknown) continue;
+        const Vec3 cmin = grid.origin() + res * Vec3(x, y, z);
+        if (segmentBoxDistanceSquared(c.p0, c.p1, cmin, cmin + Vec3::Constant(res)) <=
+            c.radius * c.radius) {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+class BaselineTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  io::Catalog catalog_ = io::Catalog::load(testing::scenesDir());
+
+  // The small room of explorer_test: 1.5 × 1.0 × 0.8 m in front of the arm, with a crate.
+  std::shared_ptr<const geometry::Scene> tinyScene() const {
+    geometry::Scene s = *catalog_.scene("E1").scene;
+    s.id = "tiny";
+    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
+    geometry::Obstacle crate;
+    crate.type = geometry::ShapeType::kBox;
+    crate.size = Vec3(0.2, 0.2, 0.2);
+    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
+    s.obstacles = {crate};
+    return std::make_shared<const geometry::Scene>(s);
+  }
+
+  // Small sample counts so that each run ends in seconds.
+  ExplorationSetup setup(const std::string& algorithm) const {
+    ExplorationSetup st;
+    st.robot = catalog_.robot("arm6");
+    st.scene = tinyScene();
+    st.request.scene = st.scene->id;
+    st.request.algorithm = algorithm;
+    st.request.params =
+        ParamSet(findAlgorithm(explorationAlgorithms(), algorithm, "exploration").params);
+    st.request.params.setNumber("max_iterations", 60);
+    st.request.params.setNumber("min_gain", 0.02);
+    st.request.params.setNumber("plan_iterations", 600);
+    if (algorithm == "rf") st.request.params.setNumber("samples", 200);
+    if (algorithm == "mer") {
+      st.request.params.setNumber("samples_per_iteration", 80);
+      st.request.params.setNumber("max_nodes", 500);
+      st.request.params.setNumber("min_entropy", 0.02);
+    }
+    if (algorithm == "set") st.request.params.setNumber("K", 150);
+    st.request.seed = 5;
+    st.threads = 1;
+    return st;
+  }
+};
+
+std::string baselineName(const ::testing::TestParamInfo<std::string>& param) {
+  return param.param;
+}
+
+INSTANTIATE_TEST_SUITE_P(Baselines, BaselineTest, ::testing::Values("rf", "mer", "set"),
+                         baselineName);
+
+TEST_P(BaselineTest, IsRegisteredWithItsParameters) {
+  const AlgorithmInfo& a = findAlgorithm(explorationAlgorithms(), GetParam(), "exploration");
+  EXPECT_EQ(a.kind, "exploration");
+  const ParamSet p(a.params);
+  for (const char* name : {"speed", "resolution", "gain_stride", "min_gain", "max_iterations"}) {
+    EXPECT_TRUE(p.has(name)) << name;
+  }
+}
+
+// The whole run on the tiny room: it ends by itself, its events come in Algorithm 5's order,
+// volumes, energy and time never decrease, and no chosen path enters space that was unknown (or
+// occupied) in the map at the moment it was chosen — the map rebuilt from the change sets
+// emitted before the PlanChosen event. Nothing the robot executed meets space still unknown
+// at the end (capsules shrunk by 2 cm: the cubic spline the controller tracks passes through the
+// path's vertices but bulges off its straight segments).
+TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
+  const ExplorationSetup st = setup(GetParam());
+  Explorer explorer(st);
+  Recorder rec;
+  const Finished fin = explorer.run(rec);
+  EXPECT_EQ(fin.reason, "no_informative_configuration") << fin.message;
+  ASSERT_FALSE(rec.events.empty());
+  ASSERT_TRUE(std::holds_alternative<ScanApplied>(rec.events.front()));
+  EXPECT_TRUE(std::holds_alternative<Finished>(rec.events.back()));
+  EXPECT_GE(fin.steps, 2);
+  EXPECT_EQ(rec.all<PlanChosen>().size(), static_cast<std::size_t>(fin.steps));
+
+  const double workspace = explorer.map().workspaceVolume();
+  double explored = 0, energy = 0, t = 0;
+  for (const auto& s : rec.all<ScanApplied>()) {
+    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace, 1e-9);
+    EXPECT_GE(s.volumes.explored, explored - 1e-12);
+    EXPECT_GE(s.energy, energy - 1e-12);
+    EXPECT_GE(s.t, t - 1e-12);
+    explored = s.volumes.explored;
+    energy = s.energy;
+    t = s.t;
+  }
+  for (const auto& e : rec.all<EnergySpent>()) EXPECT_LE(e.energy, fin.energy + 1e-9);
+  EXPECT_GT(explored, 0.3);
+  EXPECT_DOUBLE_EQ(fin.volumes.explored, explored);
+  EXPECT_GT(fin.energy, 0.0);
+
+  map::OccupancyMap replay(explorer.map().config());
+  int plans = 0;
+  for (const auto& e : rec.events) {
+    if (const auto* s = std::get_if<ScanApplied>(&e)) replay.applyChanges(s->changes);
+    const auto* plan = std::get_if<PlanChosen>(&e);
+    if (plan == nullptr) continue;
+    ++plans;
+    const MapValidityChecker checker(st.robot, st.scene->X_WB, replay.grid());
+    ASSERT_GE(plan->path.size(), 2U);
+    for (std::size_t k = 1; k < plan->path.size(); ++k) {
+      EXPECT_TRUE(checker.isMotionValid(plan->path[k - 1], plan->path[k]))
+          << "step " << plan->step << " segment " << k;
+    }
+  }
+  EXPECT_EQ(plans, fin.steps);
+
+  std::vector<robot::WorldCapsule> caps;
+  int samples = 0;
+  for (const auto& m : rec.all<RobotMoved>()) {
+    for (const VecX& q : m.q) {
+      robot::worldCapsules(*st.robot, st.scene->X_WB, q, caps);
+      for (auto c : caps) {
+        c.radius = std::max(0.0, c.radius - 0.02);
+        EXPECT_FALSE(meetsUnknown(explorer.map().grid(), c)) << "step " << m.step;
+      }
+      ++samples;
+    }
+  }
+  EXPECT_GT(samples, 10);
+}
+
+TEST_P(BaselineTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
+  ExplorationSetup st = setup(GetParam());
+  st.request.budget.energy_max = 40.0;
+  Explorer explorer(st);
+  Recorder rec;
+  const Finished fin = explorer.run(rec);
+  EXPECT_EQ(fin.reason, "energy_budget");
+  EXPECT_GE(fin.energy, 40.0);
+  EXPECT_LT(fin.energy - 40.0, 0.1);  // one 1 ms control step of arm6 costs far less
+  const auto spent = rec.all<EnergySpent>();
+  ASSERT_FALSE(spent.empty());
+  EXPECT_DOUBLE_EQ(spent.back().energy, fin.energy);
+  EXPECT_DOUBLE_EQ(rec.all<ScanApplied>().back().energy, fin.energy);  // sensed where it stopped
+}
+
+TEST_P(BaselineTest, TimeBudgetStopsTheRun) {
+  ExplorationSetup st = setup(GetParam());
+  st.request.budget.time_max = 2.0;
+  Recorder rec;
+  const Finished fin = Explorer(st).run(rec);
+  EXPECT_EQ(fin.reason, "time_budget");
+  EXPECT_GE(fin.t, 2.0);
+  EXPECT_LT(fin.t, 2.0 + 0.0011);
+}
+
+TEST_P(BaselineTest, SameSeedSameRunWithAnyThreadCount) {
+  ExplorationSetup a = setup(GetParam());
+  a.request.params.setNumber("max_iterations", 4);
+  ExplorationSetup b = a;
+  b.threads = 3;
+  Recorder ra, rb;
+  Explorer(a).run(ra);
+  Explorer(b).run(rb);
+  ASSERT_EQ(ra.events.size(), rb.events.size());
+  for (std::size_t i = 0; i < ra.events.size(); ++i) {
+    EXPECT_EQ(io::eventToJson(ra.events[i]).dump(), io::eventToJson(rb.events[i]).dump()) << i;
+  }
+  // Another seed is another run.
+  ExplorationSetup c = a;
+  c.request.seed = 6;
+  Recorder rc;
+  Explorer(c).run(rc);
+  EXPECT_NE(io::eventToJson(ra.events.back()).dump(), io::eventToJson(rc.events.back()).dump());
+}
+
+TEST_P(BaselineTest, StartOutsideTheSafeRegionIsNoValidStart) {
+  ExplorationSetup st = setup(GetParam());
+  geometry::Scene s = *st.scene;
+  s.safe_region.radius = 0.1;
+  st.scene = std::make_shared<const geometry::Scene>(s);
+  Recorder rec;
+  EXPECT_EQ(Explorer(st).run(rec).reason, "no_valid_start");
+}
+
+TEST_P(BaselineTest, CancelStopsTheRun) {
+  CancelToken cancel;
+  cancel.cancel();
+  Recorder rec;
+  const Finished fin = Explorer(setup(GetParam())).run(rec, &cancel);
+  EXPECT_EQ(fin.reason, "canceled");
+  EXPECT_EQ(fin.steps, 0);
+}
+
+}  // namespace
+}  // namespace tauex::exploration
