@@ -22,6 +22,7 @@ servers:
 tags:
   - name: service
   - name: catalog
+  - name: plans
   - name: runs
 paths:
   /health:
@@ -143,6 +144,84 @@ paths:
           content:
             application/json:
               schema: {$ref: '#/components/schemas/AlgorithmList'}
+  /plans:
+    post:
+      tags: [plans]
+      operationId: createPlan
+      summary: Plan one low-energy motion, synchronously (the same query as `tauex plan --json`).
+      description: |
+        Plans a motion from `start` to the ball of `goal_radius` around `goal` with RRT, RRT*
+        or PRM minimising ISTA (with rrt_star: τ-RRT*) or ED (d-RRT*), scores the path with
+        both, and executes it in simulation (Simbody, computed-torque/PID controller) at the
+        average joint speed `speed` for its true energy. Without `start`/`goal` a valid pair
+        is drawn from the seed. Same seed, same request → same path.
+
+        The plan is computed on the server's plan workers, never on an I/O thread; at most a
+        few are queued or computing at once (then 429 `too_many_plans`), and `iterations` is
+        capped (`tauex serve --max-plan-iterations`, default 20000; above it 422
+        `invalid_parameter`). A start or goal outside the joint limits or in collision gets
+        422 `invalid_scenario` naming `start`/`goal` and what collides. Not finding a path is
+        an answer, not an error: 200 with `found: false` and `status: no_path`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/PlanCreate'}
+            examples:
+              tau_rrt_star:
+                summary: τ-RRT* in four_spheres between a valid pair drawn from seed 3
+                value: {scene: four_spheres, planner: rrt_star, cost: ista, iterations: 200, seed: 3, speed: 0.8}
+              given_pair:
+                summary: d-RRT* between two given configurations of arm6
+                value:
+                  scene: four_spheres
+                  start: [0.4273, 0.7944, 0.8877, 1.5705, 1.0117, -0.026]
+                  goal: [1.5614, 1.7671, 0.3994, 2.234, -0.2265, -0.2952]
+                  cost: ed
+                  iterations: 200
+              random_pair:
+                summary: d-RRT* between a valid pair drawn from the seed
+                value: {scene: E1, cost: ed, iterations: 300, seed: 4}
+      responses:
+        '200':
+          description: The planning query's answer (with or without a path). The example is the answer to the first request example, numbers rounded.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/PlanResult'}
+              example:
+                found: true
+                status: "solved"
+                planner: "rrt_star"
+                cost: "ista"
+                robot: "arm6"
+                scene: "four_spheres"
+                seed: 3
+                start: [0.4273, 0.7944, 0.8877, 1.5705, 1.0117, -0.026]
+                goal: [1.5614, 1.7671, 0.3994, 2.234, -0.2265, -0.2952]
+                iterations: 200
+                planning_time_s: 0.0561
+                tree_size: 134
+                speed: 0.8
+                path:
+                  - [0.4273, 0.7944, 0.8877, 1.5705, 1.0117, -0.026]
+                  - [0.9669, 0.4022, 0.5485, 1.3236, 0.404, -0.1246]
+                  - [1.1415, 1.0032, 0.0776, 1.4441, -0.1998, -0.0381]
+                  - [0.9676, 1.7395, 0.62, 1.7203, -0.3536, 0.1451]
+                  - [1.6366, 1.717, 0.5149, 2.2566, -0.2111, -0.3377]
+                planner_cost: 150.8177
+                ista: 150.8177
+                ed: 4.0
+                energy: 280.9245
+                admissible: true
+                duration_s: 5.0
+        '400': {$ref: '#/components/responses/Problem'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '415': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+        '429': {$ref: '#/components/responses/Problem'}
+        '503': {$ref: '#/components/responses/Problem'}
   /runs:
     post:
       tags: [runs]
@@ -163,7 +242,7 @@ paths:
                   scene: E1
                   algorithm: exp_tau_rrt_star
                   params: {}
-                  budget: {energy_max: 500, time_max: 0}
+                  budget: {energy_max: 500}
                   seed: 1
                   label: first try
       responses:
@@ -413,9 +492,71 @@ components:
     Budget:
       type: object
       additionalProperties: false
+      description: Limits of a run; a limit that is absent is not set.
       properties:
-        energy_max: {type: number, minimum: 0, description: 'energy budget J_max (0: none)'}
-        time_max: {type: number, minimum: 0, description: 'time budget T_max [s] (0: none)'}
+        energy_max:
+          {type: number, exclusiveMinimum: 0, description: 'energy budget J_max [N²·m²·s]'}
+        time_max: {type: number, exclusiveMinimum: 0, description: 'time budget T_max [s]'}
+    Configuration:
+      type: array
+      description: one value per planning joint [rad], within the joint limits
+      items: {type: number}
+      minItems: 1
+    PlanCreate:
+      type: object
+      additionalProperties: false
+      required: [scene]
+      properties:
+        scene: {type: string}
+        robot: {type: string, description: "default: the scene's robot"}
+        start: {$ref: '#/components/schemas/Configuration'}
+        goal: {$ref: '#/components/schemas/Configuration'}
+        planner: {enum: [rrt, rrt_star, prm], default: rrt_star}
+        cost: {enum: [ista, ed], default: ista}
+        iterations:
+          {type: integer, minimum: 1, default: 3000, description: 'samples drawn (capped by the server)'}
+        step: {type: number, exclusiveMinimum: 0, default: 1.0, description: 'extension step [rad]'}
+        goal_radius: {type: number, exclusiveMinimum: 0, default: 0.2, description: '[rad]'}
+        time_limit: {type: number, exclusiveMinimum: 0, description: 'wall-clock limit [s]'}
+        params:
+          type: object
+          description: |
+            further planner settings by their declared names (goal_bias, rewire_factor,
+            stop_at_first for rrt_star, neighbors for prm); each setting in one place only
+          additionalProperties: {type: [number, boolean]}
+        seed: {type: integer, minimum: 0, default: 1}
+        speed:
+          {type: number, exclusiveMinimum: 0, default: 0.8, description: 'average joint speed of the executed motion [rad/s]'}
+    PlanResult:
+      type: object
+      required: [found, status, planner, cost, robot, scene, seed, start, goal, iterations,
+                 planning_time_s, tree_size, speed, path, ista, ed, energy]
+      properties:
+        found: {type: boolean}
+        status: {enum: [solved, no_path, invalid_start, invalid_goal, canceled]}
+        planner: {type: string}
+        cost: {type: string}
+        robot: {type: string}
+        scene: {type: string}
+        seed: {type: integer, minimum: 0}
+        start: {$ref: '#/components/schemas/Configuration'}
+        goal: {$ref: '#/components/schemas/Configuration'}
+        iterations: {type: integer, minimum: 0}
+        planning_time_s: {type: number, minimum: 0}
+        tree_size: {type: integer, minimum: 0}
+        speed: {type: number}
+        path:
+          type: array
+          description: start … goal-region configurations [rad]; empty without a path
+          items: {$ref: '#/components/schemas/Configuration'}
+        planner_cost: {type: number, description: "the path's cost under the planner's cost"}
+        ista: {type: [number, 'null'], description: 'ISTA cost of the path [N²·m²·s]'}
+        ed: {type: [number, 'null'], description: 'joint-space length of the path [rad]'}
+        energy:
+          type: [number, 'null']
+          description: true energy ∫τᵀτ dt of the simulated execution at `speed` [N²·m²·s]
+        admissible: {type: boolean, description: 'the execution stayed within the torque limits'}
+        duration_s: {type: number, minimum: 0, description: 'duration of the executed motion'}
     RunCreate:
       type: object
       additionalProperties: false

@@ -16,13 +16,16 @@ add_library(tauex_server STATIC
   src/jobs/run_manager.cpp
   src/api/scene_library.cpp
   src/api/api.cpp
-  src/net/http_server.cpp)
+  src/net/http_server.cpp
+  src/plan/motion_plan.cpp
+  src/api/plan_request.cpp)
 target_include_directories(tauex_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tauex_server PUBLIC tauex::io tauex::exploration tauex::coverage Boost::headers
                                           SQLite::SQLite3 Threads::Threads)
 target_compile_definitions(tauex_server PRIVATE TAUEX_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
                                                 TAUEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 tauex_apply_options(tauex_server)
+target_link_libraries(tauex_server PUBLIC tauex::planning tauex::cost)
 
 add_library(tauex_cli STATIC
   src/cli/cmd_serve.cpp

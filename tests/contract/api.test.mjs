@@ -157,8 +157,19 @@ describe('the live server', () => {
     const unknown = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
       kind: 'exploration', scene: 'E1', algorithm: 'no_such_algorithm',
     }), 400, 'unknown_algorithm');
-    for (const a of algorithms) assert.ok(unknown.detail.includes(a.name), unknown.detail);
-    if (algorithms.length === 0) assert.match(unknown.detail, /known: none/);
+    // The detail lists the algorithms of the kind asked for (as `tauex run` does).
+    const exploration = algorithms.filter((a) => a.kind === 'exploration');
+    for (const a of exploration) assert.ok(unknown.detail.includes(a.name), unknown.detail);
+    if (exploration.length === 0) assert.match(unknown.detail, /known: none/);
+    const budget = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
+      kind: 'exploration', scene: 'E1', budget: { energy_max: 0 },
+    }), 422, 'invalid_scenario');
+    assert.equal(budget.errors[0].path, 'budget.energy_max');
+    const param = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
+      kind: 'exploration', scene: 'E1', params: { K: 1 },
+    }), 422, 'invalid_parameter');
+    assert.equal(param.errors[0].path, 'params.K');
+    await checkProblem('POST', '/runs', await postJson(`${base}/runs`, { scene: 'E7' }), 404, 'unknown_scene');
     const missing = await checkProblem('POST', '/runs', await postJson(`${base}/runs`, {
       kind: 'exploration', algorithm: 'x',
     }), 422, 'invalid_scenario');
@@ -175,6 +186,70 @@ describe('the live server', () => {
     }), 415, 'unsupported_media_type');
     const afterList = await (await fetch(`${base}/runs`)).json();
     assert.equal(afterList.runs.length, 0, 'no rejected request created a run');
+  });
+
+  test('POST /plans plans one motion with the engine, synchronously', async () => {
+    const request = { scene: 'four_spheres', planner: 'rrt_star', cost: 'ista', iterations: 200,
+                      seed: 3, speed: 0.8 };
+    const res = await postJson(`${base}/plans`, request);
+    const plan = await checkResponse('POST', '/plans', res);
+    assert.equal(res.status, 200, JSON.stringify(plan));
+    assert.equal(plan.robot, 'arm6');
+    assert.equal(plan.iterations, 200);
+    // Same request, same answer; the drawn start and goal given back give the same path too.
+    const again = await checkResponse('POST', '/plans', await postJson(`${base}/plans`, request));
+    assert.deepEqual(again.path, plan.path);
+    const given = await checkResponse('POST', '/plans', await postJson(`${base}/plans`, {
+      ...request, start: plan.start, goal: plan.goal }));
+    assert.deepEqual(given.path, plan.path);
+    if (plan.found) {
+      assert.deepEqual(plan.path[0], plan.start);
+      assert.ok(plan.ista > 0 && plan.ed > 0 && plan.energy > 0, JSON.stringify(plan));
+      let length = 0;
+      for (let k = 1; k < plan.path.length; ++k) {
+        length += Math.hypot(...plan.path[k].map((x, i) => x - plan.path[k - 1][i]));
+      }
+      assert.ok(Math.abs(length - plan.ed) < 1e-9, 'ed is the joint-space length of the path');
+    } else {
+      assert.equal(plan.status, 'no_path');
+      assert.equal(plan.energy, null);
+    }
+    // d-RRT* on the same pair.
+    const ed = await checkResponse('POST', '/plans', await postJson(`${base}/plans`, {
+      ...request, cost: 'ed', start: plan.start, goal: plan.goal }));
+    assert.equal(ed.cost, 'ed');
+
+    const cases = [
+      [{ planner: 'rrt' }, 422, 'invalid_scenario', 'scene'],
+      [{ ...request, iterations: 20001 }, 422, 'invalid_parameter', 'iterations'],
+      [{ ...request, iterations: 0 }, 422, 'invalid_parameter', 'iterations'],
+      [{ ...request, start: [0, 0, 0] }, 422, 'invalid_scenario', 'start'],
+      [{ ...request, goal: [0, 0, 0, 0, 0, 40] }, 422, 'invalid_scenario', 'goal'],
+      [{ ...request, speed: -1 }, 422, 'invalid_scenario', 'speed'],
+      [{ ...request, seeds: 2 }, 422, 'invalid_scenario', 'seeds'],
+      [{ ...request, params: { rewire_factor: 99 } }, 422, 'invalid_parameter', 'params.rewire_factor'],
+      [{ ...request, planner: 'astar' }, 400, 'unknown_algorithm', 'planner'],
+      [{ ...request, cost: 'energy' }, 400, 'unknown_algorithm', 'cost'],
+      [{ ...request, scene: 'nowhere' }, 404, 'unknown_scene', 'scene'],
+    ];
+    for (const [body, status, code, field] of cases) {
+      const problem = await checkProblem('POST', '/plans', await postJson(`${base}/plans`, body), status, code);
+      assert.ok(problem.errors.some((e) => e.path === field || e.path.startsWith(`${field}[`)),
+                `${JSON.stringify(body)}: ${JSON.stringify(problem)}`);
+    }
+    await checkProblem('POST', '/plans', await postJson(`${base}/plans`, '{"scene": '), 400, 'parse_error');
+  });
+
+  test('POST /plans rejects a start or goal in collision, naming what collides', async () => {
+    // arm6 lifted forward: its forearm passes through the first sphere of four_spheres.
+    const colliding = [0, 1.0, 0, 0, 0, 0];
+    const res = await postJson(`${base}/plans`, { scene: 'four_spheres', start: colliding, iterations: 10 });
+    const problem = await checkProblem('POST', '/plans', res, 422, 'invalid_scenario');
+    assert.equal(problem.errors[0].path, 'start');
+    assert.match(problem.errors[0].message, /in collision.*link forearm touches obstacles\[0\]/);
+    const goal = await checkProblem('POST', '/plans', await postJson(`${base}/plans`, {
+      scene: 'four_spheres', goal: colliding, iterations: 10 }), 422, 'invalid_scenario');
+    assert.equal(goal.errors[0].path, 'goal');
   });
 
   test('limits and routing errors are problems', async () => {

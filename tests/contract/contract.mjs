@@ -103,3 +103,10 @@ export async function checkProblem(method, pathTemplate, res, status, code) {
   assert.equal(body.status, status);
   return body;
 }
+
+/** Validates one text message of the run stream against schemas/stream.schema.json. */
+export function validateStream(message, what) {
+  const validate = ajv.getSchema('urn:tauex:schemas:stream.schema.json');
+  assert.ok(validate(message), `${what} does not match the stream schema: ` +
+                               `${ajv.errorsText(validate.errors)}\n${JSON.stringify(message).slice(0, 2000)}`);
+}

@@ -46,6 +46,8 @@ void paramsFromJson(const json& j, ParamSet& params, const std::string& where) {
 
 exploration::RunRequest runRequestFromJson(const json& j, const Catalog& catalog,
                                            const std::vector<AlgorithmInfo>& algorithms) {
+  // The document's shape first (types, unknown keys, ranges of plain values), then the names it
+  // refers to: a misspelt key is reported as such even next to an unknown algorithm.
   JsonReader r(j, "", kBad);
   r.string("$schema", "");
   exploration::RunRequest req;
@@ -53,16 +55,10 @@ exploration::RunRequest runRequestFromJson(const json& j, const Catalog& catalog
   TAUEX_CHECK(req.kind == "exploration" || req.kind == "coverage", kBad, "kind",
               "must be \"exploration\" or \"coverage\"");
   req.scene = r.string("scene");
-  const SceneEntry& scene = catalog.scene(req.scene);
-  req.robot = r.string("robot", scene.scene->robot);
-  catalog.robot(req.robot);
-  TAUEX_CHECK(req.robot == scene.scene->robot, kBad, "robot",
-              "scene '" + req.scene + "' is made for robot '" + scene.scene->robot + "'");
+  const std::string robot = r.string("robot", "");
   req.algorithm = r.string("algorithm", req.kind == "exploration" ? "exp_tau_rrt_star" : "");
-  const AlgorithmInfo& algo = findAlgorithm(algorithms, req.algorithm, req.kind);
-  req.params = ParamSet(algo.params);
   r.markRead("params");
-  if (r.has("params")) paramsFromJson(r.raw("params"), req.params, "params");
+  const json* params = r.has("params") ? &r.raw("params") : nullptr;
   r.markRead("budget");
   if (r.has("budget")) {
     JsonReader b = r.object("budget");
@@ -76,6 +72,15 @@ exploration::RunRequest runRequestFromJson(const json& j, const Catalog& catalog
   req.label = r.string("label", "");
   TAUEX_CHECK(req.label.size() <= 200, kBad, "label", "must be at most 200 characters");
   r.finish();
+
+  const SceneEntry& scene = catalog.scene(req.scene);
+  req.robot = robot.empty() ? scene.scene->robot : robot;
+  catalog.robot(req.robot);
+  TAUEX_CHECK(req.robot == scene.scene->robot, kBad, "robot",
+              "scene '" + req.scene + "' is made for robot '" + scene.scene->robot + "'");
+  const AlgorithmInfo& algo = findAlgorithm(algorithms, req.algorithm, req.kind);
+  req.params = ParamSet(algo.params);
+  if (params != nullptr) paramsFromJson(*params, req.params, "params");
   return req;
 }
 

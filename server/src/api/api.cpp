@@ -8,8 +8,10 @@
 #include <boost/version.hpp>
 #include <sqlite3.h>
 
+#include "api/plan_request.hpp"
 #include "http/problem.hpp"
 #include "http/static_files.hpp"
+#include "plan/motion_plan.hpp"
 #include "tauex/core/version.hpp"
 #include "tauex/io/json_reader.hpp"
 #include "tauex/io/robot_io.hpp"
@@ -20,6 +22,14 @@ namespace tauex::server {
 namespace {
 
 constexpr const char* kApiPrefix = "/api/";
+constexpr const char* kPlansPath = "/api/v1/plans";
+
+/// Whether the request is POST /api/v1/plans (its target as sent, with or without a query).
+bool isPlanRequest(const HttpRequest& request) {
+  if (request.method() != http::verb::post) return false;
+  const std::string_view target = toStd(request.target());
+  return target.substr(0, target.find('?')) == kPlansPath;
+}
 
 HttpResponse jsonResponse(http::status status, const nlohmann::json& body,
                           const char* type = "application/json") {
@@ -149,8 +159,13 @@ Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs)
     : config_(std::move(config)),
       library_(library),
       runs_(runs),
-      started_(std::chrono::steady_clock::now()) {
+      started_(std::chrono::steady_clock::now()),
+      plan_pool_(std::max<std::size_t>(1, config_.plan_workers)) {
   addRoutes();
+}
+
+Api::~Api() {
+  stopPlans();
 }
 
 bool Api::authorized(const HttpRequest& request) const {
@@ -196,9 +211,16 @@ HttpResponse Api::problemResponse(const Problem& problem, const HttpRequest& req
 }
 
 HttpResponse Api::handle(const HttpRequest& request) {
+  return respond(request, [&] {
+    return route(request);
+  });
+}
+
+HttpResponse Api::respond(const HttpRequest& request,
+                          const std::function<HttpResponse()>& produce) {
   HttpResponse res;
   try {
-    res = route(request);
+    res = produce();
   } catch (const HttpError& e) {
     return problemResponse(e.problem(), request);
   } catch (const Error& e) {
@@ -224,6 +246,54 @@ HttpResponse Api::handle(const HttpRequest& request) {
   return res;
 }
 
+void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> done) {
+  if (!isPlanRequest(request)) return done(handle(request));
+  auto shared = std::make_shared<const HttpRequest>(std::move(request));
+  std::shared_ptr<MotionPlanQuery> query;
+  HttpResponse refused = respond(*shared, [&] {
+    requireToken(*shared);
+    const RequestContext ctx{*shared, kPlansPath, {}, {}};
+    auto parsed = std::make_shared<MotionPlanQuery>(
+        planQueryFromJson(jsonBody(ctx), library_, config_.max_plan_iterations));
+    if (plans_stopping_) throw HttpError(503, "shutting_down", "the server is shutting down");
+    if (plans_in_flight_.fetch_add(1) >= config_.max_plans) {
+      plans_in_flight_.fetch_sub(1);
+      throw HttpError(429, "too_many_plans",
+                      "at most " + std::to_string(config_.max_plans) +
+                          " plans are computed at once; retry in a moment")
+          .withHeader("Retry-After", "1");
+    }
+    query = std::move(parsed);
+    return HttpResponse{};
+  });
+  if (!query) return done(std::move(refused));
+  plan_pool_.submit([this, shared, query, done = std::move(done)] {
+    HttpResponse res = respond(*shared, [&] {
+      nlohmann::json result = planMotion(*query, &plans_cancel_);
+      if (plans_cancel_.canceled()) {
+        throw HttpError(503, "shutting_down", "the server is shutting down");
+      }
+      return jsonResponse(http::status::ok, result);
+    });
+    plans_in_flight_.fetch_sub(1);
+    done(std::move(res));
+  });
+}
+
+void Api::stopPlans() {
+  if (plans_stopping_.exchange(true)) return;
+  plans_cancel_.cancel();
+  plan_pool_.stop();
+}
+
+void Api::requireToken(const HttpRequest& request) const {
+  const bool reading = request.method() == http::verb::get || request.method() == http::verb::head;
+  if (!reading && !authorized(request)) {
+    throw HttpError(401, "unauthorized", "this call needs 'Authorization: Bearer <token>'")
+        .withHeader("WWW-Authenticate", "Bearer");
+  }
+}
+
 HttpResponse Api::route(const HttpRequest& request) {
   std::string path;
   std::map<std::string, std::string> query;
@@ -232,11 +302,7 @@ HttpResponse Api::route(const HttpRequest& request) {
   if (path.rfind(kApiPrefix, 0) == 0 || path == "/api") {
     std::map<std::string, std::string> params;
     const Handler& handler = router_.match(method, path, params);
-    const bool reading = method == http::verb::get || method == http::verb::head;
-    if (!reading && !authorized(request)) {
-      throw HttpError(401, "unauthorized", "this call needs 'Authorization: Bearer <token>'")
-          .withHeader("WWW-Authenticate", "Bearer");
-    }
+    requireToken(request);
     const RequestContext ctx{request, path, std::move(query), std::move(params)};
     return handler(ctx);
   }
@@ -322,6 +388,14 @@ void Api::addRoutes() {
           {{"name", a.name}, {"kind", a.kind}, {"summary", a.summary}, {"params", params}});
     }
     return jsonResponse(http::status::ok, {{"algorithms", list}});
+  });
+
+  // POST /plans is answered by handleAsync on the plan workers; this synchronous form serves
+  // handle() (the same query, computed on the calling thread).
+  router_.add(V::post, base + "/plans", [this](const RequestContext& ctx) {
+    const MotionPlanQuery query =
+        planQueryFromJson(jsonBody(ctx), library_, config_.max_plan_iterations);
+    return jsonResponse(http::status::ok, planMotion(query));
   });
 
   router_.add(V::post, base + "/runs", [this](const RequestContext& ctx) {

@@ -1,12 +1,17 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "api/scene_library.hpp"
 #include "http/problem.hpp"
 #include "http/router.hpp"
+#include "jobs/job_pool.hpp"
 #include "jobs/run_manager.hpp"
+#include "tauex/core/cancel.hpp"
 
 namespace tauex::server {
 
@@ -16,6 +21,9 @@ struct ApiConfig {
   std::string web_dir;       ///< static files served at /
   std::string openapi_file;  ///< the contract served at /api/v1/openapi.yaml
   std::string build_type;    ///< CMake build type, for /health
+  long long max_plan_iterations = 20000;  ///< cap on POST /plans "iterations"
+  std::size_t plan_workers = 1;           ///< threads that compute motion plans
+  std::size_t max_plans = 4;              ///< plans queued or computing at once (then 429)
 };
 
 /// The HTTP API and the static client: routes every request, and maps every error to an
@@ -23,10 +31,22 @@ struct ApiConfig {
 class Api {
  public:
   Api(ApiConfig config, SceneLibrary& library, RunManager& runs);
+  ~Api();
+  Api(const Api&) = delete;
+  Api& operator=(const Api&) = delete;
 
   /// Answers one request. Never throws: engine errors, HttpErrors and anything unexpected
   /// become problem+json responses (unexpected ones as a 500 that reveals nothing).
   HttpResponse handle(const HttpRequest& request);
+
+  /// Answers one request and calls `done` exactly once with the response: a motion plan
+  /// (POST /api/v1/plans) is checked here, then computed on the plan workers and answered from
+  /// there; every other request is answered at once on the calling thread. Never throws.
+  void handleAsync(HttpRequest request, std::function<void(HttpResponse)> done);
+
+  /// Refuses further plans (503), cancels the ones in flight (answered 503) and joins the plan
+  /// workers. Idempotent; the HTTP server calls it before it stops its I/O threads.
+  void stopPlans();
 
   /// A problem as a complete response to `request`.
   static HttpResponse problemResponse(const Problem& problem, const HttpRequest& request);
@@ -42,6 +62,10 @@ class Api {
 
  private:
   HttpResponse route(const HttpRequest& request);
+  /// Runs `produce` with the error mapping: every exception becomes a problem response.
+  HttpResponse respond(const HttpRequest& request, const std::function<HttpResponse()>& produce);
+  /// \throws HttpError 401 unauthorized for a mutating call without the token.
+  void requireToken(const HttpRequest& request) const;
   void addRoutes();
 
   ApiConfig config_;
@@ -49,6 +73,10 @@ class Api {
   RunManager& runs_;
   Router router_;
   std::chrono::steady_clock::time_point started_;
+  std::atomic<std::size_t> plans_in_flight_{0};
+  std::atomic<bool> plans_stopping_{false};
+  CancelToken plans_cancel_;
+  JobPool plan_pool_;
 };
 
 /// The source tree's web/dist (the default --web-dir).

@@ -8,6 +8,7 @@
 
 #include "http/problem.hpp"
 #include "tauex/io/json_reader.hpp"
+#include "tauex/io/run_request_io.hpp"
 #include "tauex/io/scene_io.hpp"
 
 namespace tauex::server {
@@ -69,6 +70,12 @@ std::vector<std::shared_ptr<const robot::RobotModel>> SceneLibrary::robots() con
 std::vector<io::SceneEntry> SceneLibrary::scenes() const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   return catalog_.scenes();
+}
+
+exploration::RunRequest SceneLibrary::runRequest(
+    const nlohmann::json& body, const std::vector<AlgorithmInfo>& algorithms) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return io::runRequestFromJson(body, catalog_, algorithms);
 }
 
 geometry::SceneVolumes SceneLibrary::volumes(const std::string& id) {

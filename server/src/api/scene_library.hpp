@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "storage/store.hpp"
+#include "tauex/core/algorithm_info.hpp"
+#include "tauex/exploration/run_request.hpp"
 #include "tauex/geometry/volume.hpp"
 #include "tauex/io/catalog.hpp"
 
@@ -27,6 +29,14 @@ class SceneLibrary {
   io::SceneEntry scene(const std::string& id) const;
   std::vector<std::shared_ptr<const robot::RobotModel>> robots() const;
   std::vector<io::SceneEntry> scenes() const;
+
+  /// Reads and checks a run request against the library's robots and scenes, uploads
+  /// included, with the parser `tauex run` uses (io::runRequestFromJson: same errors, field
+  /// paths and defaults).
+  /// \throws tauex::Error (invalid_scenario, unknown_robot, unknown_scene, unknown_algorithm,
+  ///         invalid_parameter) naming the field.
+  exploration::RunRequest runRequest(const nlohmann::json& body,
+                                     const std::vector<AlgorithmInfo>& algorithms) const;
 
   /// Free/occupied volumes of a scene on the default grid, cached.
   geometry::SceneVolumes volumes(const std::string& id);

@@ -22,6 +22,7 @@ constexpr const char* kUsage =
                    [--threads N] [--scenes-dir DIR] [--web-dir DIR] [--max-body BYTES]
                    [--max-scene-body BYTES] [--max-header BYTES] [--idle-timeout S]
                    [--handshake-timeout S] [--stream-queue N] [--allow-origin ORIGIN]
+                   [--max-plan-iterations N] [--max-plans N]
 
 Runs the tauex server: the REST + WebSocket API under /api/v1 (contract: api/openapi.yaml,
 also served at /api/v1/openapi.yaml) and the web client from web/dist at /. Prints the URL
@@ -45,6 +46,8 @@ queued ones run on the next start).
   --handshake-timeout S    seconds for a WebSocket handshake (default 10)
   --stream-queue N         frames a stream client may lag before it is resynced (default 1024)
   --allow-origin ORIGIN    a further browser Origin allowed to open streams
+  --max-plan-iterations N  cap on "iterations" of POST /api/v1/plans (default 20000)
+  --max-plans N            plans queued or computing at once; more get 429 (default 4)
 )";
 
 std::size_t positive(const Args& args, const std::string& name, double fallback, double max) {
@@ -56,11 +59,12 @@ std::size_t positive(const Args& args, const std::string& name, double fallback,
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv,
-                  {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir",
-                   "web-dir", "max-body", "max-scene-body", "max-header", "idle-timeout",
-                   "handshake-timeout", "stream-queue", "allow-origin"},
-                  {"help"});
+  const Args args(
+      argv,
+      {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir", "web-dir",
+       "max-body", "max-scene-body", "max-header", "idle-timeout", "handshake-timeout",
+       "stream-queue", "allow-origin", "max-plan-iterations", "max-plans"},
+      {"help"});
   if (args.flag("help")) {
     std::cout << kUsage;
     return 0;
@@ -90,6 +94,9 @@ int run(const std::vector<std::string>& argv) {
   api_config.web_dir = args.option("web-dir", server::defaultWebDir());
   api_config.openapi_file = server::defaultOpenapiFile();
   api_config.build_type = server::buildType();
+  api_config.max_plan_iterations =
+      static_cast<long long>(positive(args, "max-plan-iterations", 20000, 1e7));
+  api_config.max_plans = positive(args, "max-plans", 4, 256);
 
   server::Store store(args.option("data-dir", server::defaultDataDir()));
   const std::vector<std::string> queued = store.recover();

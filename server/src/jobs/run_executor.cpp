@@ -26,6 +26,13 @@ std::string AlgorithmRegistry::namesList() const {
   return out.empty() ? "none" : out;
 }
 
+std::vector<AlgorithmInfo> AlgorithmRegistry::infos() const {
+  std::vector<AlgorithmInfo> out;
+  out.reserve(entries_.size());
+  for (const auto& e : entries_) out.push_back({e.name, e.kind, e.name, e.summary, e.params});
+  return out;
+}
+
 AlgorithmRegistry defaultAlgorithms() {
   AlgorithmRegistry registry;
   // Each exploration or coverage algorithm of the engine is registered here with one add() of

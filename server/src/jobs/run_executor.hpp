@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/core/params.hpp"
@@ -67,6 +68,8 @@ class AlgorithmRegistry {
   const std::vector<AlgorithmEntry>& entries() const { return entries_; }
   /// Names, comma-separated, for error messages ("none" when empty).
   std::string namesList() const;
+  /// The algorithms as the engine's request parser takes them (io::runRequestFromJson).
+  std::vector<AlgorithmInfo> infos() const;
 
  private:
   std::vector<AlgorithmEntry> entries_;

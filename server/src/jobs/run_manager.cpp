@@ -1,9 +1,10 @@
 #include "jobs/run_manager.hpp"
 
+#include <cmath>
 #include <random>
 
 #include "http/problem.hpp"
-#include "tauex/io/json_reader.hpp"
+#include "tauex/io/run_request_io.hpp"
 
 namespace tauex::server {
 
@@ -23,13 +24,17 @@ nlohmann::json runJson(const RunRecord& run) {
   const auto optional = [](const std::string& s) {
     return s.empty() ? nlohmann::json() : nlohmann::json(s);
   };
+  // The budget as the request gives it: a limit that is not set is absent.
+  nlohmann::json budget = nlohmann::json::object();
+  if (run.energy_max > 0) budget["energy_max"] = run.energy_max;
+  if (run.time_max > 0) budget["time_max"] = run.time_max;
   return {{"id", run.id},
           {"kind", run.kind},
           {"robot", run.robot},
           {"scene", run.scene},
           {"algorithm", run.algorithm},
           {"params", run.params},
-          {"budget", {{"energy_max", run.energy_max}, {"time_max", run.time_max}}},
+          {"budget", budget},
           {"seed", run.seed},
           {"label", run.label},
           {"status", run.status},
@@ -54,22 +59,6 @@ HttpError runNotFound(const std::string& id) {
   return HttpError(404, "run_not_found", "no run with id '" + id + "'");
 }
 
-/// Sets the user's parameter values on the algorithm's declared parameters.
-void applyParams(ParamSet& set, const nlohmann::json& params) {
-  for (const auto& [name, value] : params.items()) {
-    const std::string where = "params." + name;
-    if (value.is_boolean()) {
-      set.setNumber(name, value.get<bool>() ? 1.0 : 0.0, "params");
-    } else if (value.is_number()) {
-      set.setNumber(name, value.get<double>(), "params");
-    } else if (value.is_string()) {
-      set.setString(name, value.get<std::string>(), "params");
-    } else {
-      throw Error(ErrorCode::kInvalidParameter, where, "must be a number, boolean or string");
-    }
-  }
-}
-
 }  // namespace
 
 RunManager::RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
@@ -85,52 +74,17 @@ RunManager::~RunManager() {
 }
 
 RunRecord RunManager::create(const nlohmann::json& body) {
-  TAUEX_CHECK(body.is_object(), ErrorCode::kInvalidScenario, "", "a run must be a JSON object");
-  io::JsonReader r(body, "", ErrorCode::kInvalidScenario);
+  const exploration::RunRequest request = library_.runRequest(body, algorithms_.infos());
   RunRecord run;
-  run.kind = r.string("kind", "exploration");
-  TAUEX_CHECK(run.kind == "exploration" || run.kind == "coverage", ErrorCode::kInvalidScenario,
-              "kind", "must be 'exploration' or 'coverage'");
-  run.scene = r.string("scene");
-  run.robot = r.string("robot", "");
-  run.algorithm = r.string("algorithm", run.kind == "exploration" ? "exp_tau_rrt_star" : "");
-  r.markRead("params");
-  if (r.has("params")) {
-    run.params = r.raw("params");
-    TAUEX_CHECK(run.params.is_object(), ErrorCode::kInvalidScenario, "params",
-                "must be an object of parameter values");
-  }
-  r.markRead("budget");
-  if (r.has("budget")) {
-    io::JsonReader b = r.object("budget");
-    run.energy_max = b.number("energy_max", 0.0);
-    run.time_max = b.number("time_max", 0.0);
-    TAUEX_CHECK(run.energy_max >= 0, ErrorCode::kInvalidScenario, "budget.energy_max",
-                "must not be negative (0: no energy budget)");
-    TAUEX_CHECK(run.time_max >= 0, ErrorCode::kInvalidScenario, "budget.time_max",
-                "must not be negative (0: no time budget)");
-    b.finish();
-  }
-  const long long seed = r.integer("seed", 1);
-  TAUEX_CHECK(seed >= 0, ErrorCode::kInvalidScenario, "seed", "must not be negative");
-  run.seed = static_cast<std::uint64_t>(seed);
-  run.label = r.string("label", "");
-  TAUEX_CHECK(run.label.size() <= 200, ErrorCode::kInvalidScenario, "label",
-              "must be at most 200 characters");
-  r.finish();
-
-  const AlgorithmEntry* algorithm = algorithms_.find(run.algorithm);
-  TAUEX_CHECK(algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
-              "unknown algorithm '" + run.algorithm + "' (known: " + algorithms_.namesList() + ")");
-  TAUEX_CHECK(algorithm->kind == run.kind, ErrorCode::kInvalidScenario, "kind",
-              "algorithm '" + run.algorithm + "' is a " + algorithm->kind + " algorithm");
-  const io::SceneEntry scene = library_.scene(run.scene);
-  if (run.robot.empty()) run.robot = scene.scene->robot;
-  TAUEX_CHECK(run.robot == scene.scene->robot, ErrorCode::kInvalidScenario, "robot",
-              "scene '" + run.scene + "' is made for robot '" + scene.scene->robot + "'");
-  library_.robot(run.robot);
-  ParamSet params(algorithm->params);
-  applyParams(params, run.params);
+  run.kind = request.kind;
+  run.scene = request.scene;
+  run.robot = request.robot;
+  run.algorithm = request.algorithm;
+  run.params = io::paramsToJson(request.params);
+  run.energy_max = std::isfinite(request.budget.energy_max) ? request.budget.energy_max : 0.0;
+  run.time_max = std::isfinite(request.budget.time_max) ? request.budget.time_max : 0.0;
+  run.seed = request.seed;
+  run.label = request.label;
 
   run.id = newRunId();
   run.created_at = nowRfc3339();
@@ -162,7 +116,7 @@ Scenario RunManager::buildScenario(const RunRecord& record) const {
   s.robot = library_.robot(record.robot);
   s.algorithm = record.algorithm;
   s.params = ParamSet(algorithm->params);
-  applyParams(s.params, record.params);
+  io::paramsFromJson(record.params, s.params, "params");
   s.energy_max = record.energy_max;
   s.time_max = record.time_max;
   s.seed = record.seed;
@@ -178,7 +132,11 @@ std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
   info.algorithm = record.algorithm;
   try {
     const auto scene = library_.scene(record.scene).scene;
-    info.map_resolution = 0.04;
+    // The run's octree cell size: its declared parameter when the algorithm has one.
+    const auto resolution = record.params.find("resolution");
+    info.map_resolution = resolution != record.params.end() && resolution->is_number()
+                              ? resolution->get<double>()
+                              : 0.04;
     for (int i = 0; i < 3; ++i) {
       info.map_min[i] = scene->workspace.min[i];
       info.map_max[i] = scene->workspace.max[i];
@@ -296,8 +254,11 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     summary.error = e.what();
   }
   record.status = summary.status;
-  if (shutting_down_ && summary.status == "canceled") record.status = "interrupted";
   record.stop_reason = summary.stop_reason;
+  if (shutting_down_ && summary.status == "canceled") {
+    record.status = "interrupted";
+    record.stop_reason = "server_shutdown";
+  }
   record.metrics = summary.metrics;
   record.error = summary.error;
   record.progress = record.status == "succeeded" ? 1.0 : record.progress;

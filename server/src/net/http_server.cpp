@@ -184,9 +184,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (websocket::is_upgrade(req)) return upgrade(std::move(req));
     auto self = shared_from_this();
     net::post(server_.handlers(), [self, req = std::move(req)]() mutable {
-      HttpResponse res = self->server_.api().handle(req);
-      net::post(self->stream_.get_executor(), [self, res = std::move(res)]() mutable {
-        self->write(std::move(res));
+      self->server_.api().handleAsync(std::move(req), [self](HttpResponse res) {
+        net::post(self->stream_.get_executor(), [self, res = std::move(res)]() mutable {
+          self->write(std::move(res));
+        });
       });
     });
   }
@@ -333,6 +334,8 @@ void HttpServer::stop() {
     beast::error_code ec;
     acceptor_.close(ec);
   });
+  // Plans answer from their own workers through the I/O threads: finish them first.
+  api_.stopPlans();
   handlers_.join();
   ioc_.stop();
   for (auto& t : threads_) {

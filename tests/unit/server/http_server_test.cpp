@@ -9,6 +9,7 @@
 #include <boost/beast/websocket.hpp>
 #include <gtest/gtest.h>
 
+#include "api/plan_request.hpp"
 #include "stream/stream_encoder.hpp"
 #include "tauex/io/json_reader.hpp"
 #include "temp_dir.hpp"
@@ -374,6 +375,36 @@ TEST_F(ServerFixture, StreamChecksOrigin) {
   expectProblem(upgrade("/api/v1/health", {}), 404, "not_found");
 }
 
+TEST_F(ServerFixture, PlansAnswerWithTheEngineResult) {
+  const std::string body = R"({"scene": "four_spheres", "cost": "ed", "iterations": 120,
+                               "seed": 2})";
+  const auto res = request(http::verb::post, "/api/v1/plans", body);
+  ASSERT_EQ(res.result_int(), 200) << res.body();
+  EXPECT_EQ(res[http::field::content_type], "application/json");
+  const nlohmann::json plan = json(res);
+  // The same query computed here, without the server, gives the same answer.
+  const nlohmann::json direct =
+      planMotion(planQueryFromJson(nlohmann::json::parse(body), *library_, 20000));
+  EXPECT_EQ(plan.at("found"), direct.at("found"));
+  EXPECT_EQ(plan.at("path"), direct.at("path"));
+  EXPECT_EQ(plan.at("start"), direct.at("start"));
+  EXPECT_EQ(plan.at("ed"), direct.at("ed"));
+  EXPECT_EQ(plan.at("iterations"), 120);
+
+  const auto capped = request(http::verb::post, "/api/v1/plans",
+                              R"({"scene": "four_spheres", "iterations": 20001})");
+  expectProblem(capped, 422, "invalid_parameter");
+  EXPECT_EQ(json(capped).at("errors")[0].at("path"), "iterations");
+  const auto wrong =
+      request(http::verb::post, "/api/v1/plans", R"({"scene": "four_spheres", "start": [0, 0]})");
+  expectProblem(wrong, 422, "invalid_scenario");
+  EXPECT_EQ(json(wrong).at("errors")[0].at("path"), "start");
+  expectProblem(request(http::verb::post, "/api/v1/plans", "{\"scene\": "), 400, "parse_error");
+  expectProblem(request(http::verb::post, "/api/v1/plans", R"({"scene": "nowhere"})"), 404,
+                "unknown_scene");
+  expectProblem(request(http::verb::get, "/api/v1/plans"), 405, "method_not_allowed");
+}
+
 class TokenServer : public ServerFixture {
  protected:
   void SetUp() override { start("s3cret"); }
@@ -384,6 +415,8 @@ TEST_F(TokenServer, MutatingCallsAndStreamsNeedTheToken) {
   const std::string body = R"({"kind": "exploration", "scene": "E1", "algorithm": "scripted",
                                "params": {"steps": 1}})";
   expectProblem(request(http::verb::post, "/api/v1/runs", body), 401, "unauthorized");
+  expectProblem(request(http::verb::post, "/api/v1/plans", R"({"scene": "E1"})"), 401,
+                "unauthorized");
   expectProblem(request(http::verb::post, "/api/v1/runs", body, "wrong"), 401, "unauthorized");
   const auto ok = request(http::verb::post, "/api/v1/runs", body, "s3cret");
   ASSERT_EQ(ok.result_int(), 202) << ok.body();

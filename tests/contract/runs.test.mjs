@@ -1,0 +1,276 @@
+// Contract tests with real runs: the engine's exploration on a small scenario, driven through
+// the API of the real `tauex serve`, its stream watched, canceled, and the server killed.
+import { after, before, describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { checkProblem, checkResponse } from './contract.mjs';
+import { makeDataDir, startServer } from './server.mjs';
+import { Viewer, voxelMap } from './stream.mjs';
+
+// A small exploration of E1: few tree samples, a coarse map, a few iterations (seconds).
+const kSmall = { K: 20, max_iterations: 3, resolution: 0.08, gain_stride: 6 };
+// The same, with iterations enough to be still running when a test interrupts it.
+const kLong = { ...kSmall, max_iterations: 100000 };
+
+function postJson(url, body) {
+  return fetch(url, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify(body),
+  });
+}
+
+function streamUrl(base, id) {
+  return `${base.replace(/^http/, 'ws')}/runs/${id}/stream`;
+}
+
+async function createRun(base, params, seed = 1) {
+  const res = await postJson(`${base}/runs`, {
+    kind: 'exploration', scene: 'E1', algorithm: 'exp_tau_rrt_star', params, seed, label: 'contract',
+  });
+  const run = await checkResponse('POST', '/runs', res);
+  assert.equal(res.status, 202, JSON.stringify(run));
+  assert.equal(res.headers.get('location'), `/api/v1/runs/${run.id}`);
+  assert.equal(run.status, 'queued');
+  return run;
+}
+
+async function getRun(base, id) {
+  return checkResponse('GET', '/runs/{id}', await fetch(`${base}/runs/${id}`));
+}
+
+/** Polls a run until `done(run)` holds (bounded in time). */
+async function waitForRun(base, id, done, what, timeoutMs = 90000) {
+  const deadline = Date.now() + timeoutMs;
+  for (;;) {
+    const run = await getRun(base, id);
+    if (done(run)) return run;
+    if (Date.now() > deadline) throw new Error(`run ${id}: timed out waiting for ${what}: ${JSON.stringify(run)}`);
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+
+const kTerminal = ['succeeded', 'failed', 'canceled', 'interrupted'];
+const ended = (run) => kTerminal.includes(run.status);
+
+/** Waits until a run is running and has recorded at least one trace sample. */
+async function waitUntilExploring(base, id) {
+  await waitForRun(base, id, (r) => r.status === 'running', 'running');
+  const deadline = Date.now() + 60000;
+  for (;;) {
+    const trace = await (await fetch(`${base}/runs/${id}/trace`)).json();
+    if (trace.samples.length > 0) return trace;
+    assert.ok(Date.now() < deadline, 'the run records a trace sample');
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+
+async function download(base, id) {
+  const trace = await checkResponse('GET', '/runs/{id}/trace', await fetch(`${base}/runs/${id}/trace`));
+  const trajectory = await checkResponse('GET', '/runs/{id}/trajectory',
+                                         await fetch(`${base}/runs/${id}/trajectory`));
+  const bt = Buffer.from(await (await fetch(`${base}/runs/${id}/map?format=bt`)).arrayBuffer());
+  const ot = Buffer.from(await (await fetch(`${base}/runs/${id}/map?format=ot`)).arrayBuffer());
+  return { trace, trajectory, bt, ot };
+}
+
+describe('a real run', () => {
+  let server;
+  let base;
+  const dataDir = makeDataDir();
+
+  before(async () => {
+    server = await startServer(dataDir);
+    base = server.base;
+  });
+  after(async () => {
+    await server?.stop();
+    fs.rmSync(dataDir, { recursive: true, force: true });
+  });
+
+  test('goes queued → running → succeeded; its trace, trajectory and map download', async () => {
+    const run = await createRun(base, kSmall);
+    const viewer = new Viewer(streamUrl(base, run.id));
+    await viewer.opened;
+    const done = await waitForRun(base, run.id, ended, 'the end');
+    assert.equal(done.status, 'succeeded', JSON.stringify(done));
+    assert.equal(done.progress, 1);
+    assert.ok(done.started_at && done.finished_at);
+    assert.ok(done.stop_reason, 'a finished run says why it stopped');
+    assert.equal(done.params.K, kSmall.K, 'the run reports its parameters');
+    assert.equal(done.params.max_iterations, kSmall.max_iterations);
+    assert.ok(done.metrics.steps >= 1 && done.metrics.steps <= kSmall.max_iterations,
+              JSON.stringify(done.metrics));
+
+    // The stream saw the run start and end, in order.
+    await viewer.waitForType('finished');
+    await viewer.waitFor((fs) => fs.some((f) => f.type === 'status' && f.message.status === 'succeeded'),
+                         'status succeeded');
+    const statuses = [viewer.frames[1].message.status,
+                      ...viewer.frames.filter((f) => f.type === 'status').map((f) => f.message.status)];
+    const seen = statuses.filter((s, i) => s !== statuses[i - 1]);
+    assert.deepEqual(seen.slice(-2), ['running', 'succeeded'], `statuses seen: ${statuses}`);
+    assert.ok(['queued', 'running'].includes(seen[0]), `statuses seen: ${statuses}`);
+    const finished = viewer.frames.find((f) => f.type === 'finished').message;
+    assert.equal(finished.steps, done.metrics.steps);
+    assert.equal(finished.energy, done.metrics.energy);
+    assert.ok(viewer.frames.some((f) => f.type === 'voxels'), 'scans arrive as binary voxel frames');
+    viewer.close();
+
+    // Trace as JSON and as CSV, the same samples.
+    const { trace, trajectory, bt, ot } = await download(base, run.id);
+    assert.equal(trace.run_id, run.id);
+    assert.ok(trace.samples.length >= 1);
+    for (let i = 1; i < trace.samples.length; ++i) {
+      assert.ok(trace.samples[i].t >= trace.samples[i - 1].t, 'trace time never goes back');
+      assert.ok(trace.samples[i].energy >= trace.samples[i - 1].energy, 'energy never decreases');
+    }
+    const csvRes = await fetch(`${base}/runs/${run.id}/trace`, { headers: { accept: 'text/csv' } });
+    const csv = await checkResponse('GET', '/runs/{id}/trace', csvRes);
+    const lines = csv.trim().split('\n');
+    assert.equal(lines[0], 'step,t,energy,explored_m3,unknown_m3');
+    assert.equal(lines.length - 1, trace.samples.length);
+    lines.slice(1).forEach((line, i) => {
+      const [step, t, energy, explored, unknown] = line.split(',').map(Number);
+      const s = trace.samples[i];
+      assert.deepEqual([step, t, energy, explored, unknown],
+                       [s.step, s.t, s.energy, s.explored_m3, s.unknown_m3]);
+    });
+    assert.ok(trajectory.samples.length >= 2, 'the arm moved');
+    for (const s of trajectory.samples) assert.equal(s.q.length, 6);
+
+    // The octree as OctoMap files and as a voxel list that matches what the stream delivered.
+    assert.match(bt.subarray(0, 40).toString('latin1'), /^# Octomap OcTree binary file/);
+    assert.match(ot.subarray(0, 40).toString('latin1'), /^# Octomap OcTree file/);
+    const btRes = await fetch(`${base}/runs/${run.id}/map?format=bt`);
+    await checkResponse('GET', '/runs/{id}/map', btRes);
+    const voxelsRes = await fetch(`${base}/runs/${run.id}/map?format=voxels`);
+    const list = await checkResponse('GET', '/runs/{id}/map', voxelsRes);
+    assert.equal(list.resolution_m, kSmall.resolution);
+    assert.deepEqual(voxelMap(list.voxels), viewer.voxelsAt(), 'stream and voxel list agree');
+    assert.ok(list.voxels.length > 0);
+    await checkProblem('GET', '/runs/{id}/map', await fetch(`${base}/runs/${run.id}/map?format=png`),
+                       400, 'invalid_request');
+
+    // A late viewer of the finished run sees the same picture: the final status, the finished
+    // message and every voxel.
+    const late = new Viewer(streamUrl(base, run.id));
+    await late.waitForType('voxel_set');
+    const snapshot = late.frames[1].message;
+    assert.equal(snapshot.status, 'succeeded');
+    assert.equal(snapshot.finished.reason, finished.reason);
+    assert.deepEqual(late.voxelsAt(), viewer.voxelsAt());
+    late.close();
+
+    // A finished run cannot be canceled; it can be deleted, with its files.
+    await checkProblem('POST', '/runs/{id}/cancel', await fetch(`${base}/runs/${run.id}/cancel`, { method: 'POST' }),
+                       409, 'run_finished');
+    const del = await fetch(`${base}/runs/${run.id}`, { method: 'DELETE' });
+    await checkResponse('DELETE', '/runs/{id}', del);
+    assert.equal(del.status, 204);
+    await checkProblem('GET', '/runs/{id}', await fetch(`${base}/runs/${run.id}`), 404, 'run_not_found');
+  });
+
+  test('a reconnect mid-run gets a consistent snapshot; cancel stops the run at its next step', async () => {
+    const run = await createRun(base, kLong, 2);
+    const first = new Viewer(streamUrl(base, run.id));
+    await first.waitFor((fs) => fs.filter((f) => f.type === 'voxels').length >= 2, 'two scans');
+    const second = new Viewer(streamUrl(base, run.id));
+    await second.waitForType('voxel_set');
+    const snapshot = second.frames[1].message;
+    const m = snapshot.seq;
+    // The first viewer's picture as of seq m is the second one's snapshot.
+    await first.waitFor((fs) => fs.at(-1).seq >= m, `seq ${m}`);
+    assert.deepEqual(second.voxelsAt(), first.voxelsAt(m), 'the snapshot holds every voxel up to its seq');
+    const upTo = first.frames.filter((f) => !f.binary && f.seq <= m);
+    const lastRobot = upTo.filter((f) => f.type === 'robot').at(-1);
+    if (lastRobot) assert.deepEqual(snapshot.robot.q, lastRobot.message.q.at(-1));
+    const lastEnergy = upTo.filter((f) => f.type === 'metrics' && f.message.energy !== undefined).at(-1);
+    if (lastEnergy) assert.equal(snapshot.metrics.energy, lastEnergy.message.energy);
+    assert.equal(snapshot.status, 'running');
+
+    const stepsBefore = (await getRun(base, run.id)).status;
+    assert.equal(stepsBefore, 'running');
+    const traceBefore = (await (await fetch(`${base}/runs/${run.id}/trace`)).json()).samples.length;
+    const cancelRes = await fetch(`${base}/runs/${run.id}/cancel`, { method: 'POST' });
+    await checkResponse('POST', '/runs/{id}/cancel', cancelRes);
+    assert.equal(cancelRes.status, 202);
+    const done = await waitForRun(base, run.id, ended, 'the cancel', 30000);
+    assert.equal(done.status, 'canceled');
+    assert.equal(done.stop_reason, 'canceled');
+    const traceAfter = (await (await fetch(`${base}/runs/${run.id}/trace`)).json()).samples.length;
+    // The step in progress may finish (its scans recorded), no further one starts.
+    assert.ok(traceAfter - traceBefore <= 2, `${traceAfter - traceBefore} scans after the cancel`);
+
+    // Both viewers end with the same frames after m, and the same final picture.
+    for (const v of [first, second]) {
+      await v.waitFor((fs) => fs.some((f) => f.type === 'finished'), 'finished');
+      await v.waitFor((fs) => fs.some((f) => f.type === 'status' && f.message.status === 'canceled'),
+                      'status canceled');
+    }
+    const after = (v) => v.frames.filter((f) => f.seq > m && f.type !== 'voxel_set')
+      .map((f) => (f.binary ? f.voxel : f.message));
+    assert.deepEqual(after(second), after(first));
+    assert.equal(first.frames.find((f) => f.type === 'finished').message.reason, 'canceled');
+    assert.deepEqual(second.voxelsAt(), first.voxelsAt());
+    first.close();
+    second.close();
+  });
+});
+
+describe('runs survive the server', () => {
+  test('kill -9 mid-run: after a restart the run is interrupted, finished runs are intact', async () => {
+    const dataDir = makeDataDir();
+    let server = await startServer(dataDir);
+    try {
+      const finished = await createRun(server.base, kSmall, 3);
+      const done = await waitForRun(server.base, finished.id, ended, 'the end');
+      assert.equal(done.status, 'succeeded');
+      const files = await download(server.base, finished.id);
+      const running = await createRun(server.base, kLong, 4);
+      await waitUntilExploring(server.base, running.id);
+      await server.stop('SIGKILL');
+
+      server = await startServer(dataDir);
+      const interrupted = await getRun(server.base, running.id);
+      assert.equal(interrupted.status, 'interrupted');
+      assert.ok(interrupted.finished_at);
+      const kept = await getRun(server.base, finished.id);
+      assert.deepEqual(kept, done, 'the finished run is as it was');
+      const again = await download(server.base, finished.id);
+      assert.deepEqual(again.trace, files.trace);
+      assert.deepEqual(again.trajectory, files.trajectory);
+      assert.ok(again.bt.equals(files.bt), 'map.bt is intact');
+      assert.ok(again.ot.equals(files.ot), 'map.ot is intact');
+      const list = await checkResponse('GET', '/runs', await fetch(`${server.base}/runs?status=interrupted`));
+      assert.deepEqual(list.runs.map((r) => r.id), [running.id]);
+    } finally {
+      await server.stop('SIGKILL');
+      fs.rmSync(dataDir, { recursive: true, force: true });
+    }
+  });
+
+  test('SIGTERM mid-run: a clean shutdown that records the run as interrupted', async () => {
+    const dataDir = makeDataDir();
+    let server = await startServer(dataDir);
+    try {
+      const running = await createRun(server.base, kLong, 5);
+      await waitUntilExploring(server.base, running.id);
+      const viewer = new Viewer(streamUrl(server.base, running.id));
+      await viewer.waitForType('voxel_set');
+      assert.equal(await server.stop('SIGTERM'), 0, 'tauex serve exits with 0');
+      assert.match(server.output(), /stopped/);
+
+      server = await startServer(dataDir);
+      const run = await getRun(server.base, running.id);
+      assert.equal(run.status, 'interrupted');
+      assert.equal(run.stop_reason, 'server_shutdown');
+      assert.ok(run.finished_at);
+      const trace = await checkResponse('GET', '/runs/{id}/trace', await fetch(`${server.base}/runs/${running.id}/trace`));
+      assert.ok(trace.samples.length >= 1, 'what the run measured is kept');
+    } finally {
+      await server.stop('SIGKILL');
+      fs.rmSync(dataDir, { recursive: true, force: true });
+    }
+  });
+});
