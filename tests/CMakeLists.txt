@@ -79,10 +79,6 @@ tauex_add_unit_test(exploration_baselines_test
   SOURCES unit/exploration/baselines_test.cpp
   LIBS tauex::exploration tauex::io)
 
-tauex_add_unit_test(exploration_baselines_test
-  SOURCES unit/exploration/baselines_test.cpp
-  LIBS tauex::exploration tauex::io)
-
 tauex_add_unit_test(exploration_view_planner_test
   SOURCES unit/exploration/view_planner_test.cpp
   LIBS tauex::exploration tauex::io)
