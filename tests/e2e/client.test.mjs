@@ -62,6 +62,7 @@ let missing = !server ? 'no tauex binary with `serve` (set TAUEX_BIN)'
 let webDir = null;
 if (!missing) {
   mkdirSync(artifacts, { recursive: true });
+  for (const f of readdirSync(artifacts)) if (f.endsWith('.png')) rmSync(join(artifacts, f));
   const b = buildClient();
   if (b.error) missing = b.error;
   webDir = b.dir;
@@ -212,6 +213,13 @@ test('a newcomer sees E1 previewed with clear defaults and a visible Start butto
   assert.ok(widths.doc <= widths.win, `page ${widths.doc} px wide in a ${widths.win} px window`);
   const canvas = await page.$eval('#view canvas', (c) => ({ w: c.clientWidth, h: c.clientHeight }));
   assert.ok(canvas.w > 0.6 * viewport.width && canvas.h > 0.5 * viewport.height, `3-D view ${canvas.w}×${canvas.h}`);
+  // A value out of range is named next to its field, and nothing starts.
+  await page.click('[data-params] > summary');
+  await page.fill('[data-path="params.K"] input', '5');
+  await page.click('[data-start]');
+  assert.match(await page.textContent('[data-path="params.K"] .error'), /≥ 10/);
+  assert.equal((await apiGet('/runs')).runs.length, 0);
+  await page.click('[data-params] > summary');
   await page.waitForTimeout(1000);
   previewPixels = await viewPixels();
   assert.ok(deviation(previewPixels) > 5, 'the 3-D view is blank');
