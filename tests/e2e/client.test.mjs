@@ -338,12 +338,7 @@ test('the runs list compares two runs and replays one', { skip, timeout: 150000 
   await shot('05_replay');
 });
 
-test('the plan playground plans with τ-RRT* and d-RRT* and shows both costs', { skip, timeout: 150000 }, async (t) => {
-  const probe = await fetch(`${url}/api/v1/plans`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: '{}' });
-  if (probe.status === 404) {
-    t.skip('this server has no POST /api/v1/plans yet');
-    return;
-  }
+test('the plan playground plans with τ-RRT* and d-RRT* and shows both costs', { skip, timeout: 150000 }, async () => {
   await page.click('[data-tab="plan"]');
   await page.waitForSelector('[data-joint="goal.0"]', { timeout: 20000 });
   await page.fill('[data-path="iterations"] input', '300');
