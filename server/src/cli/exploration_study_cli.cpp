@@ -125,7 +125,10 @@ experiments::ExplorationStudyDefinition readManifest(const fs::path& dir) {
   const fs::path file = dir / "study.json";
   TAUEX_CHECK(fs::exists(file), ErrorCode::kInvalidArgument, dir.string(),
               "has no study.json: not a study directory");
-  return definitionFromJson(io::readJsonFile(file.string()), file.string());
+  const nlohmann::json j = io::readJsonFile(file.string());
+  TAUEX_CHECK(j.is_object() && j.contains("definition"), ErrorCode::kParseError, file.string(),
+              "not a study manifest (no \"definition\")");
+  return definitionFromJson(j.at("definition"), file.string());
 }
 
 // DIR/study.json records the study a directory belongs to; a directory of another study is
@@ -229,12 +232,17 @@ double meanAt(const experiments::StudyCurve& c, double units) {
 
 void printResults(const experiments::StudyResults& r) {
   const auto& d = r.definition;
-  const double mid = std::min(10.0, d.budgets.back());
+  // A middle column: the end of Figs. 5.5-5.7 (10 units) or half the grid if that is shorter.
+  const double target = d.budgets.back() > 10.0 ? 10.0 : d.budgets.back() / 2;
+  double mid = d.budgets.front();
+  for (const double b : d.budgets) {
+    if (b <= target) mid = b;
+  }
   for (const auto& scene : d.scenes) {
     std::cout << scene << " (reference volume " << fixed(r.reference_volume.at(scene), 3)
               << " m³)\n";
     Table t({"algorithm", "n", "V(" + fixed(mid, 1) + ") [m³]",
-             "V(" + fixed(d.budgets.back(), 1) + ") [m³]", "J 90 %", "J 95 %", "J 99 %",
+             "V(" + fixed(d.budgets.back(), 1) + ") [m³]", "J 90 % [u]", "J 95 % [u]", "J 99 % [u]",
              "stop reasons"});
     for (const auto& c : r.curves) {
       if (c.scene != scene) continue;
