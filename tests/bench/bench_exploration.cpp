@@ -250,8 +250,9 @@ double peakRssMiB() {
 // E1, the first one of a run: from the home configuration after the first scan, grow τ-RRT* in
 // the map's free space and score every node (predicted gain + ISTA path cost) — the same
 // ViewPlanner::choose the Explorer calls. Argument: gain-prediction threads. Counters: the
-// split in ms (map snapshot for collision checking, tree growth, gain prediction, utilities +
-// best path) averaged over the iterations.
+// wall-clock split in ms (map snapshot for collision checking, tree growth, gain prediction,
+// utilities + best path) and the process CPU time of tree growth and gain prediction, averaged
+// over the iterations.
 void BM_Algorithm5Iteration(benchmark::State& state) {
   World& w = world();
   map::OccupancyMap m(sensor::mapConfigFor(w.scene));
@@ -269,12 +270,16 @@ void BM_Algorithm5Iteration(benchmark::State& state) {
     sum.tree_s += choice.timings.tree_s;
     sum.gain_s += choice.timings.gain_s;
     sum.utility_s += choice.timings.utility_s;
+    sum.tree_cpu_s += choice.timings.tree_cpu_s;
+    sum.gain_cpu_s += choice.timings.gain_cpu_s;
   }
   const double k = 1e3 / static_cast<double>(state.iterations());
   state.counters["checker_ms"] = sum.checker_s * k;
   state.counters["tree_ms"] = sum.tree_s * k;
   state.counters["gain_ms"] = sum.gain_s * k;
   state.counters["utility_ms"] = sum.utility_s * k;
+  state.counters["tree_cpu_ms"] = sum.tree_cpu_s * k;
+  state.counters["gain_cpu_ms"] = sum.gain_cpu_s * k;
   state.counters["tree_size"] = choice.tree_size;
   state.counters["best_gain_m3"] = choice.predicted_gain;
   state.counters["threads"] = planner.threads();
@@ -347,12 +352,16 @@ void BM_Algorithm5IterationMidRun(benchmark::State& state) {
     sum.tree_s += choice.timings.tree_s;
     sum.gain_s += choice.timings.gain_s;
     sum.utility_s += choice.timings.utility_s;
+    sum.tree_cpu_s += choice.timings.tree_cpu_s;
+    sum.gain_cpu_s += choice.timings.gain_cpu_s;
   }
   const double k = 1e3 / static_cast<double>(state.iterations());
   state.counters["checker_ms"] = sum.checker_s * k;
   state.counters["tree_ms"] = sum.tree_s * k;
   state.counters["gain_ms"] = sum.gain_s * k;
   state.counters["utility_ms"] = sum.utility_s * k;
+  state.counters["tree_cpu_ms"] = sum.tree_cpu_s * k;
+  state.counters["gain_cpu_ms"] = sum.gain_cpu_s * k;
   state.counters["tree_size"] = choice.tree_size;
   state.counters["explored_m3"] = mid.explored;
   state.counters["threads"] = planner.threads();

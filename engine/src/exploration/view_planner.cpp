@@ -5,6 +5,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <thread>
 
 #include "tauex/core/error.hpp"
@@ -61,6 +62,10 @@ const robot::RobotModel& checked(const std::shared_ptr<const robot::RobotModel>&
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double cpuSecondsSince(std::clock_t c0) {
+  return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 
 }  // namespace
@@ -129,12 +134,14 @@ ViewChoice ViewPlanner::choose(const map::DenseGrid& grid, const VecX& q, Rng& r
   }
 
   t0 = Clock::now();
+  std::clock_t c0 = std::clock();
   auto planner = planning::makePlanner(planner_, checker, edge_cost_, robot_->lowerLimits(),
                                        robot_->upperLimits(), settings_);
   auto* tree_planner = dynamic_cast<planning::TreePlanner*>(planner.get());
   assert(tree_planner != nullptr);  // rrt and rrt_star grow trees
   const planning::GrowStatus grown = tree_planner->grow(q, rng, cancel);
   out.timings.tree_s = secondsSince(t0);
+  out.timings.tree_cpu_s = cpuSecondsSince(c0);
   if (grown == planning::GrowStatus::kCanceled) {
     out.status = ViewStatus::kCanceled;
     return out;
@@ -143,8 +150,10 @@ ViewChoice ViewPlanner::choose(const map::DenseGrid& grid, const VecX& q, Rng& r
   out.tree_size = static_cast<int>(tree.size());
 
   t0 = Clock::now();
+  c0 = std::clock();
   const std::vector<double> gains = predictGains(grid, tree);
   out.timings.gain_s = secondsSince(t0);
+  out.timings.gain_cpu_s = cpuSecondsSince(c0);
 
   t0 = Clock::now();
   const double root_cost = tree.node(0).cost;

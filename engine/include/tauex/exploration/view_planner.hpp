@@ -23,6 +23,10 @@ struct ViewTimings {
   double tree_s = 0.0;     ///< growing the K-sample tree in the map's free space
   double gain_s = 0.0;     ///< predicted gain of every tree node
   double utility_s = 0.0;  ///< utilities of every node, the best node and its path
+  /// Process CPU time (std::clock: every thread of the process, so meaningful only when nothing
+  /// else runs in it) of the tree growth and of the gain prediction [s].
+  double tree_cpu_s = 0.0;
+  double gain_cpu_s = 0.0;
   double total() const { return checker_s + tree_s + gain_s + utility_s; }
 };
 
