@@ -290,6 +290,9 @@ test('an E1 run with a small K streams voxels and energy and ends with a stop re
     return { t: d[0], e: d[1] };
   });
   for (let i = 1; i < curve.e.length; ++i) assert.ok(curve.e[i] >= curve.e[i - 1] - 1e-9, 'energy never decreases');
+  // What the dropped connection missed is filled in from the stored trace.
+  const trace = await apiGet(`/runs/${ids.tau}/trace`);
+  for (const row of trace.samples) assert.ok(curve.t.includes(row.t), `trace point t = ${row.t} s missing from the chart`);
   const last = curve.e[curve.e.length - 1];
   assert.ok(Math.abs(last - run.metrics.energy) <= 1e-6 * Math.max(1, run.metrics.energy),
             `chart ends at ${last}, the run at ${run.metrics.energy}`);

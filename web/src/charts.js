@@ -62,6 +62,18 @@ export class LiveChart {
     this.redraw();
   }
 
+  /** Merges points [[x, y1, ...], ...] with those drawn (a point per x; those drawn win). */
+  merge(points) {
+    const byX = new Map(points.filter((p) => p[0] !== null && p[0] !== undefined).map((p) => [p[0], p]));
+    this.data[0].forEach((x, i) => byX.set(x, [x, ...this.data.slice(1).map((d) => d[i])]));
+    const rows = [...byX.values()].sort((a, b) => a[0] - b[0]);
+    this.data.forEach((d, j) => {
+      d.length = 0;
+      for (const r of rows) d.push(r[j] ?? null);
+    });
+    this.redraw();
+  }
+
   clear() {
     for (const d of this.data) d.length = 0;
     this.redraw();

@@ -119,6 +119,25 @@ export class LiveRun {
     if (!this.gainChart.length) this.gainChart.setTitle('Predicted vs obtained gain per step (streamed live only)');
   }
 
+  /** After a reconnection: the curves' points missed meanwhile, from the stored trace. */
+  async refillCurves() {
+    let tr;
+    try {
+      tr = await api.trace(this.run.id);
+    } catch {
+      return;  // the live curves go on; only the gap stays
+    }
+    if (this.closed) return;
+    const energy = [], volume = [];
+    for (let i = 0; i < tr.t.length; ++i) {
+      if (tr.energy[i] !== null) energy.push([tr.t[i], tr.energy[i]]);
+      if (tr.energy[i] !== null && tr.explored[i] !== null) volume.push([tr.energy[i], tr.explored[i]]);
+    }
+    this.energyChart.merge(energy);
+    this.volumeChart.merge(volume);
+    this.publish();
+  }
+
   addMetrics(m) {
     // Energy and volumes may come in separate frames: volumes are drawn at the last energy.
     if (m.energy !== null && m.energy !== undefined) this.lastEnergy = m.energy;
@@ -161,6 +180,7 @@ export class LiveRun {
       case 'hello':
         this.resolution = e.resolution;  // a snapshot frame with the whole map follows
         this.app.note('stream', '');
+        if (this.connections > 1) this.refillCurves();
         break;
       case 'resync':
         this.app.note('stream', 'fell behind: rebuilding from a fresh snapshot');
