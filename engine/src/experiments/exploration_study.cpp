@@ -261,9 +261,9 @@ void validateStudy(const ExplorationStudyDefinition& d,
 
 std::vector<StudyRunKey> studyRuns(const ExplorationStudyDefinition& d) {
   std::vector<StudyRunKey> runs;
-  for (const auto& a : d.algorithms) {
+  for (const auto seed : d.seeds) {
     for (const auto& s : d.scenes) {
-      for (const auto seed : d.seeds) runs.push_back({a, s, seed});
+      for (const auto& a : d.algorithms) runs.push_back({a, s, seed});
     }
   }
   return runs;

@@ -211,7 +211,9 @@ TEST(StudyParsing, ShardsPartitionTheRunsInStudyOrder) {
   const auto all = studyRuns(d);
   ASSERT_EQ(all.size(), 30U);
   EXPECT_EQ(all[0], (StudyRunKey{"a", "E1", 1}));
-  EXPECT_EQ(all[6], (StudyRunKey{"a", "E2", 2}));
+  EXPECT_EQ(all[1], (StudyRunKey{"b", "E1", 1}));
+  EXPECT_EQ(all[3], (StudyRunKey{"a", "E2", 1}));
+  EXPECT_EQ(all[6], (StudyRunKey{"a", "E1", 2}));
   EXPECT_EQ(all[29], (StudyRunKey{"c", "E2", 5}));
   std::vector<int> owner(all.size(), -1);
   for (int i = 0; i < 4; ++i) {

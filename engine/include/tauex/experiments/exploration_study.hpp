@@ -86,7 +86,9 @@ std::vector<std::pair<std::string, double>> parseParamOverrides(const std::strin
 void validateStudy(const ExplorationStudyDefinition& definition,
                    const std::vector<AlgorithmInfo>& available);
 
-/// Every run of the study in its fixed order: algorithms, then scenes, then seeds.
+/// Every run of the study in its fixed order: seed-major (for each seed, each scene, each
+/// algorithm), so that any prefix of the order — what an interrupted study has finished — holds
+/// about as many seeds of every algorithm and scene.
 std::vector<StudyRunKey> studyRuns(const ExplorationStudyDefinition& definition);
 
 /// The runs of one shard (index mod count), in study order.
