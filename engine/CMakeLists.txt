@@ -56,8 +56,9 @@ tauex_add_module(coverage
           src/coverage/held_karp.cpp src/coverage/christofides.cpp
           src/coverage/assignment_patching.cpp src/coverage/goal_region.cpp
           src/coverage/coverage_planner.cpp src/coverage/algorithms.cpp
-          src/coverage/coverage_run.cpp
-  DEPENDS tauex::core tauex::planning tauex::sensor tauex::cost
+          src/coverage/coverage_run.cpp src/coverage/explorable_region.cpp
+          src/coverage/cov_explorer.cpp
+  DEPENDS tauex::core tauex::planning tauex::sensor tauex::cost tauex::exploration
   PRIVATE_DEPENDS tauex_lemon)
 
 tauex_add_module(planning

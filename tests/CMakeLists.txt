@@ -109,6 +109,11 @@ tauex_add_unit_test(exploration_study_test
 
 tauex_add_unit_test(coverage_planner_test
   SOURCES unit/coverage/goal_region_test.cpp unit/coverage/coverage_planner_test.cpp
+          unit/coverage/explorable_region_test.cpp
+  LIBS tauex::coverage tauex::io)
+
+tauex_add_unit_test(cov_explorer_test
+  SOURCES unit/coverage/cov_explorer_test.cpp
   LIBS tauex::coverage tauex::io)
 
 tauex_add_unit_test(server_test

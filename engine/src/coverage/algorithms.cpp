@@ -1,7 +1,15 @@
 #include "tauex/coverage/algorithms.hpp"
 
+#include "tauex/coverage/explorable_region.hpp"
+
 namespace tauex::coverage {
 namespace {
+
+ParamSpec explorableSamplesParam() {
+  return ParamSpec::integer("explorable_samples", kDefaultExplorableSamples, 0, 1000000,
+                            "valid configurations sampled to estimate the explorable region (a "
+                            "sampled under-approximation: the union of what they see)");
+}
 
 std::vector<ParamSpec> coverageParams(bool optimal) {
   std::vector<ParamSpec> p = {
@@ -15,6 +23,10 @@ std::vector<ParamSpec> coverageParams(bool optimal) {
                       "F(q): what the wrist sensor sees, or the tool footprint"),
       ParamSpec::real("tool_radius", 0.1, 0.001, 1.0, "radius of the tool footprint", "m"),
       ParamSpec::real("speed", 0.5, 0.05, 3.0, "average joint speed of the execution", "rad/s"),
+      ParamSpec::text("goal", "box", {"box", "explorable"},
+                      "goal region: the scene's coverage_goal box, or the explorable region (the "
+                      "workspace cells the sensor sees from some sampled valid configuration)"),
+      explorableSamplesParam(),
   };
   if (optimal) {
     p.push_back(ParamSpec::integer("K_prime", 200, 1, 100000,
@@ -42,6 +54,40 @@ const std::vector<AlgorithmInfo>& coverageAlgorithms() {
        coverageParams(true)},
   };
   return all;
+}
+
+const AlgorithmInfo& covAlgorithm() {
+  static const AlgorithmInfo info = {
+      "cov",
+      "exploration",
+      "COV",
+      "Reference with full knowledge of the scene: Algorithm 2 covers the explorable region, "
+      "then its whole path is executed, sensing into the map at every vertex",
+      {
+          ParamSpec::integer("K", 1000, 1, 100000, "RRT samples grown from the start"),
+          ParamSpec::integer("K_prime", 200, 1, 100000,
+                             "RRT* samples grown from each configuration of the cover"),
+          ParamSpec::real("step", 0.5, 0.01, 3.0, "extension step of the trees (longest edge)",
+                          "rad"),
+          ParamSpec::real("goal_radius", 0.2, 0.0, 3.0,
+                          "an RRT* node this close to a cover configuration may join it", "rad"),
+          ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
+                          "RRT* neighbourhood: gamma = rewire_factor * gamma*"),
+          ParamSpec::text("cost", "ista", {"ed", "ista"},
+                          "edge cost c of the RRT* paths and the tour (Table 5.1: ISTA)"),
+          ParamSpec::real("resolution", 0.04, 0.02, 0.2,
+                          "octree cell size, also the edge of the explorable-region cells", "m"),
+          explorableSamplesParam(),
+          ParamSpec::real("coverage_target", 1.0, 0.01, 1.0,
+                          "required fraction of the explorable cells that the RRT's nodes see"),
+          ParamSpec::real("speed", 0.5, 0.05, 3.0,
+                          "average joint speed at which the path is executed", "rad/s"),
+          ParamSpec::real("sense_step", 0.0, 0.0, 3.0,
+                          "also sense every sense_step of joint-space travel along the path (0: "
+                          "only at path vertices and at the end)",
+                          "rad"),
+      }};
+  return info;
 }
 
 CoverageSettings coverageSettings(const ParamSet& params) {

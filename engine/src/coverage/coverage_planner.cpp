@@ -86,7 +86,7 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
     ct.message = m.str();
     return ct;
   }
-  if (frac + 1e-12 < s.coverage_target) {
+  if (!s.target_of_tree && frac + 1e-12 < s.coverage_target) {
     std::ostringstream m;
     m << p.coverable.size() - ct.tree_union.size() << " of " << p.coverable.size()
       << " coverable goal cells stayed uncovered by the " << ct.tree.size()
@@ -195,8 +195,9 @@ CoverageResult coverOptimal(const CoverageProblem& p, const CoverageSettings& s,
   std::vector<char> seen(p.goal->size(), 0);
   std::size_t covered = 0;
   for (ElementId id : ct.f[0]) covered += seen[id] ? 0 : (seen[id] = 1);
-  const auto need = static_cast<std::size_t>(
-      std::ceil(s.coverage_target * static_cast<double>(p.coverable.size()) - 1e-9));
+  const std::size_t of = s.target_of_tree ? ct.tree_union.size() : p.coverable.size();
+  const auto need =
+      static_cast<std::size_t>(std::ceil(s.coverage_target * static_cast<double>(of) - 1e-9));
   std::vector<int> a = {0};
   for (std::size_t k = 0; k < cover.chosen.size() && covered < need; ++k) {
     a.push_back(static_cast<int>(cover.chosen[k]) + 1);

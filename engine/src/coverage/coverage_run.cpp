@@ -3,13 +3,50 @@
 #include <chrono>
 #include <cmath>
 
+#include "scene_problem.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/cost/energy.hpp"
 #include "tauex/cost/factory.hpp"
 #include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/explorable_region.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
 
 namespace tauex::coverage {
+
+CoverageProblem sceneProblem(const std::shared_ptr<const robot::RobotModel>& robot,
+                             const std::shared_ptr<const geometry::Scene>& scene,
+                             const ParamSet& params, bool explorable, std::uint64_t seed,
+                             const std::shared_ptr<const sensor::SceneRayCaster>& caster) {
+  CoverageProblem p;
+  auto checker = std::make_shared<planning::SceneValidityChecker>(robot, scene);
+  p.checker = checker;
+  p.cost = cost::makeCost(params.getString("cost"), robot);
+  auto goal = std::make_shared<GoalRegion>(explorable ? scene->workspace : scene->coverage_goal,
+                                           params.getDouble("resolution"));
+  p.goal = goal;
+  if (params.has("coverage") && params.getString("coverage") == "tool") {
+    p.coverage =
+        std::make_shared<ToolCoverage>(robot, scene->X_WB, goal, params.getDouble("tool_radius"));
+  } else {
+    p.coverage = std::make_shared<SensorCoverage>(
+        std::make_shared<sensor::RangeSensor>(robot, caster, scene->X_WB), goal);
+  }
+  p.lower = robot->lowerLimits();
+  p.upper = robot->upperLimits();
+  p.q_init = scene->start.empty()
+                 ? robot->home()
+                 : VecX(Eigen::Map<const VecX>(scene->start.data(),
+                                               static_cast<Eigen::Index>(scene->start.size())));
+  if (explorable) {
+    Rng sampler = Rng(seed).split(kExplorableStream);
+    p.coverable = explorableRegion(*goal, *scene, *p.coverage, *checker, p.lower, p.upper, p.q_init,
+                                   params.getInt("explorable_samples"), sampler)
+                      .cells;
+  } else {
+    p.coverable = goal->coverableCells(*scene);
+  }
+  return p;
+}
 
 CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
                                std::shared_ptr<const geometry::Scene> scene,
@@ -20,31 +57,14 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
   TAUEX_CHECK(robot != nullptr && scene != nullptr, ErrorCode::kInvalidArgument, "setup",
               "robot and scene are required");
   findAlgorithm(coverageAlgorithms(), request.algorithm, "coverage");
-  TAUEX_CHECK(scene->coverage_goal.volume() > 0, ErrorCode::kInvalidScenario, "scene.coverage_goal",
-              "the scene declares no coverage goal region");
   const ParamSet& params = request.params;
+  const bool explorable = params.has("goal") && params.getString("goal") == "explorable";
+  TAUEX_CHECK(explorable || scene->coverage_goal.volume() > 0, ErrorCode::kInvalidScenario,
+              "scene.coverage_goal", "the scene declares no coverage goal region");
   const CoverageSettings settings = coverageSettings(params);
-
-  CoverageProblem p;
-  p.checker = std::make_shared<planning::SceneValidityChecker>(robot, scene);
-  p.cost = cost::makeCost(params.getString("cost"), robot);
-  auto goal = std::make_shared<GoalRegion>(scene->coverage_goal, params.getDouble("resolution"));
-  p.goal = goal;
-  if (params.getString("coverage") == "tool") {
-    p.coverage =
-        std::make_shared<ToolCoverage>(robot, scene->X_WB, goal, params.getDouble("tool_radius"));
-  } else {
-    auto caster = std::make_shared<sensor::SceneRayCaster>(*scene);
-    p.coverage = std::make_shared<SensorCoverage>(
-        std::make_shared<sensor::RangeSensor>(robot, caster, scene->X_WB), goal);
-  }
-  p.coverable = goal->coverableCells(*scene);
-  p.lower = robot->lowerLimits();
-  p.upper = robot->upperLimits();
-  p.q_init = scene->start.empty()
-                 ? robot->home()
-                 : VecX(Eigen::Map<const VecX>(scene->start.data(),
-                                               static_cast<Eigen::Index>(scene->start.size())));
+  const CoverageProblem p = sceneProblem(robot, scene, params, explorable, request.seed,
+                                         std::make_shared<sensor::SceneRayCaster>(*scene));
+  const auto& goal = p.goal;
 
   Rng rng(request.seed);
   CoverageRunSummary out;
@@ -52,7 +72,12 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
                                                 : coverOptimal(p, settings, rng, cancel);
   const CoverageResult& r = out.result;
   const double cell = std::pow(goal->resolution(), 3);
-  out.goal_volume = static_cast<double>(goal->size()) * cell;
+  // The explorable region is the goal: fractions and volumes count its cells, not the box's.
+  if (explorable) {
+    out.result.goal_cells = p.coverable.size();
+    out.result.covered_fraction = out.result.covered_fraction_coverable;
+  }
+  out.goal_volume = static_cast<double>(out.result.goal_cells) * cell;
 
   Finished fin;
   fin.steps = 1;

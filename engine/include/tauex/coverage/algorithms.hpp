@@ -15,6 +15,14 @@ namespace tauex::coverage {
 /// [rad/s]. The seed is the run request's.
 const std::vector<AlgorithmInfo>& coverageAlgorithms();
 
+/// The COV exploration baseline (kind "exploration", chapter 5's reference): Algorithm 2 with
+/// full knowledge of the scene on the explorable region, its path executed to the end (see
+/// CovExplorer). Parameters: K, K_prime, step [rad], goal_radius [rad], rewire_factor, cost
+/// ("ista" by default, Table 5.1), resolution [m] (map and explorable cells),
+/// explorable_samples, coverage_target (of the explorable cells the RRT sees), speed [rad/s],
+/// sense_step [rad].
+const AlgorithmInfo& covAlgorithm();
+
 /// Settings from checked parameter values of a coverage algorithm.
 CoverageSettings coverageSettings(const ParamSet& params);
 

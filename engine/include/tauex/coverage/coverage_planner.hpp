@@ -22,6 +22,10 @@ struct CoverageSettings {
   double goal_radius = 0.2;      ///< an RRT* node this close to q_j [rad] may join q_j
   double rewire_factor = 1.1;    ///< RRT* γ = rewire_factor·γ*
   double coverage_target = 1.0;  ///< required fraction of the coverable goal cells, (0, 1]
+  /// When true, coverage_target is a fraction of the coverable cells the RRT's nodes cover
+  /// (what K samples can see), so a run never fails for lack of samples (COV); when false, of
+  /// all coverable cells.
+  bool target_of_tree = false;
 };
 
 /// The outcome of a coverage run.

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "tauex/core/algorithm_info.hpp"
+#include "tauex/core/cancel.hpp"
+#include "tauex/core/events.hpp"
+#include "tauex/coverage/coverage_planner.hpp"
+#include "tauex/exploration/explorer.hpp"
+#include "tauex/map/occupancy_map.hpp"
+
+namespace tauex::coverage {
+
+/// COV, the exploration baseline of chapter 5 that knows the scene: from scene.start,
+/// Algorithm 2 (coverOptimal) with validity checked against the true scene covers the
+/// explorable region (the workspace cells at the map resolution that the sensor sees from some
+/// of explorable_samples sampled valid configurations, explorableRegion): coverage_target of
+/// the explorable cells its K-node RRT sees (CoverageSettings::target_of_tree), so a tree that
+/// sees less than the samples does not fail the run; then
+/// the whole path is executed with the simulated computed-torque controller (true energy
+/// ∫τᵀτ dt) and sensed into the octree the way Algorithm 5 does: at the start, at every path
+/// vertex after the first, every sense_step of travel, and where a budget stops the motion.
+/// Events, in order: ScanApplied (step 0, the start), PlanChosen (step 1, the whole path;
+/// predicted_gain = covered explorable volume [m³], predicted_cost = path cost under c,
+/// utility 0, tree_size = RRT nodes), then per sensing RobotMoved, EnergySpent, ScanApplied
+/// (step 1), and one Finished: "completed" when the path has been executed to its end,
+/// "energy_budget" / "time_budget" mid-path, "canceled", "failed" when Algorithm 2 finds no
+/// cover (message: what stayed uncovered; nothing is executed). One run per instance; not
+/// thread-safe.
+class CovExplorer {
+ public:
+  /// \throws tauex::Error (invalid_scenario) for another kind or a robot/scene mismatch,
+  ///         (unknown_algorithm) for another algorithm, (invalid_parameter) for bad values.
+  explicit CovExplorer(exploration::ExplorationSetup setup);
+  ~CovExplorer();
+  CovExplorer(const CovExplorer&) = delete;
+  CovExplorer& operator=(const CovExplorer&) = delete;
+
+  /// Runs to the end, sending every event to `sink`; returns the Finished event (also sent).
+  Finished run(EventSink& sink, const CancelToken* cancel = nullptr);
+  /// The map as the robot built it (after run: the final map).
+  const map::OccupancyMap& map() const;
+  /// Algorithm 2's result (after run; empty before).
+  const CoverageResult& coverage() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// An exploration run of any algorithm users can choose for kind "exploration".
+class ExplorationRun {
+ public:
+  virtual ~ExplorationRun() = default;
+  /// Runs to the end, sending every event to `sink`; returns the Finished event (also sent).
+  virtual Finished run(EventSink& sink, const CancelToken* cancel = nullptr) = 0;
+  /// The map as the robot built it.
+  virtual const map::OccupancyMap& map() const = 0;
+};
+
+/// Every exploration algorithm: exploration::explorationAlgorithms() followed by covAlgorithm().
+std::vector<AlgorithmInfo> explorationRunAlgorithms();
+
+/// The run of setup.request.algorithm: a CovExplorer for "cov", an exploration::Explorer
+/// otherwise. \throws tauex::Error as their constructors.
+std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup);
+
+}  // namespace tauex::coverage

@@ -1,0 +1,197 @@
+#include "tauex/coverage/cov_explorer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tauex/coverage/algorithms.hpp"
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/io/catalog.hpp"
+#include "testing/matchers.hpp"
+
+namespace tauex::coverage {
+namespace {
+
+struct Recorder final : EventSink {
+  std::vector<Event> events;
+  void onEvent(const Event& e) override { events.push_back(e); }
+  template <typename T>
+  std::vector<T> all() const {
+    std::vector<T> out;
+    for (const auto& e : events) {
+      if (const auto* x = std::get_if<T>(&e)) out.push_back(*x);
+    }
+    return out;
+  }
+};
+
+class CovExplorerTest : public ::testing::Test {
+ protected:
+  io::Catalog catalog_ = io::Catalog::load(testing::scenesDir());
+
+  // A small room in front of the arm (1.5 × 1.0 × 0.8 m) with a crate in it.
+  std::shared_ptr<const geometry::Scene> tinyScene() const {
+    geometry::Scene s = *catalog_.scene("E1").scene;
+    s.id = "tiny";
+    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
+    geometry::Obstacle crate;
+    crate.type = geometry::ShapeType::kBox;
+    crate.size = Vec3(0.2, 0.2, 0.2);
+    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
+    s.obstacles = {crate};
+    return std::make_shared<const geometry::Scene>(s);
+  }
+
+  exploration::ExplorationSetup setup(std::uint64_t seed = 5) const {
+    exploration::ExplorationSetup st;
+    st.robot = catalog_.robot("arm6");
+    st.scene = tinyScene();
+    st.request.scene = st.scene->id;
+    st.request.algorithm = "cov";
+    st.request.params = ParamSet(covAlgorithm().params);
+    st.request.params.setNumber("K", 120);
+    st.request.params.setNumber("K_prime", 50);
+    st.request.params.setNumber("explorable_samples", 40);
+    st.request.params.setNumber("coverage_target", 0.8);
+    st.request.seed = seed;
+    st.threads = 1;
+    return st;
+  }
+};
+
+TEST_F(CovExplorerTest, ExecutesTheWholeCoveragePathAndExplores) {
+  CovExplorer cov(setup());
+  Recorder rec;
+  const Finished fin = cov.run(rec);
+  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  EXPECT_EQ(fin.steps, 1);
+  ASSERT_GE(rec.events.size(), 5u);
+  // The start is sensed first, then the plan, then the motion; Finished comes last.
+  const auto* first = std::get_if<ScanApplied>(&rec.events[0]);
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->step, 0);
+  const auto* plan = std::get_if<PlanChosen>(&rec.events[1]);
+  ASSERT_NE(plan, nullptr);
+  EXPECT_EQ(plan->step, 1);
+  EXPECT_EQ(plan->path, cov.coverage().path);
+  EXPECT_GT(plan->predicted_gain, 0.0);
+  EXPECT_EQ(plan->tree_size, static_cast<int>(cov.coverage().tree_size));
+  EXPECT_TRUE(std::holds_alternative<Finished>(rec.events.back()));
+  // coverage_target 0.8 of the explorable cells the tree sees.
+  const CoverageResult& r = cov.coverage();
+  EXPECT_GE(static_cast<double>(r.covered_cells),
+            0.8 * static_cast<double>(r.tree_covered_cells) - 1e-9);
+  EXPECT_LE(r.tree_covered_cells, r.coverable_cells);
+
+  // Volumes add up; explored volume, energy and time never decrease.
+  const double workspace = cov.map().workspaceVolume();
+  const auto scans = rec.all<ScanApplied>();
+  double explored = 0, energy = 0, t = 0;
+  for (const auto& s : scans) {
+    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace, 1e-9);
+    EXPECT_GE(s.volumes.explored, explored - 1e-12);
+    EXPECT_GE(s.energy, energy - 1e-12);
+    EXPECT_GE(s.t, t - 1e-12);
+    explored = s.volumes.explored;
+    energy = s.energy;
+    t = s.t;
+  }
+  // One sensing at the start and one per path vertex after the first.
+  EXPECT_EQ(scans.size(), plan->path.size());
+  EXPECT_DOUBLE_EQ(scans.back().predicted_gain, plan->predicted_gain);
+  EXPECT_GT(explored, first->volumes.explored);
+  EXPECT_GT(explored, 0.3);
+  EXPECT_DOUBLE_EQ(fin.volumes.explored, explored);
+  EXPECT_GT(fin.energy, 0.0);
+  EXPECT_DOUBLE_EQ(fin.energy, rec.all<EnergySpent>().back().energy);
+  EXPECT_EQ(rec.all<RobotMoved>().size(), scans.size() - 1);
+}
+
+TEST_F(CovExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
+  exploration::ExplorationSetup st = setup();
+  st.request.budget.energy_max = 20.0;
+  CovExplorer cov(st);
+  Recorder rec;
+  const Finished fin = cov.run(rec);
+  EXPECT_EQ(fin.reason, "energy_budget");
+  EXPECT_GE(fin.energy, 20.0);
+  EXPECT_LT(fin.energy - 20.0, 0.1);  // one 1 ms control step of arm6 costs far less
+  // The interrupted motion is sensed where it stopped.
+  const auto scans = rec.all<ScanApplied>();
+  ASSERT_GE(scans.size(), 2u);
+  EXPECT_DOUBLE_EQ(scans.back().energy, fin.energy);
+  EXPECT_LT(scans.size(), rec.all<PlanChosen>().front().path.size());
+}
+
+TEST_F(CovExplorerTest, TimeBudgetStopsTheRun) {
+  exploration::ExplorationSetup st = setup();
+  st.request.budget.time_max = 1.5;
+  CovExplorer cov(st);
+  Recorder rec;
+  const Finished fin = cov.run(rec);
+  EXPECT_EQ(fin.reason, "time_budget");
+  EXPECT_GE(fin.t, 1.5);
+  EXPECT_LT(fin.t, 1.5 + 0.0011);
+}
+
+TEST_F(CovExplorerTest, SameSeedSameRunThroughTheFactory) {
+  CovExplorer a(setup(9));
+  Recorder ra;
+  const Finished fa = a.run(ra);
+  const auto run = makeExplorationRun(setup(9));
+  Recorder rb;
+  const Finished fb = run->run(rb);
+  ASSERT_EQ(fa.reason, "completed") << fa.message;
+  EXPECT_EQ(fb.reason, fa.reason);
+  EXPECT_EQ(fb.energy, fa.energy);
+  EXPECT_EQ(fb.t, fa.t);
+  EXPECT_EQ(fb.volumes.explored, fa.volumes.explored);
+  EXPECT_EQ(run->map().volumes().explored, a.map().volumes().explored);
+  ASSERT_EQ(ra.events.size(), rb.events.size());
+  EXPECT_EQ(rb.all<PlanChosen>().front().path, ra.all<PlanChosen>().front().path);
+}
+
+TEST_F(CovExplorerTest, CanceledBeforePlanning) {
+  CovExplorer cov(setup());
+  CancelToken cancel;
+  cancel.cancel();
+  Recorder rec;
+  EXPECT_EQ(cov.run(rec, &cancel).reason, "canceled");
+  EXPECT_TRUE(rec.all<PlanChosen>().empty());
+}
+
+TEST_F(CovExplorerTest, ASmallTreeCoversAllItSeesOfTheExplorableRegion) {
+  // Four RRT nodes see far less than 40 sampled configurations: Algorithm 2 alone would fail
+  // (coverage_target 1 of the explorable cells); COV covers what its tree sees.
+  exploration::ExplorationSetup st = setup();
+  st.request.params.setNumber("K", 3);
+  st.request.params.setNumber("coverage_target", 1.0);
+  CovExplorer cov(st);
+  Recorder rec;
+  const Finished fin = cov.run(rec);
+  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  const CoverageResult& r = cov.coverage();
+  EXPECT_LE(r.tree_size, 4u);
+  EXPECT_EQ(r.covered_cells, r.tree_covered_cells);
+  EXPECT_LT(r.covered_fraction_coverable, 0.9);
+  EXPECT_GT(r.covered_fraction_coverable, 0.0);
+}
+
+TEST_F(CovExplorerTest, RegisteredWithTheExplorationAlgorithms) {
+  const std::vector<AlgorithmInfo> all = explorationRunAlgorithms();
+  ASSERT_EQ(all.size(), exploration::explorationAlgorithms().size() + 1);
+  const AlgorithmInfo& cov = findAlgorithm(all, "cov", "exploration");
+  const ParamSet defaults(cov.params);
+  EXPECT_EQ(defaults.getString("cost"), "ista");
+  EXPECT_EQ(defaults.getInt("explorable_samples"), 1000);
+  for (const auto& a : exploration::explorationAlgorithms()) {
+    EXPECT_EQ(findAlgorithm(all, a.name, "exploration").name, a.name);
+  }
+  exploration::ExplorationSetup st = setup();
+  st.request.algorithm = "exp_tau_rrt_star";
+  TAUEX_EXPECT_ERROR(CovExplorer{st}, ErrorCode::kUnknownAlgorithm, "algorithm");
+  st.request.algorithm = "cov";
+  st.request.kind = "coverage";
+  TAUEX_EXPECT_ERROR(CovExplorer{st}, ErrorCode::kInvalidScenario, "kind");
+}
+
+}  // namespace
+}  // namespace tauex::coverage
