@@ -9,6 +9,7 @@
 
 #include "tauex/core/error.hpp"
 #include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/coverage/coverage_run.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
@@ -49,7 +50,7 @@ events.jsonl, map.ot and map.bt (open them with octovis). Progress goes to stder
 )";
 
 std::vector<AlgorithmInfo> allAlgorithms() {
-  std::vector<AlgorithmInfo> all = exploration::explorationAlgorithms();
+  std::vector<AlgorithmInfo> all = coverage::explorationRunAlgorithms();  // with cov
   const auto& cov = coverage::coverageAlgorithms();
   all.insert(all.end(), cov.begin(), cov.end());
   return all;
@@ -161,10 +162,11 @@ int run(const std::vector<std::string>& argv) {
   setup.scene = catalog.scene(request.scene).scene;
   setup.request = request;
   setup.threads = threads;
-  exploration::Explorer explorer(setup);
+  const auto explorer = coverage::makeExplorationRun(setup);  // Algorithm 5, baselines, cov
 
   RunRecorder recorder(*out, setup.robot->dof());
-  const long long max_steps = request.params.getInt("max_iterations");
+  const long long max_steps =
+      request.params.has("max_iterations") ? request.params.getInt("max_iterations") : 1;
   ProgressBar bar(request.algorithm + " " + request.scene, 1000, !args.flag("quiet"));
   recorder.setListener([&](const Event& e) {
     double frac = static_cast<double>(recorder.steps()) / static_cast<double>(max_steps);
@@ -173,18 +175,18 @@ int run(const std::vector<std::string>& argv) {
     }
     if (const auto* s = std::get_if<ScanApplied>(&e)) {
       frac = std::max(frac,
-                      s->volumes.explored / std::max(1e-9, explorer.map().initialUnknownVolume()));
+                      s->volumes.explored / std::max(1e-9, explorer->map().initialUnknownVolume()));
     }
     bar.update(static_cast<long>(std::min(1.0, frac) * 1000));
   });
 
   const double wall0 = nowSeconds();
-  const Finished fin = explorer.run(recorder);
+  const Finished fin = explorer->run(recorder);
   const double wall = nowSeconds() - wall0;
   bar.finish();
 
-  explorer.map().writeFull(*out + "/map.ot");
-  explorer.map().writeBinary(*out + "/map.bt");
+  explorer->map().writeFull(*out + "/map.ot");
+  explorer->map().writeBinary(*out + "/map.bt");
   const bool failed = fin.reason == "failed" || fin.reason == "no_valid_start";
   nlohmann::json summary = {
       {"status", failed ? "failed" : (fin.reason == "canceled" ? "canceled" : "succeeded")},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
 #include "tauex/io/event_json.hpp"
@@ -33,13 +34,13 @@ RunSummary ExplorationExecutor::run(const Scenario& scenario, EventSink& sink,
   setup.threads = 1;
 
   const auto wall0 = std::chrono::steady_clock::now();
-  exploration::Explorer explorer(setup);
-  const Finished fin = explorer.run(sink, &cancel);
+  const auto explorer = coverage::makeExplorationRun(setup);  // Algorithm 5, baselines, cov
+  const Finished fin = explorer->run(sink, &cancel);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!scenario.run_dir.empty()) {
-    explorer.map().writeFull(scenario.run_dir + "/map.ot");
-    explorer.map().writeBinary(scenario.run_dir + "/map.bt");
+    explorer->map().writeFull(scenario.run_dir + "/map.ot");
+    explorer->map().writeBinary(scenario.run_dir + "/map.bt");
   }
 
   RunSummary summary;
@@ -62,7 +63,7 @@ RunSummary ExplorationExecutor::run(const Scenario& scenario, EventSink& sink,
 }
 
 void addExplorationAlgorithms(AlgorithmRegistry& registry) {
-  for (const auto& a : exploration::explorationAlgorithms()) {
+  for (const auto& a : coverage::explorationRunAlgorithms()) {
     registry.add({a.name, a.kind, a.summary, a.params, [] {
                     return std::make_unique<ExplorationExecutor>();
                   }});
