@@ -235,17 +235,29 @@ double pathLength(const std::vector<VecX>& path) {
 
 std::string move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
                  double predicted_cost, double utility, int tree_size) {
+  // Vertices less than 1 mrad apart make the cubic-spline reference accelerate without bound
+  // (its timing follows the chord lengths): merge them.
+  std::vector<VecX> merged = {path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool last = i + 1 == path.size();
+    if ((path[i] - merged.back()).norm() > 1e-3) {
+      merged.push_back(path[i]);
+    } else if (last && merged.size() > 1) {
+      merged.back() = path[i];
+    }
+  }
+  if (merged.size() == 1) merged.push_back(path.back());
   PlanChosen plan;
   plan.step = s.step;
-  plan.path = path;
+  plan.path = merged;
   plan.predicted_gain = predicted_gain;
   plan.predicted_cost = predicted_cost;
   plan.utility = utility;
   plan.tree_size = tree_size;
   s.emit(plan);
-  const std::string stop = s.executeAndSense(path, predicted_gain);
+  const std::string stop = s.executeAndSense(merged, predicted_gain);
   ++s.completed_steps;
-  s.target = path.back();
+  s.target = merged.back();
   return stop;
 }
 

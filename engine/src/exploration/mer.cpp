@@ -14,8 +14,9 @@
 // become more certain and contributes nothing — H(p) − H(bound of p's side), bits, and for
 // p = 0.5 the lower floor of the two sides (our choice: the plain marginal entropy never reaches
 // zero and MER would never stop). ER is in bit·m³. The robot moves along the roadmap's shortest
-// path (ED edge weights, Dijkstra) to the reachable milestone of largest ER; the run stops when
-// none exceeds min_entropy.
+// path (ED edge weights, Dijkstra) to the reachable milestone of largest ER, at least 0.05 rad
+// away (our choice: a noise-free sensor at the same pose sees nothing new, whatever the log-odds
+// say); the run stops when none exceeds min_entropy.
 
 #include <algorithm>
 #include <cmath>
@@ -166,8 +167,9 @@ Finished runMaxEntropyReduction(RunSession& s) {
       }
     }
     std::vector<int> reachable;
+    // Milestones where the robot already stands (within 0.05 rad) see what it has just seen.
     for (std::size_t i = 0; i < n; ++i) {
-      if (static_cast<int>(i) != start && std::isfinite(dist[i])) {
+      if (static_cast<int>(i) != start && std::isfinite(dist[i]) && (rm.q[i] - q0).norm() >= 0.05) {
         reachable.push_back(static_cast<int>(i));
       }
     }
