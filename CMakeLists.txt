@@ -16,6 +16,7 @@ option(TAUEX_BUILD_TESTS "Build the unit, contract and end-to-end tests" ON)
 option(TAUEX_BUILD_BENCHMARKS "Build the benchmarks in tests/bench" ON)
 option(TAUEX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TAUEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(TAUEX_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -23,10 +24,19 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(engine/cmake/Dependencies.cmake)
 include(engine/cmake/TauexTargets.cmake)
+if(TAUEX_BUILD_FUZZERS)
+  # Everything the fuzz targets link is instrumented for coverage and checked by ASan + UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(server)
 if(TAUEX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TAUEX_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

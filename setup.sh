@@ -25,6 +25,8 @@ packages=(
   libnanoflann-dev liblemon-dev libompl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format-14
+  clang-14 libclang-rt-14-dev  # libFuzzer targets in tests/fuzz (cmake --preset fuzz)
+  wrk curl  # server load benchmark tests/bench/load.sh
   chromium  # headless browser driven by the end-to-end test of the web client (tests/e2e)
 )
 
