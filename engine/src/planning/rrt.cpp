@@ -217,7 +217,14 @@ int RrtStar::extend(const VecX& sample) {
     const double through_new = cost_new + c;
     if (!(through_new < nbr.cost - 1e-12 * std::max(1.0, std::abs(nbr.cost)))) continue;
     if (cand.valid < 0) cand.valid = checker_->isMotionValid(q_new, nbr.q) ? 1 : 0;
-    if (cand.valid == 1) tree_.reparent(cand.node, n, c);
+    if (cand.valid != 1) continue;
+    // The tree stores the edge cost as evaluated directly (not the rounding of the identity),
+    // so cumulative costs equal the path cost recomputed edge by edge.
+    if (cand.costed && !symmetric && has_term) {
+      c = track_terms_ ? cost_->edgeCostFromTerm(q_new, term_new, nbr.q)
+                       : cost_->edgeCost(q_new, nbr.q);
+    }
+    tree_.reparent(cand.node, n, c);
   }
   return n;
 }

@@ -319,14 +319,14 @@ TEST_F(ArmPlanningTest, TauRrtStarWithEndpointTermsMatchesDirectEvaluation) {
     const PlanResult rb = b.solve(start_, goal_, rng_b);
     ASSERT_EQ(ra.status, rb.status);
     expectSameTree(a.tree(), b.tree());
-    // Every edge cost of the shortcut tree equals the direct evaluation of ISTA.
+    // Every edge cost stored in the shortcut tree is the direct evaluation of ISTA.
     for (std::size_t i = 1; i < b.tree().size(); ++i) {
       const TreeNode& n = b.tree().node(static_cast<int>(i));
-      const double c = ista->edgeCost(b.tree().node(n.parent).q, n.q);
-      EXPECT_NEAR(n.edge_cost, c, 1e-9 * c) << "node " << i;
+      EXPECT_DOUBLE_EQ(n.edge_cost, ista->edgeCost(b.tree().node(n.parent).q, n.q)) << i;
     }
+    // The planner's cost is the path's ISTA recomputed edge by edge.
     if (rb.found()) {
-      EXPECT_NEAR(rb.cost, cost::pathCost(*ista, rb.path), 1e-9 * rb.cost);
+      EXPECT_DOUBLE_EQ(rb.cost, cost::pathCost(*ista, rb.path));
     }
   }
 }
