@@ -71,7 +71,8 @@ async function download(base, id) {
                                          await fetch(`${base}/runs/${id}/trajectory`));
   const bt = Buffer.from(await (await fetch(`${base}/runs/${id}/map?format=bt`)).arrayBuffer());
   const ot = Buffer.from(await (await fetch(`${base}/runs/${id}/map?format=ot`)).arrayBuffer());
-  return { trace, trajectory, bt, ot };
+  const voxels = await checkResponse('GET', '/runs/{id}/map', await fetch(`${base}/runs/${id}/map?format=voxels`));
+  return { trace, trajectory, bt, ot, voxels };
 }
 
 describe('a real run', () => {
@@ -242,6 +243,18 @@ describe('runs survive the server', () => {
       assert.deepEqual(again.trajectory, files.trajectory);
       assert.ok(again.bt.equals(files.bt), 'map.bt is intact');
       assert.ok(again.ot.equals(files.ot), 'map.ot is intact');
+      assert.ok(files.voxels.voxels.length > 0);
+      assert.deepEqual(voxelMap(again.voxels.voxels), voxelMap(files.voxels.voxels),
+                       'the voxel list is intact');
+      // A viewer after the restart replays the finished run: its final picture and voxels.
+      const replay = new Viewer(streamUrl(server.base, finished.id));
+      await replay.waitForType('voxel_set');
+      const snapshot = replay.frames[1].message;
+      assert.equal(snapshot.status, 'succeeded');
+      assert.equal(snapshot.finished?.reason, done.stop_reason);
+      assert.equal(snapshot.metrics.energy, done.metrics.energy);
+      assert.deepEqual(replay.voxelsAt(), voxelMap(files.voxels.voxels));
+      replay.close();
       const list = await checkResponse('GET', '/runs', await fetch(`${server.base}/runs?status=interrupted`));
       assert.deepEqual(list.runs.map((r) => r.id), [running.id]);
     } finally {

@@ -1,9 +1,11 @@
 #include "jobs/run_manager.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "http/problem.hpp"
+#include "tauex/io/json_reader.hpp"
 #include "tauex/io/run_request_io.hpp"
 
 namespace tauex::server {
@@ -54,6 +56,10 @@ nlohmann::json runJson(const RunRecord& run) {
 }
 
 namespace {
+
+// Files in a run's directory that keep what its stream showed when it ended.
+constexpr const char* kPictureState = "stream_state.json";
+constexpr const char* kPictureVoxels = "stream_voxels.bin";
 
 HttpError runNotFound(const std::string& id) {
   return HttpError(404, "run_not_found", "no run with id '" + id + "'");
@@ -145,6 +151,16 @@ std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
     // A stored run whose uploaded scene is gone still has a stream, without map bounds.
   }
   auto hub = std::make_shared<RunHub>(info);
+  // A run that ended in an earlier process (or before its hub was dropped) shows the picture
+  // its viewers last saw.
+  if (isTerminalStatus(record.status)) {
+    const std::string dir = store_.runDir(record.id);
+    std::error_code ec;
+    if (std::filesystem::exists(dir + "/" + kPictureVoxels, ec)) {
+      hub->restorePicture(io::parseJson(io::readTextFile(dir + "/" + kPictureState), kPictureState),
+                          io::readTextFile(dir + "/" + kPictureVoxels));
+    }
+  }
   hub->publishStatus(record.status, record.progress);
   return hub;
 }
@@ -216,6 +232,9 @@ class RecordingSink : public EventSink {
 void RunManager::execute(RunRecord record, const Scenario& scenario,
                          std::shared_ptr<CancelToken> cancel, std::shared_ptr<RunHub> hub) {
   const auto finish = [&] {
+    const auto [state, voxels] = hub->finalPicture();
+    io::writeTextFile(scenario.run_dir + "/" + kPictureState, state.dump());
+    io::writeTextFile(scenario.run_dir + "/" + kPictureVoxels, voxels);
     store_.updateRun(record);
     hub->publishStatus(record.status, record.progress);
     std::lock_guard<std::mutex> lock(mutex_);

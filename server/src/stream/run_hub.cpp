@@ -228,4 +228,24 @@ std::size_t RunHub::clientCount() const {
   return clients_.size();
 }
 
+std::pair<nlohmann::json, std::string> RunHub::finalPicture() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<VoxelChange> all;
+  all.reserve(voxels_.size());
+  for (const auto& [key, state] : voxels_) all.push_back(unpackKey(key, state));
+  return {{{"robot", robot_}, {"metrics", metrics_}, {"finished", finished_}},
+          encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_), all)};
+}
+
+void RunHub::restorePicture(const nlohmann::json& state, std::string_view voxel_frame) {
+  const VoxelFrame frame = decodeVoxelFrame(voxel_frame);
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& v : frame.voxels) voxels_[packKey(v.key)] = v.state;
+  if (state.is_object()) {
+    robot_ = state.value("robot", nlohmann::json());
+    metrics_ = state.value("metrics", nlohmann::json::object());
+    finished_ = state.value("finished", nlohmann::json());
+  }
+}
+
 }  // namespace tauex::server

@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -81,6 +83,15 @@ class RunHub : public EventSink {
   std::vector<VoxelChange> voxels() const;
   std::size_t clientCount() const;
   const StreamInfo& info() const { return info_; }
+
+  /// What a finished run's stream shows besides its status, to keep with the run: the last
+  /// robot sample, the metrics, the `finished` message and, as a binary voxel set (kind 2),
+  /// every known voxel. {"robot", "metrics", "finished"} + the voxel frame bytes.
+  std::pair<nlohmann::json, std::string> finalPicture() const;
+  /// Restores a stored run's picture (finalPicture of the run that ended) into a new hub,
+  /// without publishing anything; its snapshot then shows what viewers of the run last saw.
+  /// \throws tauex::Error invalid_argument when the voxel bytes are not a voxel frame.
+  void restorePicture(const nlohmann::json& state, std::string_view voxel_frame);
 
  private:
   std::vector<FramePtr> snapshotLocked(const char* first_type) const;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tauex/core/error.hpp"
+
 namespace tauex::server {
 namespace {
 
@@ -159,6 +161,55 @@ TEST(RunHub, DroppedClientsAreForgotten) {
   a.reset();
   hub.onEvent(EnergySpent{});
   EXPECT_EQ(hub.clientCount(), 0u);
+}
+
+TEST(RunHub, AFinishedRunsPictureSurvivesInANewHub) {
+  RunHub hub(info());
+  hub.onEvent(scanOf(1, 1, VoxelState::kFree));
+  hub.onEvent(scanOf(2, 2, VoxelState::kOccupied));
+  hub.onEvent(scanOf(3, 1, VoxelState::kOccupied));
+  RobotMoved moved;
+  moved.step = 3;
+  moved.t = {1.5};
+  moved.q = {VecX::Constant(6, 0.25)};
+  hub.onEvent(moved);
+  hub.onEvent(EnergySpent{3, 1.5, 4.0});
+  Finished done;
+  done.reason = "max_iterations";
+  done.steps = 3;
+  done.energy = 4.0;
+  hub.onEvent(done);
+  hub.publishStatus("succeeded", 1.0);
+  const auto [state, voxels] = hub.finalPicture();
+
+  // Through JSON text and bytes, as the files keep them.
+  RunHub restored(info());
+  restored.restorePicture(nlohmann::json::parse(state.dump()), voxels);
+  restored.publishStatus("succeeded", 1.0);
+  const std::vector<VoxelChange> a = hub.voxels();
+  const std::vector<VoxelChange> b = restored.voxels();
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].key[0], a[i].key[0]);
+    EXPECT_EQ(b[i].state, a[i].state);
+  }
+  auto late = std::make_shared<ClientQueue>(100, nullptr);
+  auto late_restored = std::make_shared<ClientQueue>(100, nullptr);
+  hub.subscribe(late);
+  restored.subscribe(late_restored);
+  const Received x = drain(*late);
+  const Received y = drain(*late_restored);
+  const nlohmann::json& sx = x.texts.at(1);
+  const nlohmann::json& sy = y.texts.at(1);
+  EXPECT_EQ(sy.at("status"), "succeeded");
+  EXPECT_EQ(sy.at("robot"), sx.at("robot"));
+  EXPECT_EQ(sy.at("metrics"), sx.at("metrics"));
+  EXPECT_EQ(sy.at("finished").at("reason"), "max_iterations");
+  EXPECT_EQ(sy.at("voxels"), 2);
+  ASSERT_EQ(y.voxels.size(), 1u);
+  EXPECT_EQ(y.voxels[0].voxels.size(), 2u);
+  EXPECT_THROW(restored.restorePicture(state, "xy"), Error);
 }
 
 }  // namespace
