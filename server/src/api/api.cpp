@@ -204,7 +204,10 @@ HttpResponse Api::problemResponse(const Problem& problem, const HttpRequest& req
   HttpResponse res{static_cast<http::status>(problem.status), request.version()};
   res.set(http::field::content_type, "application/problem+json");
   for (const auto& [name, value] : problem.headers) res.set(name, value);
-  res.body() = problemToJson(problem).dump();
+  // A detail may quote the request's path, which percent-decoding can make invalid UTF-8:
+  // replace such bytes (U+FFFD) instead of throwing from the error path.
+  res.body() =
+      problemToJson(problem).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   res.keep_alive(request.keep_alive());
   res.prepare_payload();
   return res;

@@ -100,6 +100,19 @@ geometry::Scene SceneLibrary::parseUpload(const nlohmann::json& upload) const {
     TAUEX_CHECK(safeId(doc.at("id").get<std::string>()), ErrorCode::kInvalidScene, "id",
                 "must be 1 to 64 letters, digits, '_' or '-'");
   }
+  // An upload's meshes are its own files: a mesh path that is absolute or climbs out with ".."
+  // would make the server read a file of its machine.
+  if (doc.contains("obstacles") && doc.at("obstacles").is_array()) {
+    const nlohmann::json& obstacles = doc.at("obstacles");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const nlohmann::json& o = obstacles[i];
+      if (!o.is_object() || !o.contains("file") || !o.at("file").is_string()) continue;
+      TAUEX_CHECK(safeFileName(o.at("file").get<std::string>()), ErrorCode::kInvalidScene,
+                  "obstacles[" + std::to_string(i) + "].file",
+                  "an uploaded mesh is a relative path of letters, digits, '_', '-', '.' "
+                  "(its text under 'files')");
+    }
+  }
   // Mesh files are written to a private directory, read, and removed: the scene keeps its
   // meshes in memory, and the stored upload rebuilds them after a restart.
   static std::atomic<unsigned long> counter{0};

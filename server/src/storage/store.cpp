@@ -144,9 +144,20 @@ Store::Store(const std::string& data_dir) : data_dir_(data_dir) {
       "CREATE TABLE IF NOT EXISTS trajectories (run_id TEXT NOT NULL REFERENCES runs(id) ON "
       "DELETE CASCADE, t REAL NOT NULL, q TEXT NOT NULL)");
   exec("CREATE INDEX IF NOT EXISTS trajectories_run ON trajectories(run_id)");
+  if (sqlite3_open_v2(path.c_str(), &reader_, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string message = reader_ ? sqlite3_errmsg(reader_) : "out of memory";
+    sqlite3_close(reader_);
+    sqlite3_close(db_);
+    reader_ = nullptr;
+    db_ = nullptr;
+    throw Error(ErrorCode::kIoError, path, "cannot open the database for reading: " + message);
+  }
+  sqlite3_busy_timeout(reader_, 5000);
 }
 
 Store::~Store() {
+  sqlite3_close(reader_);
   sqlite3_close(db_);
 }
 
@@ -187,9 +198,9 @@ void Store::putScene(const std::string& id, const nlohmann::json& upload) {
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> Store::scenes() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(read_mutex_);
   std::vector<std::pair<std::string, nlohmann::json>> out;
-  Statement s(db_, "SELECT id, upload FROM scenes ORDER BY ordinal");
+  Statement s(reader_, "SELECT id, upload FROM scenes ORDER BY ordinal");
   while (s.step()) out.emplace_back(s.text(0), nlohmann::json::parse(s.text(1)));
   return out;
 }
@@ -244,8 +255,8 @@ void Store::updateRun(const RunRecord& run) {
 }
 
 std::optional<RunRecord> Store::run(const std::string& id) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement s(db_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
+  std::lock_guard<std::mutex> lock(read_mutex_);
+  Statement s(reader_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return readRun(s);
@@ -253,11 +264,11 @@ std::optional<RunRecord> Store::run(const std::string& id) const {
 
 std::vector<RunRecord> Store::runs(std::size_t limit, std::int64_t before,
                                    const std::string& status) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(read_mutex_);
   const std::string sql = std::string("SELECT ") + kRunColumns +
                           " FROM runs WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR status = ?2)"
                           " ORDER BY ordinal DESC LIMIT ?3";
-  Statement s(db_, sql.c_str());
+  Statement s(reader_, sql.c_str());
   s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
   std::vector<RunRecord> out;
   while (s.step()) out.push_back(readRun(s));
@@ -301,8 +312,8 @@ void Store::appendTrace(const std::string& run_id, const std::vector<TraceRow>& 
 }
 
 std::vector<TraceRow> Store::trace(const std::string& run_id) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement s(db_,
+  std::lock_guard<std::mutex> lock(read_mutex_);
+  Statement s(reader_,
               "SELECT step, t, energy, explored, unknown FROM traces WHERE run_id=? ORDER BY "
               "rowid");
   s.bind(1, run_id);
@@ -326,8 +337,8 @@ void Store::appendTrajectory(const std::string& run_id,
 
 std::vector<std::pair<double, std::vector<double>>> Store::trajectory(
     const std::string& run_id) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement s(db_, "SELECT t, q FROM trajectories WHERE run_id=? ORDER BY rowid");
+  std::lock_guard<std::mutex> lock(read_mutex_);
+  Statement s(reader_, "SELECT t, q FROM trajectories WHERE run_id=? ORDER BY rowid");
   s.bind(1, run_id);
   std::vector<std::pair<double, std::vector<double>>> out;
   while (s.step()) {

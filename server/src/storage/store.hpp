@@ -48,8 +48,11 @@ struct TraceRow {
 };
 
 /// Persistent state of the server in one SQLite database (WAL, synchronous=FULL): uploaded
-/// scenes, runs with their parameters and metrics, traces and trajectories. One connection
-/// behind a mutex, so there is exactly one writer. Octree files live next to the database.
+/// scenes, runs with their parameters and metrics, traces and trajectories. One writing
+/// connection behind a mutex, so there is exactly one writer; reads go through a second,
+/// read-only connection behind its own mutex, so that with WAL they never wait for a writer's
+/// commit (and its fsync) and see every commit made before they start. Octree files live next
+/// to the database.
 class Store {
  public:
   /// Opens (creating if needed) DATA_DIR/tauex.db and creates DATA_DIR.
@@ -93,6 +96,8 @@ class Store {
   std::string data_dir_;
   sqlite3* db_ = nullptr;
   mutable std::mutex mutex_;
+  sqlite3* reader_ = nullptr;  ///< read-only connection for the const queries
+  mutable std::mutex read_mutex_;
 };
 
 /// The current time as RFC 3339 UTC with milliseconds ("2026-01-02T03:04:05.678Z").

@@ -375,6 +375,37 @@ TEST_F(ServerFixture, StreamChecksOrigin) {
   expectProblem(upgrade("/api/v1/health", {}), 404, "not_found");
 }
 
+TEST_F(ServerFixture, PathsThatDecodeToInvalidUtf8GetProblems) {
+  // A problem detail quoting such a path made the JSON serialiser throw out of the error
+  // mapping: one GET ended the server.
+  const auto run = request(http::verb::get, "/api/v1/runs/%ff%fe");
+  expectProblem(run, 404, "run_not_found");
+  EXPECT_NE(json(run).at("detail").get<std::string>().find("\xEF\xBF\xBD"), std::string::npos);
+  expectProblem(request(http::verb::get, "/api/v1/%c3%28"), 404, "not_found");
+  expectProblem(request(http::verb::get, "/api/v1/scenes/%80"), 404, "unknown_scene");
+  expectProblem(request(http::verb::delete_, "/api/v1/runs/%ff"), 404, "run_not_found");
+  expectProblem(upgrade("/api/v1/runs/%ff/stream", {}), 404, "run_not_found");
+  EXPECT_EQ(request(http::verb::get, "/api/v1/health").result_int(), 200);
+}
+
+TEST_F(ServerFixture, UploadedMeshesCannotNameFilesOutsideTheUpload) {
+  const std::string examples = std::string(TAUEX_SOURCE_DIR) + "/api/examples/valid/";
+  nlohmann::json scene = nlohmann::json::parse(io::readTextFile(examples + "scene_mesh.json"));
+  const std::string tetra = io::readTextFile(examples + "meshes/tetra.off");
+  for (const std::string& file : {examples + "meshes/tetra.off", std::string("../tetra.off"),
+                                  std::string("meshes/../../tetra.off")}) {
+    scene["obstacles"][0]["file"] = file;
+    const auto res = request(http::verb::post, "/api/v1/scenes", scene.dump());
+    expectProblem(res, 422, "invalid_scene");
+    EXPECT_EQ(json(res).at("errors")[0].at("path"), "obstacles[0].file") << file;
+  }
+  // The same mesh sent with the upload is accepted.
+  scene["obstacles"][0]["file"] = "meshes/tetra.off";
+  const nlohmann::json upload = {{"scene", scene}, {"files", {{"meshes/tetra.off", tetra}}}};
+  const auto ok = request(http::verb::post, "/api/v1/scenes", upload.dump());
+  EXPECT_EQ(ok.result_int(), 201) << ok.body();
+}
+
 TEST_F(ServerFixture, PlansAnswerWithTheEngineResult) {
   const std::string body = R"({"scene": "four_spheres", "cost": "ed", "iterations": 120,
                                "seed": 2})";

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,37 @@ TEST(Store, ScenesSurviveReopening) {
   ASSERT_EQ(scenes.size(), 2u);
   EXPECT_EQ(scenes[0].first, "s1");
   EXPECT_EQ(scenes[1].second.at("scene").at("id"), "s2");
+}
+
+TEST(Store, ReadsSeeEveryCommitWhileAWriterAppends) {
+  // Reads use their own connection: each one sees every commit made before it started, so
+  // the trace a reader sees only grows and the run record is never older than the trace.
+  testing::TempDir dir;
+  Store store(dir.str());
+  RunRecord r = runWith("w", "running");
+  store.insertRun(r);
+  ASSERT_TRUE(store.run("w").has_value());
+  constexpr int kRows = 200;
+  std::thread writer([&] {
+    for (int k = 1; k <= kRows; ++k) {
+      store.appendTrace("w", {{k, 0.1 * k, 1.0 * k, 0.01 * k, 1.0}});
+      r.progress = static_cast<double>(k) / kRows;
+      store.updateRun(r);
+    }
+  });
+  std::size_t seen = 0;
+  for (int i = 0; i < 100000 && seen < static_cast<std::size_t>(kRows); ++i) {
+    const double progress = store.run("w")->progress;
+    const std::vector<TraceRow> rows = store.trace("w");
+    ASSERT_GE(rows.size(), seen);
+    seen = rows.size();
+    // updateRun(k) commits after appendTrace(k): a progress of k / kRows means k rows exist.
+    EXPECT_LE(progress * kRows, static_cast<double>(rows.size()) + 1e-9);
+    for (std::size_t k = 0; k < rows.size(); ++k) ASSERT_EQ(rows[k].step, static_cast<int>(k) + 1);
+  }
+  writer.join();
+  EXPECT_EQ(store.trace("w").size(), static_cast<std::size_t>(kRows));
+  EXPECT_DOUBLE_EQ(store.run("w")->progress, 1.0);
 }
 
 }  // namespace
