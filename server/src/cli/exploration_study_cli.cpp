@@ -16,8 +16,8 @@
 #include "cli/output.hpp"
 
 #include "tauex/core/error.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/experiments/exploration_study.hpp"
-#include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/json_reader.hpp"
 
@@ -290,7 +290,8 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   const auto out = args.option("out");
   TAUEX_CHECK(out.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
 
-  const std::vector<AlgorithmInfo>& available = exploration::explorationAlgorithms();
+  // Algorithm 5, its variants, the baselines and COV (from the coverage module).
+  const std::vector<AlgorithmInfo> available = coverage::explorationRunAlgorithms();
   experiments::ExplorationStudyDefinition d;
   if (auto a = args.option("algorithms")) {
     d.algorithms = splitNames(*a, "--algorithms");
@@ -328,7 +329,10 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
     env.scenes[name] = scene;
     env.robots[scene->robot] = catalog.robot(scene->robot);
   }
-  env.runner = experiments::explorerRunner();
+  env.runner = [](const exploration::ExplorationSetup& setup, EventSink& sink,
+                  const CancelToken* cancel) {
+    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+  };
 
   const fs::path dir(*out);
   claimDirectory(dir, d);
