@@ -148,6 +148,12 @@ json parseJson(const std::string& text, const std::string& where) {
     const auto pos = msg.find("] ");
     if (pos != std::string::npos) msg = msg.substr(pos + 2);
     throw Error(ErrorCode::kParseError, where, "not valid JSON: " + msg);
+  } catch (const json::out_of_range& e) {
+    // A number beyond double's range ("1e400"): nlohmann throws out_of_range.406.
+    std::string msg = e.what();
+    const auto pos = msg.find("] ");
+    if (pos != std::string::npos) msg = msg.substr(pos + 2);
+    throw Error(ErrorCode::kParseError, where, "not valid JSON: " + msg);
   }
 }
 

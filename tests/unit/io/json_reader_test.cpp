@@ -27,6 +27,12 @@ TEST(JsonReaderTest, WrongTypesNameThePath) {
   TAUEX_EXPECT_ERROR(r.number("missing"), ErrorCode::kInvalidScene, "scene.missing");
 }
 
+TEST(JsonReaderTest, NumbersBeyondDoubleAreParseErrors) {
+  // Found by tests/fuzz (fuzz_scenario): nlohmann's out_of_range escaped parseJson.
+  TAUEX_EXPECT_ERROR(parseJson(R"({"seed": -1e803})", "body"), ErrorCode::kParseError, "body");
+  TAUEX_EXPECT_ERROR(parseJson("[1e400]", "body"), ErrorCode::kParseError, "body");
+}
+
 TEST(JsonReaderTest, ParseErrorsGiveLineAndColumn) {
   try {
     parseJson("{\n  \"a\": 1,\n  oops\n}", "file.json");
