@@ -14,7 +14,8 @@ namespace {
 
 sensor::GainOptions gainOptions(const ExplorationSetup& s) {
   const auto& spec = s.robot->sensor();
-  const int stride = static_cast<int>(s.request.params.getInt("gain_stride"));
+  const ParamSet& p = s.request.params;
+  const int stride = p.has("gain_stride") ? static_cast<int>(p.getInt("gain_stride")) : 3;
   sensor::GainOptions o;
   o.pattern_rows = std::max(1, spec.rows / stride);
   o.pattern_cols = std::max(1, spec.cols / stride);
@@ -30,8 +31,10 @@ RunSession::RunSession(ExplorationSetup s)
       sensor(setup.robot, world, setup.scene->X_WB),
       predictor(setup.robot, setup.scene->X_WB, gainOptions(setup)),
       rng(setup.request.seed) {
-  q = Eigen::Map<const VecX>(setup.scene->start.data(),
-                             static_cast<Eigen::Index>(setup.scene->start.size()));
+  q = setup.scene->start.empty()
+          ? setup.robot->home()
+          : VecX(Eigen::Map<const VecX>(setup.scene->start.data(),
+                                        static_cast<Eigen::Index>(setup.scene->start.size())));
 }
 
 void RunSession::sense(double predicted_gain) {
