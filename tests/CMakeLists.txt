@@ -75,12 +75,12 @@ tauex_add_unit_test(exploration_explorer_test
   SOURCES unit/exploration/explorer_test.cpp
   LIBS tauex::exploration tauex::io)
 
-tauex_add_unit_test(exploration_baselines_test
-  SOURCES unit/exploration/baselines_test.cpp
-  LIBS tauex::exploration tauex::io)
-
 tauex_add_unit_test(exploration_view_planner_test
   SOURCES unit/exploration/view_planner_test.cpp
+  LIBS tauex::exploration tauex::io)
+
+tauex_add_unit_test(exploration_baselines_test
+  SOURCES unit/exploration/baselines_test.cpp
   LIBS tauex::exploration tauex::io)
 
 tauex_add_unit_test(geometry_collision_test
@@ -120,7 +120,8 @@ tauex_add_unit_test(server_test
   SOURCES unit/server/router_test.cpp unit/server/problem_test.cpp
           unit/server/static_files_test.cpp unit/server/stream_encoder_test.cpp
           unit/server/run_hub_test.cpp unit/server/store_test.cpp
-          unit/server/http_server_test.cpp
+          unit/server/http_server_test.cpp unit/server/motion_plan_test.cpp
+          unit/server/plan_request_test.cpp
   LIBS tauex_server)
 
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
