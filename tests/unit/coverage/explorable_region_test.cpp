@@ -11,6 +11,7 @@
 #include "tauex/io/catalog.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
 #include "tauex/sensor/scene_ray_caster.hpp"
+#include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::coverage {
@@ -19,14 +20,7 @@ namespace {
 // A small room in front of the arm (1.5 × 1.0 × 0.8 m) with a crate in it.
 std::shared_ptr<const geometry::Scene> tinyScene() {
   static const io::Catalog cat = io::Catalog::load(testing::scenesDir());
-  geometry::Scene s = *cat.scene("E1").scene;
-  s.id = "tiny";
-  s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
-  geometry::Obstacle crate;
-  crate.type = geometry::ShapeType::kBox;
-  crate.size = Vec3(0.2, 0.2, 0.2);
-  crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
-  s.obstacles = {crate};
+  geometry::Scene s = testing::tinyRoomScene(cat);
   s.coverage_goal = geometry::Aabb{};
   return std::make_shared<const geometry::Scene>(s);
 }

@@ -9,6 +9,7 @@
 
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
+#include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::experiments {
@@ -70,14 +71,7 @@ class ExplorationStudyTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
-    geometry::Scene s = *catalog.scene("E1").scene;
-    s.id = "tiny";
-    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
-    geometry::Obstacle crate;
-    crate.type = geometry::ShapeType::kBox;
-    crate.size = Vec3(0.2, 0.2, 0.2);
-    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
-    s.obstacles = {crate};
+    geometry::Scene s = testing::tinyRoomScene(catalog);
     env_ = new StudyEnvironment();
     env_->algorithms = exploration::explorationAlgorithms();
     env_->scenes["tiny"] = std::make_shared<const geometry::Scene>(s);

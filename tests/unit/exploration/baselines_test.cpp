@@ -11,23 +11,13 @@
 #include "tauex/io/event_json.hpp"
 #include "tauex/robot/collision_geometry.hpp"
 #include "tauex/sensor/range_sensor.hpp"
+#include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::exploration {
 namespace {
 
-struct Recorder : EventSink {
-  std::vector<Event> events;
-  void onEvent(const Event& e) override { events.push_back(e); }
-  template <typename T>
-  std::vector<T> all() const {
-    std::vector<T> out;
-    for (const auto& e : events) {
-      if (const auto* x = std::get_if<T>(&e)) out.push_back(*x);
-    }
-    return out;
-  }
-};
+using Recorder = testing::RecordingSink;
 
 // Whether the capsule meets a grid cell that is unknown (closed boxes; outside the grid: no).
 bool meetsUnknown(const map::DenseGrid& grid, const robot::WorldCapsule& c) {
@@ -58,15 +48,7 @@ class BaselineTest : public ::testing::TestWithParam<std::string> {
 
   // The small room of explorer_test: 1.5 × 1.0 × 0.8 m in front of the arm, with a crate.
   std::shared_ptr<const geometry::Scene> tinyScene() const {
-    geometry::Scene s = *catalog_.scene("E1").scene;
-    s.id = "tiny";
-    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
-    geometry::Obstacle crate;
-    crate.type = geometry::ShapeType::kBox;
-    crate.size = Vec3(0.2, 0.2, 0.2);
-    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
-    s.obstacles = {crate};
-    return std::make_shared<const geometry::Scene>(s);
+    return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
   // Small sample counts so that each run ends in seconds.

@@ -5,24 +5,14 @@
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
+#include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::exploration {
 namespace {
 
 // Collects every event of a run.
-struct Recorder : EventSink {
-  std::vector<Event> events;
-  void onEvent(const Event& e) override { events.push_back(e); }
-  template <typename T>
-  std::vector<T> all() const {
-    std::vector<T> out;
-    for (const auto& e : events) {
-      if (const auto* x = std::get_if<T>(&e)) out.push_back(*x);
-    }
-    return out;
-  }
-};
+using Recorder = testing::RecordingSink;
 
 class ExplorerTest : public ::testing::Test {
  protected:
@@ -31,15 +21,7 @@ class ExplorerTest : public ::testing::Test {
   // A small room in front of the arm (1.5 × 1.0 × 0.8 m) with a crate in it, so a run finishes
   // in a few iterations.
   std::shared_ptr<const geometry::Scene> tinyScene() const {
-    geometry::Scene s = *catalog_.scene("E1").scene;
-    s.id = "tiny";
-    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
-    geometry::Obstacle crate;
-    crate.type = geometry::ShapeType::kBox;
-    crate.size = Vec3(0.2, 0.2, 0.2);
-    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
-    s.obstacles = {crate};
-    return std::make_shared<const geometry::Scene>(s);
+    return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
   ExplorationSetup setup(std::shared_ptr<const geometry::Scene> scene,

@@ -10,16 +10,14 @@
 #include "tauex/io/event_json.hpp"
 #include "tauex/sensor/range_sensor.hpp"
 #include "tauex/sensor/scene_ray_caster.hpp"
+#include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::exploration {
 namespace {
 
 // Collects every event of a run.
-struct Recorder : EventSink {
-  std::vector<Event> events;
-  void onEvent(const Event& e) override { events.push_back(e); }
-};
+using Recorder = testing::RecordingSink;
 
 ParamSet defaults(const std::string& algorithm) {
   return ParamSet(findAlgorithm(explorationAlgorithms(), algorithm, "exploration").params);
@@ -32,15 +30,7 @@ class ViewPlannerTest : public ::testing::Test {
 
   // A small room in front of the arm with a crate in it (as in explorer_test.cpp).
   std::shared_ptr<const geometry::Scene> tinyScene() const {
-    geometry::Scene s = *catalog_.scene("E1").scene;
-    s.id = "tiny";
-    s.workspace = {Vec3(-0.3, -0.5, 0.8), Vec3(1.2, 0.5, 1.6)};
-    geometry::Obstacle crate;
-    crate.type = geometry::ShapeType::kBox;
-    crate.size = Vec3(0.2, 0.2, 0.2);
-    crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
-    s.obstacles = {crate};
-    return std::make_shared<const geometry::Scene>(s);
+    return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
   ExplorationSetup setup(int threads, const std::string& algorithm = "exp_tau_rrt_star") const {
