@@ -26,6 +26,9 @@ target_compile_definitions(tauex_server PRIVATE TAUEX_SOURCE_ROOT="${PROJECT_SOU
                                                 TAUEX_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 tauex_apply_options(tauex_server)
 target_link_libraries(tauex_server PUBLIC tauex::planning tauex::cost)
+target_sources(tauex_server PRIVATE src/jobs/experiment_study.cpp src/jobs/experiment_manager.cpp
+                                    src/api/experiment_request.cpp src/api/experiment_routes.cpp)
+target_link_libraries(tauex_server PUBLIC tauex::experiments)
 
 add_library(tauex_cli STATIC
   src/cli/cmd_serve.cpp

@@ -8,6 +8,7 @@
 #include <boost/version.hpp>
 #include <sqlite3.h>
 
+#include "api/experiment_routes.hpp"
 #include "api/plan_request.hpp"
 #include "http/problem.hpp"
 #include "http/static_files.hpp"
@@ -155,13 +156,15 @@ bool secretsEqual(const std::string& a, const std::string& b) {
   return diff == 0;
 }
 
-Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs)
+Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentManager* experiments)
     : config_(std::move(config)),
       library_(library),
       runs_(runs),
+      experiments_(experiments),
       started_(std::chrono::steady_clock::now()),
       plan_pool_(std::max<std::size_t>(1, config_.plan_workers)) {
   addRoutes();
+  if (experiments_ != nullptr) addExperimentRoutes(router_, *experiments_);
 }
 
 Api::~Api() {

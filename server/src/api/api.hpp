@@ -15,6 +15,8 @@
 
 namespace tauex::server {
 
+class ExperimentManager;
+
 /// Settings of the request layer.
 struct ApiConfig {
   std::string token;         ///< required for mutating calls and streams when non-empty
@@ -30,7 +32,9 @@ struct ApiConfig {
 /// RFC 9457 problem in one place (`handle`).
 class Api {
  public:
-  Api(ApiConfig config, SceneLibrary& library, RunManager& runs);
+  /// \param experiments serves /api/v1/experiments when given.
+  Api(ApiConfig config, SceneLibrary& library, RunManager& runs,
+      ExperimentManager* experiments = nullptr);
   ~Api();
   Api(const Api&) = delete;
   Api& operator=(const Api&) = delete;
@@ -71,6 +75,7 @@ class Api {
   ApiConfig config_;
   SceneLibrary& library_;
   RunManager& runs_;
+  ExperimentManager* experiments_ = nullptr;
   Router router_;
   std::chrono::steady_clock::time_point started_;
   std::atomic<std::size_t> plans_in_flight_{0};

@@ -6,10 +6,12 @@
 
 #include "api/api.hpp"
 #include "api/scene_library.hpp"
+#include "jobs/experiment_manager.hpp"
 #include "jobs/run_manager.hpp"
 #include "net/http_server.hpp"
 #include "storage/store.hpp"
 #include "tauex/core/error.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/io/catalog.hpp"
 
 namespace tauex::cli {
@@ -22,12 +24,13 @@ constexpr const char* kUsage =
                    [--threads N] [--scenes-dir DIR] [--web-dir DIR] [--max-body BYTES]
                    [--max-scene-body BYTES] [--max-header BYTES] [--idle-timeout S]
                    [--handshake-timeout S] [--stream-queue N] [--allow-origin ORIGIN]
-                   [--max-plan-iterations N] [--max-plans N]
+                   [--max-plan-iterations N] [--max-plans N] [--max-experiment-runs N]
+                   [--max-experiments N]
 
 Runs the tauex server: the REST + WebSocket API under /api/v1 (contract: api/openapi.yaml,
 also served at /api/v1/openapi.yaml) and the web client from web/dist at /. Prints the URL
 when it listens; SIGINT or SIGTERM stop it cleanly (running runs are recorded as interrupted,
-queued ones run on the next start).
+queued ones run on the next start; experiments queued or running resume on the next start).
 
   --bind ADDR              address to listen on (default 127.0.0.1)
   --port N                 port (default 8080; 0 picks a free one and prints it)
@@ -48,6 +51,10 @@ queued ones run on the next start).
   --allow-origin ORIGIN    a further browser Origin allowed to open streams
   --max-plan-iterations N  cap on "iterations" of POST /api/v1/plans (default 20000)
   --max-plans N            plans queued or computing at once; more get 429 (default 4)
+  --max-experiment-runs N  runs (algorithms x scenes x seeds) one experiment may have; more get
+                           422 too_many_experiment_runs (default 2000). Experiments run one at
+                           a time on one worker of their own, besides the --max-runs workers
+  --max-experiments N      experiments queued or running at once; more get 429 (default 8)
 )";
 
 std::size_t positive(const Args& args, const std::string& name, double fallback, double max) {
@@ -59,12 +66,12 @@ std::size_t positive(const Args& args, const std::string& name, double fallback,
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(
-      argv,
-      {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir", "web-dir",
-       "max-body", "max-scene-body", "max-header", "idle-timeout", "handshake-timeout",
-       "stream-queue", "allow-origin", "max-plan-iterations", "max-plans"},
-      {"help"});
+  const Args args(argv,
+                  {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir",
+                   "web-dir", "max-body", "max-scene-body", "max-header", "idle-timeout",
+                   "handshake-timeout", "stream-queue", "allow-origin", "max-plan-iterations",
+                   "max-plans", "max-experiment-runs", "max-experiments"},
+                  {"help"});
   if (args.flag("help")) {
     std::cout << kUsage;
     return 0;
@@ -98,20 +105,29 @@ int run(const std::vector<std::string>& argv) {
       static_cast<long long>(positive(args, "max-plan-iterations", 20000, 1e7));
   api_config.max_plans = positive(args, "max-plans", 4, 256);
 
+  server::ExperimentLimits experiment_limits;
+  experiment_limits.max_runs = positive(args, "max-experiment-runs", 2000, 1e6);
+  experiment_limits.max_active = positive(args, "max-experiments", 8, 1024);
+
   server::Store store(args.option("data-dir", server::defaultDataDir()));
   const std::vector<std::string> queued = store.recover();
+  const std::vector<std::string> queued_experiments = store.recoverExperiments();
   server::SceneLibrary library(args.option("scenes-dir", io::Catalog::defaultDir()), store);
   server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs);
-  server::Api api(api_config, library, runs);
+  server::ExperimentManager experiments(store, library, coverage::explorationRunAlgorithms(), {},
+                                        experiment_limits);
+  server::Api api(api_config, library, runs, &experiments);
   server::HttpServer http(config, api);
   const std::uint16_t bound = http.start();
   runs.resume(queued);
+  experiments.resume(queued_experiments);
   std::cout << "tauex serve: listening on http://" << config.bind << ":" << bound << "/ (data "
             << fs::absolute(store.dataDir()).string() << ", "
             << (api.tokenRequired() ? "token required" : "no token") << ")" << std::endl;
   const int sig = server::HttpServer::waitForSignal();
   std::cout << "tauex serve: signal " << sig << ", shutting down" << std::endl;
   runs.shutdown();
+  experiments.shutdown();
   http.stop();
   std::cout << "tauex serve: stopped" << std::endl;
   return 0;

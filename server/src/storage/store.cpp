@@ -104,6 +104,26 @@ RunRecord readRun(const Statement& s) {
   return r;
 }
 
+constexpr const char* kExperimentColumns =
+    "id, ordinal, created_at, started_at, finished_at, label, definition, status, done, total, "
+    "error";
+
+ExperimentRecord readExperiment(const Statement& s) {
+  ExperimentRecord r;
+  r.id = s.text(0);
+  r.ordinal = s.integer(1);
+  r.created_at = s.text(2);
+  r.started_at = s.text(3);
+  r.finished_at = s.text(4);
+  r.label = s.text(5);
+  r.definition = nlohmann::json::parse(s.text(6));
+  r.status = s.text(7);
+  r.done = s.integer(8);
+  r.total = s.integer(9);
+  r.error = s.text(10);
+  return r;
+}
+
 }  // namespace
 
 Store::Store(const std::string& data_dir) : data_dir_(data_dir) {
@@ -144,6 +164,13 @@ Store::Store(const std::string& data_dir) : data_dir_(data_dir) {
       "CREATE TABLE IF NOT EXISTS trajectories (run_id TEXT NOT NULL REFERENCES runs(id) ON "
       "DELETE CASCADE, t REAL NOT NULL, q TEXT NOT NULL)");
   exec("CREATE INDEX IF NOT EXISTS trajectories_run ON trajectories(run_id)");
+  // Added with the experiments resource; CREATE ... IF NOT EXISTS migrates older databases.
+  exec(
+      "CREATE TABLE IF NOT EXISTS experiments (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL "
+      "UNIQUE, created_at TEXT NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, "
+      "label TEXT NOT NULL, definition TEXT NOT NULL, status TEXT NOT NULL, done INTEGER NOT "
+      "NULL, total INTEGER NOT NULL, error TEXT NOT NULL)");
+  exec("CREATE INDEX IF NOT EXISTS experiments_status ON experiments(status, ordinal)");
   if (sqlite3_open_v2(path.c_str(), &reader_, SQLITE_OPEN_READONLY | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
     const std::string message = reader_ ? sqlite3_errmsg(reader_) : "out of memory";
@@ -291,6 +318,84 @@ void Store::deleteRun(const std::string& id) {
   }
   std::error_code ec;
   fs::remove_all(fs::path(data_dir_) / "runs" / id, ec);
+}
+
+void Store::insertExperiment(ExperimentRecord& e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  {
+    Statement next(db_, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM experiments");
+    next.step();
+    e.ordinal = next.integer(0);
+  }
+  Statement s(db_,
+              "INSERT INTO experiments (id, ordinal, created_at, started_at, finished_at, label, "
+              "definition, status, done, total, error) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  s.bind(1, e.id)
+      .bind(2, e.ordinal)
+      .bind(3, e.created_at)
+      .bind(4, e.started_at)
+      .bind(5, e.finished_at)
+      .bind(6, e.label)
+      .bind(7, e.definition.dump())
+      .bind(8, e.status)
+      .bind(9, e.done)
+      .bind(10, e.total)
+      .bind(11, e.error)
+      .step();
+}
+
+void Store::updateExperiment(const ExperimentRecord& e) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement s(db_,
+              "UPDATE experiments SET started_at=?, finished_at=?, status=?, done=?, total=?, "
+              "error=? WHERE id=?");
+  s.bind(1, e.started_at)
+      .bind(2, e.finished_at)
+      .bind(3, e.status)
+      .bind(4, e.done)
+      .bind(5, e.total)
+      .bind(6, e.error)
+      .bind(7, e.id)
+      .step();
+}
+
+std::optional<ExperimentRecord> Store::experiment(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(read_mutex_);
+  Statement s(
+      reader_,
+      (std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?").c_str());
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return readExperiment(s);
+}
+
+std::vector<ExperimentRecord> Store::experiments(std::size_t limit, std::int64_t before,
+                                                 const std::string& status) const {
+  std::lock_guard<std::mutex> lock(read_mutex_);
+  const std::string sql = std::string("SELECT ") + kExperimentColumns +
+                          " FROM experiments WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR "
+                          "status = ?2) ORDER BY ordinal DESC LIMIT ?3";
+  Statement s(reader_, sql.c_str());
+  s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
+  std::vector<ExperimentRecord> out;
+  while (s.step()) out.push_back(readExperiment(s));
+  return out;
+}
+
+std::vector<std::string> Store::recoverExperiments() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Statement(db_, "UPDATE experiments SET status='queued' WHERE status='running'").step();
+  std::vector<std::string> queued;
+  Statement q(db_, "SELECT id FROM experiments WHERE status='queued' ORDER BY ordinal");
+  while (q.step()) queued.push_back(q.text(0));
+  return queued;
+}
+
+std::string Store::experimentDir(const std::string& experiment_id) const {
+  const fs::path dir = fs::path(data_dir_) / "experiments" / experiment_id;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return dir.string();
 }
 
 void Store::appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows) {

@@ -47,6 +47,23 @@ struct TraceRow {
   double unknown = 0.0;   ///< unknown volume [m³]
 };
 
+/// The record of one experiment (a study of algorithms × scenes × seeds × budgets) as stored
+/// and as GET /experiments/{id} reports it.
+struct ExperimentRecord {
+  std::string id;
+  std::int64_t ordinal = 0;  ///< creation order (newest has the largest), for paging
+  std::string created_at;    ///< RFC 3339 UTC
+  std::string started_at;    ///< "" until it first runs
+  std::string finished_at;   ///< "" until finished
+  std::string label;
+  /// The study definition (jobs/experiment_study.hpp studyDefinitionJson).
+  nlohmann::json definition = nlohmann::json::object();
+  std::string status = "queued";  ///< queued, running, succeeded, failed, canceled, interrupted
+  std::int64_t done = 0;          ///< runs finished (their files are in the study directory)
+  std::int64_t total = 0;         ///< runs of the study
+  std::string error;
+};
+
 /// Persistent state of the server in one SQLite database (WAL, synchronous=FULL): uploaded
 /// scenes, runs with their parameters and metrics, traces and trajectories. One writing
 /// connection behind a mutex, so there is exactly one writer; reads go through a second,
@@ -82,6 +99,18 @@ class Store {
                               const std::string& status) const;
   /// Deletes a run, its trace, trajectory and files.
   void deleteRun(const std::string& id);
+
+  void insertExperiment(ExperimentRecord& experiment);  ///< sets ordinal
+  void updateExperiment(const ExperimentRecord& experiment);
+  std::optional<ExperimentRecord> experiment(const std::string& id) const;
+  /// Experiments newest first, with ordinal < before (0: no bound), optionally of one status.
+  std::vector<ExperimentRecord> experiments(std::size_t limit, std::int64_t before,
+                                            const std::string& status) const;
+  /// Recovery after a restart: experiments left `running` are queued again (their study
+  /// directories hold the runs they finished). \return the ids of the queued ones, oldest first.
+  std::vector<std::string> recoverExperiments();
+  /// DATA_DIR/experiments/ID: the study directory of an experiment, created on demand.
+  std::string experimentDir(const std::string& experiment_id) const;
 
   void appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows);
   std::vector<TraceRow> trace(const std::string& run_id) const;

@@ -1,0 +1,146 @@
+#include "api/experiment_routes.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "http/problem.hpp"
+#include "jobs/experiment_study.hpp"
+#include "tauex/io/json_reader.hpp"
+
+namespace tauex::server {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+HttpResponse reply(http::status status, std::string body, const std::string& type) {
+  HttpResponse res{status, 11};
+  res.set(http::field::content_type, type);
+  res.body() = std::move(body);
+  return res;
+}
+
+HttpResponse jsonReply(http::status status, const nlohmann::json& body) {
+  return reply(status, body.dump(), "application/json");
+}
+
+nlohmann::json jsonBody(const RequestContext& ctx) {
+  const std::string type = ctx.header(http::field::content_type);
+  if (type.rfind("application/json", 0) != 0) {
+    throw HttpError(415, "unsupported_media_type",
+                    "send the body as application/json (got '" + type + "')");
+  }
+  return io::parseJson(ctx.request.body(), "body");
+}
+
+long long integerQuery(const RequestContext& ctx, const std::string& name, long long fallback,
+                       long long min, long long max, const std::string& message) {
+  const std::string text = ctx.queryOr(name, "");
+  if (text.empty()) return fallback;
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::logic_error&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || v < min || v > max) {
+    throw HttpError(400, "invalid_request", name + " " + message, {{name, message}});
+  }
+  return v;
+}
+
+std::string readFile(const std::string& path, const std::string& missing) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw HttpError(404, "experiment_file_not_found", missing);
+  return io::readTextFile(path);
+}
+
+}  // namespace
+
+void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
+  using V = http::verb;
+  const std::string base = "/api/v1/experiments";
+
+  router.add(V::post, base, [&experiments](const RequestContext& ctx) {
+    const ExperimentRecord e = experiments.create(jsonBody(ctx));
+    HttpResponse res = jsonReply(http::status::accepted, experimentJson(e));
+    res.set(http::field::location, "/api/v1/experiments/" + e.id);
+    res.set(http::field::retry_after, "1");
+    return res;
+  });
+
+  router.add(V::get, base, [&experiments](const RequestContext& ctx) {
+    const auto limit = static_cast<std::size_t>(
+        integerQuery(ctx, "limit", 20, 1, 100, "must be an integer from 1 to 100"));
+    const std::int64_t before = integerQuery(ctx, "cursor", 0, 1, INT64_MAX,
+                                             "is not one this server gave out (use next_cursor)");
+    const std::string status = ctx.queryOr("status", "");
+    static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
+                                                    "failed", "canceled", "interrupted"};
+    if (!status.empty() && kStatuses.count(status) == 0) {
+      throw HttpError(400, "invalid_request",
+                      "status must be one of queued, running, succeeded, failed, canceled, "
+                      "interrupted",
+                      {{"status", "unknown status '" + status + "'"}});
+    }
+    const std::vector<ExperimentRecord> page =
+        experiments.store().experiments(limit + 1, before, status);
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < page.size() && i < limit; ++i) {
+      list.push_back(experimentJson(page[i]));
+    }
+    nlohmann::json next = nullptr;
+    if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
+    return jsonReply(http::status::ok, {{"experiments", list}, {"next_cursor", next}});
+  });
+
+  router.add(V::get, base + "/{id}", [&experiments](const RequestContext& ctx) {
+    return jsonReply(http::status::ok, experimentJson(experiments.get(ctx.param("id"))));
+  });
+
+  router.add(V::post, base + "/{id}/cancel", [&experiments](const RequestContext& ctx) {
+    return jsonReply(http::status::accepted, experimentJson(experiments.cancel(ctx.param("id"))));
+  });
+
+  router.add(V::get, base + "/{id}/results", [&experiments](const RequestContext& ctx) {
+    const std::string dir = experiments.resultsDir(ctx.param("id"));
+    const std::string accept = ctx.header(http::field::accept);
+    const std::string format = ctx.queryOr("format", "");
+    if (format != "" && format != "json" && format != "csv") {
+      throw HttpError(400, "invalid_request", "format must be json or csv",
+                      {{"format", "unknown format '" + format + "'"}});
+    }
+    const bool csv =
+        format == "csv" || (format.empty() && accept.find("text/csv") != std::string::npos);
+    if (csv) {
+      return reply(http::status::ok,
+                   readFile(dir + "/curves.csv", "the experiment's curves.csv is missing"),
+                   "text/csv; charset=utf-8");
+    }
+    return reply(http::status::ok,
+                 readFile(dir + "/results.json", "the experiment's results.json is missing"),
+                 "application/json");
+  });
+
+  router.add(
+      V::get, base + "/{id}/results/figures/{file}", [&experiments](const RequestContext& ctx) {
+        const std::string id = ctx.param("id");
+        const std::string file = ctx.param("file");
+        const ExperimentRecord e = experiments.get(id);
+        // Only the figures the study has: a name, never a path.
+        const auto d = studyDefinitionFromJson(e.definition, "definition");
+        bool known = false;
+        for (const auto& f : experiments::studyFigures(d)) known |= file == f.name + ".svg";
+        if (!known) {
+          throw HttpError(404, "experiment_file_not_found",
+                          "experiment '" + id + "' has no figure '" + file +
+                              "' (results.json lists its figures)");
+        }
+        const std::string dir = experiments.resultsDir(id);
+        return reply(http::status::ok, readFile(dir + "/" + file, "the figure's file is missing"),
+                     "image/svg+xml");
+      });
+}
+
+}  // namespace tauex::server

@@ -1,0 +1,261 @@
+#include "jobs/experiment_manager.hpp"
+
+#include <unistd.h>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+
+#include "api/experiment_request.hpp"
+#include "http/problem.hpp"
+#include "jobs/experiment_study.hpp"
+#include "jobs/run_manager.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
+
+namespace tauex::server {
+
+namespace {
+
+// Nice increment of the experiment worker: a study's runs yield to interactive runs and I/O.
+constexpr int kExperimentNice = 10;
+
+HttpError experimentNotFound(const std::string& id) {
+  return HttpError(404, "experiment_not_found", "no experiment with id '" + id + "'");
+}
+
+void lowerThreadPriority() {
+  // Linux: the nice value of one thread (a failure only leaves the priority as it was).
+  const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
+  const int current = ::getpriority(PRIO_PROCESS, tid);
+  if (current < kExperimentNice) (void)::setpriority(PRIO_PROCESS, tid, kExperimentNice);
+}
+
+}  // namespace
+
+nlohmann::json experimentJson(const ExperimentRecord& e) {
+  const auto optional = [](const std::string& s) {
+    return s.empty() ? nlohmann::json() : nlohmann::json(s);
+  };
+  const std::string self = "/api/v1/experiments/" + e.id;
+  return {
+      {"id", e.id},
+      {"label", e.label},
+      {"status", e.status},
+      {"definition", e.definition},
+      {"progress", {{"done", e.done}, {"total", e.total}}},
+      {"error", optional(e.error)},
+      {"created_at", e.created_at},
+      {"started_at", optional(e.started_at)},
+      {"finished_at", optional(e.finished_at)},
+      {"links", {{"self", self}, {"results", self + "/results"}, {"cancel", self + "/cancel"}}}};
+}
+
+ExperimentManager::ExperimentManager(Store& store, SceneLibrary& library,
+                                     std::vector<AlgorithmInfo> algorithms,
+                                     experiments::StudyRunner runner, ExperimentLimits limits)
+    : store_(store),
+      library_(library),
+      algorithms_(std::move(algorithms)),
+      runner_(std::move(runner)),
+      limits_(limits),
+      pool_(1) {
+  if (!runner_) {
+    runner_ = [](const exploration::ExplorationSetup& setup, EventSink& sink,
+                 const CancelToken* cancel) {
+      return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    };
+  }
+}
+
+ExperimentManager::~ExperimentManager() {
+  shutdown();
+}
+
+ExperimentRecord ExperimentManager::create(const nlohmann::json& body) {
+  std::vector<std::string> scenes;
+  for (const auto& entry : library_.scenes()) scenes.push_back(entry.scene->id);
+  const ExperimentRequest request =
+      experimentRequestFromJson(body, algorithms_, scenes, limits_.max_runs);
+  ExperimentRecord record;
+  record.id = newRunId();
+  record.created_at = nowRfc3339();
+  record.label = request.label;
+  record.definition = studyDefinitionJson(request.definition);
+  record.total = static_cast<std::int64_t>(experiments::studyRuns(request.definition).size());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (shutting_down_) throw HttpError(503, "shutting_down", "the server is shutting down");
+    if (active_.size() >= limits_.max_active) {
+      throw HttpError(429, "too_many_experiments",
+                      std::to_string(active_.size()) + " experiments are queued or running (at " +
+                          "most " + std::to_string(limits_.max_active) +
+                          "); retry when one has finished")
+          .withHeader("Retry-After", "60");
+    }
+    store_.insertExperiment(record);
+    active_[record.id] = Active{std::make_shared<CancelToken>(), false};
+  }
+  enqueue(record);
+  return record;
+}
+
+void ExperimentManager::enqueue(const ExperimentRecord& record) {
+  std::shared_ptr<CancelToken> cancel;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = active_[record.id];
+    if (!slot.cancel) slot.cancel = std::make_shared<CancelToken>();
+    cancel = slot.cancel;
+  }
+  pool_.submit([this, record, cancel]() mutable {
+    execute(std::move(record), cancel);
+  });
+}
+
+void ExperimentManager::resume(const std::vector<std::string>& ids) {
+  for (const auto& id : ids) {
+    std::optional<ExperimentRecord> record = store_.experiment(id);
+    if (!record || record->status != "queued") continue;
+    try {
+      environment(studyDefinitionFromJson(record->definition, "definition"));
+    } catch (const Error& e) {
+      record->status = "interrupted";
+      record->error = std::string("cannot resume after restart: ") + e.what();
+      record->finished_at = nowRfc3339();
+      store_.updateExperiment(*record);
+      continue;
+    }
+    enqueue(*record);
+  }
+}
+
+experiments::StudyEnvironment ExperimentManager::environment(
+    const experiments::ExplorationStudyDefinition& d) const {
+  experiments::StudyEnvironment env;
+  env.algorithms = algorithms_;
+  for (const auto& name : d.scenes) {
+    const auto scene = library_.scene(name).scene;
+    env.scenes[name] = scene;
+    env.robots[scene->robot] = library_.robot(scene->robot);
+  }
+  // A canceled study does not build the runs it will not do.
+  env.runner = [runner = runner_](const exploration::ExplorationSetup& setup, EventSink& sink,
+                                  const CancelToken* cancel) {
+    if (cancel != nullptr && cancel->canceled()) {
+      Finished f;
+      f.reason = "canceled";
+      return f;
+    }
+    return runner(setup, sink, cancel);
+  };
+  return env;
+}
+
+void ExperimentManager::execute(ExperimentRecord record,
+                                const std::shared_ptr<CancelToken>& cancel) {
+  const auto release = [&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    active_.erase(record.id);
+  };
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Shutdown: it stays queued for the next start; canceled while queued: cancel() has
+    // recorded it.
+    if (shutting_down_ || cancel->canceled()) {
+      active_.erase(record.id);
+      return;
+    }
+    active_[record.id].started = true;
+  }
+  lowerThreadPriority();
+  record.status = "running";
+  if (record.started_at.empty()) record.started_at = nowRfc3339();
+  store_.updateExperiment(record);
+  try {
+    const experiments::ExplorationStudyDefinition d =
+        studyDefinitionFromJson(record.definition, "definition");
+    const std::string dir = store_.experimentDir(record.id);
+    claimStudyDirectory(dir, d);
+    experiments::runStudy(
+        d, {0, 1}, environment(d), dir, 1,
+        [&](long done, long total, const experiments::StudyRunKey&) {
+          if (done == record.done && total == record.total) return;
+          record.done = done;
+          record.total = total;
+          store_.updateExperiment(record);
+        },
+        cancel.get());
+    if (cancel->canceled()) {
+      // Shutdown: queued again, to resume on the next start. Cancel: the end.
+      record.status = shutting_down_ ? "queued" : "canceled";
+    } else {
+      writeStudyResults(dir, experiments::loadStudyResults(d, dir));
+      record.status = "succeeded";
+    }
+  } catch (const std::exception& e) {
+    record.status = "failed";
+    record.error = e.what();
+  }
+  if (isTerminalStatus(record.status)) record.finished_at = nowRfc3339();
+  store_.updateExperiment(record);
+  release();
+}
+
+ExperimentRecord ExperimentManager::get(const std::string& id) const {
+  std::optional<ExperimentRecord> e = store_.experiment(id);
+  if (!e) throw experimentNotFound(id);
+  return *e;
+}
+
+ExperimentRecord ExperimentManager::cancel(const std::string& id) {
+  ExperimentRecord e = get(id);
+  if (isTerminalStatus(e.status)) {
+    throw HttpError(409, "experiment_finished",
+                    "experiment '" + id + "' has ended already (" + e.status + ")");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = active_.find(id);
+  if (it == active_.end()) return e;
+  it->second.cancel->cancel();
+  if (!it->second.started) {
+    // Not started yet: canceled now (the worker drops it when it comes to it).
+    e.status = "canceled";
+    e.finished_at = nowRfc3339();
+    store_.updateExperiment(e);
+  }
+  return e;
+}
+
+std::string ExperimentManager::resultsDir(const std::string& id) const {
+  const ExperimentRecord e = get(id);
+  if (!isTerminalStatus(e.status)) {
+    throw HttpError(409, "experiment_not_finished",
+                    "experiment '" + id + "' is " + e.status + " (" + std::to_string(e.done) +
+                        " of " + std::to_string(e.total) +
+                        " runs done); its results come when it " + "has succeeded")
+        .withHeader("Retry-After", "5");
+  }
+  if (e.status != "succeeded") {
+    throw HttpError(409, "experiment_has_no_results",
+                    "experiment '" + id + "' ended " + e.status + " and has no results" +
+                        (e.error.empty() ? "" : ": " + e.error));
+  }
+  return store_.experimentDir(id);
+}
+
+std::size_t ExperimentManager::activeExperiments() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return active_.size();
+}
+
+void ExperimentManager::shutdown() {
+  if (shutting_down_.exchange(true)) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [id, a] : active_) {
+      if (a.started) a.cancel->cancel();
+    }
+  }
+  pool_.stop();
+}
+
+}  // namespace tauex::server
