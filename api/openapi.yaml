@@ -14,7 +14,8 @@ info:
     (`--max-scene-body`), header 8 KiB (`--max-header`), 30 s to read a request or write a
     response (`--idle-timeout`), WebSocket handshake 10 s (`--handshake-timeout`), runs queued
     or running at once (`--max-runs`, then 429), stream backlog per client (`--stream-queue`
-    frames, then `resync`).
+    frames, then `resync`), runs per experiment (`--max-experiment-runs`, then 422) and
+    experiments queued or running at once (`--max-experiments`, then 429).
   license:
     name: see the repository
 servers:
@@ -24,6 +25,7 @@ tags:
   - name: catalog
   - name: plans
   - name: runs
+  - name: experiments
 paths:
   /health:
     get:
@@ -383,6 +385,153 @@ paths:
         '403': {$ref: '#/components/responses/Problem'}
         '404': {$ref: '#/components/responses/Problem'}
         '426': {$ref: '#/components/responses/Problem'}
+  /experiments:
+    post:
+      tags: [experiments]
+      operationId: createExperiment
+      summary: Start a batch of exploration runs (algorithms × scenes × seeds × budgets).
+      description: |
+        The chapter-5 study of `tauex experiment exploration` (same options, defaults and
+        results): every algorithm × scene × seed runs once, to the largest budget; the explored
+        volume at each budget of the grid is read off the run's trace. Validated completely
+        before it is stored and queued (schemas/experiment.schema.json lists the codes); more
+        runs than `--max-experiment-runs` (default 2000) get 422 `too_many_experiment_runs`,
+        more than `--max-experiments` (default 8) experiments queued or running 429
+        `too_many_experiments`. Experiments run one at a time on one worker of their own at a
+        lowered priority (nice 10), their runs one after another, each single-threaded; they do
+        not count against `--max-runs`. One that is queued or running when the server stops
+        (cleanly or not) is queued again on the next start and resumes from the runs it
+        finished, with the results of an uninterrupted study.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: './schemas/experiment.schema.json'}
+            examples:
+              tiny:
+                value:
+                  algorithms: [exp_tau_rrt_star, rf]
+                  scenes: [E1]
+                  seeds: [1, 2]
+                  budgets: [0, 0.1, 0.2]
+                  params: {K: 20, max_iterations: 3, resolution: 0.08, gain_stride: 6}
+                  label: tiny
+              fig5_8:
+                value:
+                  algorithms: [exp_tau_rrt_star, rf, mer, set, cov]
+                  scenes: [E1]
+                  seeds: '1-10'
+                  budgets: '0:30:0.5'
+      responses:
+        '202':
+          description: Queued; `Location` names the experiment.
+          headers:
+            Location: {schema: {type: string}, required: true}
+            Retry-After: {schema: {type: string}}
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Experiment'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '415': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+        '429': {$ref: '#/components/responses/Problem'}
+        '503': {$ref: '#/components/responses/Problem'}
+    get:
+      tags: [experiments]
+      operationId: listExperiments
+      summary: Experiments, newest first, paged.
+      parameters:
+        - {name: status, in: query, schema: {$ref: '#/components/schemas/ExperimentStatus'}}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 100, default: 20}}
+        - {name: cursor, in: query, schema: {type: string},
+           description: next_cursor of the previous page}
+      responses:
+        '200':
+          description: One page.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/ExperimentList'}
+        '400': {$ref: '#/components/responses/Problem'}
+  /experiments/{id}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [experiments]
+      operationId: getExperiment
+      summary: Status, definition, progress (runs done of total) and times of an experiment.
+      responses:
+        '200':
+          description: The experiment.
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Experiment'}
+        '404': {$ref: '#/components/responses/Problem'}
+  /experiments/{id}/cancel:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    post:
+      tags: [experiments]
+      operationId: cancelExperiment
+      summary: Cancel; a queued experiment at once, a running one when its run in flight stops.
+      description: |
+        The runs it finished stay in its directory; a canceled experiment has no results.
+        409 `experiment_finished` when it has ended already.
+      responses:
+        '202':
+          description: Cancellation requested (a queued experiment reads `canceled` already).
+          content:
+            application/json:
+              schema: {$ref: '#/components/schemas/Experiment'}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
+  /experiments/{id}/results:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+    get:
+      tags: [experiments]
+      operationId: getExperimentResults
+      summary: The results of a succeeded experiment (JSON, or the curves as CSV).
+      description: |
+        JSON: the study's results.json, as `tauex experiment exploration` writes it. CSV (with
+        `Accept: text/csv` or `?format=csv`): curves.csv, one row per algorithm, scene and
+        budget. 409 `experiment_not_finished` while it is queued or running (with
+        `Retry-After`), 409 `experiment_has_no_results` when it failed, was canceled or
+        interrupted.
+      parameters:
+        - {name: format, in: query, schema: {enum: [json, csv]}}
+      responses:
+        '200':
+          description: The results.
+          content:
+            application/json:
+              schema: {$ref: './schemas/experiment_results.schema.json'}
+            text/csv:
+              schema: {type: string}
+              example: "algorithm,scene,budget_units,energy,mean,std,ci95,n\nrf,E1,0,0,0.257,0,0,2\n"
+        '400': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
+  /experiments/{id}/results/figures/{file}:
+    parameters:
+      - {name: id, in: path, required: true, schema: {type: string}}
+      - {name: file, in: path, required: true, schema: {type: string},
+         description: '`<name>.svg` of one of the results'' figures (e.g. fig5_8_baselines_E1.svg)'}
+    get:
+      tags: [experiments]
+      operationId: getExperimentFigure
+      summary: One figure of a succeeded experiment (mean explored volume with its 95 % band against J_max).
+      responses:
+        '200':
+          description: The figure.
+          content:
+            image/svg+xml:
+              schema: {type: string}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
 components:
   responses:
     Problem:
@@ -645,3 +794,44 @@ components:
           type: array
           description: '[key_x, key_y, key_z, state] with state 0 unknown, 1 free, 2 occupied'
           items: {type: array, items: {type: integer}, minItems: 4, maxItems: 4}
+    ExperimentStatus:
+      enum: [queued, running, succeeded, failed, canceled, interrupted]
+      description: |
+        interrupted: left queued or running by a server that stopped and could not be resumed
+        on the next start (e.g. its scene is gone); `error` says why.
+    Experiment:
+      type: object
+      required: [id, label, status, definition, progress, error, created_at, started_at,
+                 finished_at, links]
+      properties:
+        id: {type: string}
+        label: {type: string}
+        status: {$ref: '#/components/schemas/ExperimentStatus'}
+        definition:
+          type: object
+          description: the checked definition with every default filled in (seeds and budgets as arrays)
+          required: [algorithms, scenes, seeds, budgets, energy_unit, params]
+          properties:
+            algorithms: {type: array, items: {type: string}}
+            scenes: {type: array, items: {type: string}}
+            seeds: {type: array, items: {type: integer, minimum: 0}}
+            budgets: {type: array, items: {type: number, minimum: 0}}
+            energy_unit: {type: number, exclusiveMinimum: 0}
+            params: {type: object, additionalProperties: {type: number}}
+        progress:
+          type: object
+          required: [done, total]
+          properties:
+            done: {type: integer, minimum: 0, description: runs finished}
+            total: {type: integer, minimum: 0, description: 'runs of the study (algorithms × scenes × seeds)'}
+        error: {type: [string, 'null']}
+        created_at: {type: string, format: date-time}
+        started_at: {type: [string, 'null'], format: date-time}
+        finished_at: {type: [string, 'null'], format: date-time}
+        links: {$ref: '#/components/schemas/Links'}
+    ExperimentList:
+      type: object
+      required: [experiments, next_cursor]
+      properties:
+        experiments: {type: array, items: {$ref: '#/components/schemas/Experiment'}}
+        next_cursor: {type: [string, 'null']}
