@@ -128,6 +128,11 @@ tauex_add_unit_test(server_experiments_test
   SOURCES unit/server/experiment_request_test.cpp unit/server/experiment_manager_test.cpp
   LIBS tauex_server)
 
+tauex_add_unit_test(server_experiments_test
+  SOURCES unit/server/experiment_request_test.cpp unit/server/experiment_manager_test.cpp
+          unit/server/experiment_study_test.cpp
+  LIBS tauex_server)
+
 add_test(NAME cli_smoke COMMAND ${CMAKE_COMMAND}
   -DTAUEX=$<TARGET_FILE:tauex> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_smoke.cmake)
