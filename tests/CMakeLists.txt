@@ -126,10 +126,6 @@ tauex_add_unit_test(server_test
 
 tauex_add_unit_test(server_experiments_test
   SOURCES unit/server/experiment_request_test.cpp unit/server/experiment_manager_test.cpp
-  LIBS tauex_server)
-
-tauex_add_unit_test(server_experiments_test
-  SOURCES unit/server/experiment_request_test.cpp unit/server/experiment_manager_test.cpp
           unit/server/experiment_study_test.cpp
   LIBS tauex_server)
 
