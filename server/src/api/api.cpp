@@ -24,6 +24,7 @@ namespace {
 
 constexpr const char* kApiPrefix = "/api/";
 constexpr const char* kPlansPath = "/api/v1/plans";
+constexpr std::size_t kMaxRenderedRuns = 4096;  ///< rendered run bodies kept; emptied beyond
 
 /// Whether the request is POST /api/v1/plans (its target as sent, with or without a query).
 bool isPlanRequest(const HttpRequest& request) {
@@ -252,6 +253,43 @@ HttpResponse Api::respond(const HttpRequest& request,
   return res;
 }
 
+std::optional<HttpResponse> Api::handleFast(const HttpRequest& request) {
+  if (request.method() != http::verb::get && request.method() != http::verb::head) {
+    return std::nullopt;
+  }
+  // Only the plain target "/api/v1/runs/ID": anything with a query, an escape or more
+  // segments takes the general route.
+  static const std::string kPrefix = "/api/v1/runs/";
+  const std::string_view target = toStd(request.target());
+  if (target.size() <= kPrefix.size() || target.compare(0, kPrefix.size(), kPrefix) != 0 ||
+      target.find_first_of("/?%#", kPrefix.size()) != std::string_view::npos) {
+    return std::nullopt;
+  }
+  std::shared_ptr<const RunRecord> run =
+      runs_.store().cachedRun(std::string(target.substr(kPrefix.size())));
+  if (!run) return std::nullopt;
+  return respond(request, [&] {
+    requireToken(request);
+    return runResponse(run);
+  });
+}
+
+HttpResponse Api::runResponse(const std::shared_ptr<const RunRecord>& run) {
+  std::shared_ptr<const std::string> body;
+  {
+    std::lock_guard<std::mutex> lock(rendered_mutex_);
+    const auto it = rendered_runs_.find(run->id);
+    if (it != rendered_runs_.end() && it->second.record == run) body = it->second.body;
+  }
+  if (!body) {
+    body = std::make_shared<const std::string>(runJson(*run).dump());
+    std::lock_guard<std::mutex> lock(rendered_mutex_);
+    if (rendered_runs_.size() >= kMaxRenderedRuns) rendered_runs_.clear();
+    rendered_runs_[run->id] = RenderedRun{run, body};
+  }
+  return textResponse(http::status::ok, *body, "application/json");
+}
+
 void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> done) {
   if (!isPlanRequest(request)) return done(handle(request));
   auto shared = std::make_shared<const HttpRequest>(std::move(request));
@@ -433,7 +471,10 @@ void Api::addRoutes() {
   });
 
   router_.add(V::get, base + "/runs/{id}", [this](const RequestContext& ctx) {
-    return jsonResponse(http::status::ok, runJson(runs_.get(ctx.param("id"))));
+    const std::string& id = ctx.param("id");
+    std::shared_ptr<const RunRecord> run = runs_.store().cachedRun(id);
+    if (!run) run = std::make_shared<const RunRecord>(runs_.get(id));
+    return runResponse(run);
   });
 
   router_.add(V::post, base + "/runs/{id}/cancel", [this](const RequestContext& ctx) {

@@ -4,7 +4,10 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "api/scene_library.hpp"
 #include "http/problem.hpp"
@@ -48,6 +51,12 @@ class Api {
   /// there; every other request is answered at once on the calling thread. Never throws.
   void handleAsync(HttpRequest request, std::function<void(HttpResponse)> done);
 
+  /// Answers on the calling (I/O) thread the one request that needs nothing but memory and is
+  /// polled the most: GET or HEAD /api/v1/runs/{id} of a run whose record the store has cached.
+  /// The response is the one handle() would give. nullopt: not such a request, or not cached;
+  /// pass it to handleAsync. Never throws.
+  std::optional<HttpResponse> handleFast(const HttpRequest& request);
+
   /// Refuses further plans (503), cancels the ones in flight (answered 503) and joins the plan
   /// workers. Idempotent; the HTTP server calls it before it stops its I/O threads.
   void stopPlans();
@@ -71,6 +80,8 @@ class Api {
   /// \throws HttpError 401 unauthorized for a mutating call without the token.
   void requireToken(const HttpRequest& request) const;
   void addRoutes();
+  /// GET /runs/{id}'s response for a record, its JSON body rendered once per record version.
+  HttpResponse runResponse(const std::shared_ptr<const RunRecord>& run);
 
   ApiConfig config_;
   SceneLibrary& library_;
@@ -82,6 +93,13 @@ class Api {
   std::atomic<bool> plans_stopping_{false};
   CancelToken plans_cancel_;
   JobPool plan_pool_;
+  /// Rendered GET /runs/{id} bodies by run id, with the record version each was rendered from.
+  struct RenderedRun {
+    std::shared_ptr<const RunRecord> record;
+    std::shared_ptr<const std::string> body;
+  };
+  std::mutex rendered_mutex_;
+  std::unordered_map<std::string, RenderedRun> rendered_runs_;
 };
 
 /// The source tree's web/dist (the default --web-dir).

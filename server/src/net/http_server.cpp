@@ -182,6 +182,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (ec) return failRead(ec);
     HttpRequest req = parser_->release();
     if (websocket::is_upgrade(req)) return upgrade(std::move(req));
+    // A status poll answered from memory costs less than the hand-over to the handler pool.
+    if (std::optional<HttpResponse> res = server_.api().handleFast(req)) {
+      return write(std::move(*res));
+    }
     auto self = shared_from_this();
     net::post(server_.handlers(), [self, req = std::move(req)]() mutable {
       self->server_.api().handleAsync(std::move(req), [self](HttpResponse res) {

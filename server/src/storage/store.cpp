@@ -213,6 +213,9 @@ std::vector<std::string> Store::recover() {
   std::vector<std::string> queued;
   Statement q(db_, "SELECT id FROM runs WHERE status='queued' ORDER BY ordinal");
   while (q.step()) queued.push_back(q.text(0));
+  std::lock_guard<std::mutex> cache_lock(cache_mutex_);
+  cache_.clear();
+  ++cache_generation_;
   return queued;
 }
 
@@ -263,6 +266,10 @@ void Store::insertRun(RunRecord& run) {
       .bind(18, run.metrics.dump())
       .bind(19, run.error)
       .step();
+  std::lock_guard<std::mutex> cache_lock(cache_mutex_);
+  ++cache_generation_;
+  if (cache_.size() >= kMaxCachedRuns) cache_.clear();
+  cache_[run.id] = std::make_shared<const RunRecord>(run);
 }
 
 void Store::updateRun(const RunRecord& run) {
@@ -279,14 +286,52 @@ void Store::updateRun(const RunRecord& run) {
       .bind(7, run.error)
       .bind(8, run.id)
       .step();
+  // The columns above are the only ones a run's life changes; the cached rest stays.
+  std::lock_guard<std::mutex> cache_lock(cache_mutex_);
+  ++cache_generation_;
+  const auto it = cache_.find(run.id);
+  if (it == cache_.end()) return;
+  auto updated = std::make_shared<RunRecord>(*it->second);
+  updated->started_at = run.started_at;
+  updated->finished_at = run.finished_at;
+  updated->status = run.status;
+  updated->progress = run.progress;
+  updated->stop_reason = run.stop_reason;
+  updated->metrics = run.metrics;
+  updated->error = run.error;
+  it->second = std::move(updated);
+}
+
+std::shared_ptr<const RunRecord> Store::cachedRun(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  const auto it = cache_.find(id);
+  return it == cache_.end() ? nullptr : it->second;
+}
+
+void Store::cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const {
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  if (generation != cache_generation_) return;
+  if (cache_.size() >= kMaxCachedRuns) cache_.clear();
+  cache_.emplace(record->id, std::move(record));
 }
 
 std::optional<RunRecord> Store::run(const std::string& id) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
-  Statement s(reader_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
-  s.bind(1, id);
-  if (!s.step()) return std::nullopt;
-  return readRun(s);
+  if (auto cached = cachedRun(id)) return *cached;
+  std::uint64_t generation = 0;
+  {
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    generation = cache_generation_;
+  }
+  std::shared_ptr<const RunRecord> record;
+  {
+    std::lock_guard<std::mutex> lock(read_mutex_);
+    Statement s(reader_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
+    s.bind(1, id);
+    if (!s.step()) return std::nullopt;
+    record = std::make_shared<const RunRecord>(readRun(s));
+  }
+  cacheRead(record, generation);
+  return *record;
 }
 
 std::vector<RunRecord> Store::runs(std::size_t limit, std::int64_t before,
@@ -315,6 +360,9 @@ void Store::deleteRun(const std::string& id) {
       throw;
     }
     exec("COMMIT");
+    std::lock_guard<std::mutex> cache_lock(cache_mutex_);
+    ++cache_generation_;
+    cache_.erase(id);
   }
   std::error_code ec;
   fs::remove_all(fs::path(data_dir_) / "runs" / id, ec);

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -68,8 +70,9 @@ struct ExperimentRecord {
 /// scenes, runs with their parameters and metrics, traces and trajectories. One writing
 /// connection behind a mutex, so there is exactly one writer; reads go through a second,
 /// read-only connection behind its own mutex, so that with WAL they never wait for a writer's
-/// commit (and its fsync) and see every commit made before they start. Octree files live next
-/// to the database.
+/// commit (and its fsync) and see every commit made before they start. Run records are also
+/// kept in memory as this process last wrote or read them (at most kMaxCachedRuns), so that
+/// polling a run's status costs no query. Octree files live next to the database.
 class Store {
  public:
   /// Opens (creating if needed) DATA_DIR/tauex.db and creates DATA_DIR.
@@ -93,7 +96,13 @@ class Store {
 
   void insertRun(RunRecord& run);  ///< sets ordinal
   void updateRun(const RunRecord& run);
+  /// The run's record: from memory when cached, else from the database (and then cached).
   std::optional<RunRecord> run(const std::string& id) const;
+  /// The run's record from memory only, without touching the database: nullptr when this
+  /// process has not written or read it since the last eviction (then use run()). A cached
+  /// record is never older than the last committed write: every write replaces or drops the
+  /// entry. The record a pointer points to never changes; a later write makes a new one.
+  std::shared_ptr<const RunRecord> cachedRun(const std::string& id) const;
   /// Runs newest first, with ordinal < before (0: no bound), optionally of one status.
   std::vector<RunRecord> runs(std::size_t limit, std::int64_t before,
                               const std::string& status) const;
@@ -121,12 +130,19 @@ class Store {
 
  private:
   void exec(const char* sql) const;
+  /// Caches `record` unless a write happened since `generation` was read (it may be stale).
+  void cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const;
+
+  static constexpr std::size_t kMaxCachedRuns = 4096;  ///< the cache is emptied beyond this
 
   std::string data_dir_;
   sqlite3* db_ = nullptr;
   mutable std::mutex mutex_;
   sqlite3* reader_ = nullptr;  ///< read-only connection for the const queries
   mutable std::mutex read_mutex_;
+  mutable std::mutex cache_mutex_;  ///< guards cache_ and cache_generation_
+  mutable std::unordered_map<std::string, std::shared_ptr<const RunRecord>> cache_;
+  mutable std::uint64_t cache_generation_ = 0;  ///< incremented after every committed run write
 };
 
 /// The current time as RFC 3339 UTC with milliseconds ("2026-01-02T03:04:05.678Z").

@@ -436,6 +436,38 @@ TEST_F(ServerFixture, PlansAnswerWithTheEngineResult) {
   expectProblem(request(http::verb::get, "/api/v1/plans"), 405, "method_not_allowed");
 }
 
+TEST_F(ServerFixture, StatusPollsFromMemoryEqualTheGeneralRoute) {
+  const std::string id = startRun(3, 0);
+  waitForEnd(id);
+  const std::string target = "/api/v1/runs/" + id;
+  ASSERT_NE(store_->cachedRun(id), nullptr);
+  for (const http::verb method : {http::verb::get, http::verb::head}) {
+    HttpRequest req{method, target, 11};
+    const std::optional<HttpResponse> fast = api_->handleFast(req);
+    ASSERT_TRUE(fast.has_value());
+    const HttpResponse general = api_->handle(req);
+    EXPECT_EQ(fast->result_int(), 200);
+    EXPECT_EQ(fast->result_int(), general.result_int());
+    EXPECT_EQ(fast->body(), general.body());
+    EXPECT_EQ((*fast)[http::field::content_type], general[http::field::content_type]);
+    EXPECT_EQ((*fast)[http::field::content_length], general[http::field::content_length]);
+  }
+  // Over the socket the answer is the same document.
+  EXPECT_EQ(json(request(http::verb::get, target)),
+            json(api_->handle({http::verb::get, target, 11})));
+  // Everything else takes the general route.
+  for (const std::string& other :
+       std::vector<std::string>{target + "?x=1", target + "/trace", std::string("/api/v1/runs/"),
+                                std::string("/api/v1/runs/nope"), "/api/v1/runs/%61"}) {
+    EXPECT_FALSE(api_->handleFast({http::verb::get, other, 11}).has_value()) << other;
+  }
+  EXPECT_FALSE(api_->handleFast({http::verb::delete_, target, 11}).has_value());
+  // A deleted run is not answered from memory any more.
+  ASSERT_EQ(request(http::verb::delete_, target).result_int(), 204);
+  EXPECT_FALSE(api_->handleFast({http::verb::get, target, 11}).has_value());
+  expectProblem(request(http::verb::get, target), 404, "run_not_found");
+}
+
 class TokenServer : public ServerFixture {
  protected:
   void SetUp() override { start("s3cret"); }

@@ -94,6 +94,57 @@ TEST(Store, UpdateAndDelete) {
   EXPECT_FALSE(std::filesystem::exists(files));
 }
 
+TEST(Store, CachedRecordsAreTheCommittedOnes) {
+  testing::TempDir dir;
+  Store store(dir.str());
+  EXPECT_EQ(store.cachedRun("x"), nullptr);
+  RunRecord r = runWith("x", "queued");
+  store.insertRun(r);
+  const std::shared_ptr<const RunRecord> inserted = store.cachedRun("x");
+  ASSERT_NE(inserted, nullptr);
+  r.status = "running";
+  r.started_at = nowRfc3339();
+  r.progress = 0.25;
+  r.metrics = {{"energy", 2.5}, {"steps", 3}};
+  store.updateRun(r);
+  const std::shared_ptr<const RunRecord> updated = store.cachedRun("x");
+  ASSERT_NE(updated, nullptr);
+  EXPECT_NE(updated, inserted);  // a write makes a new record; the old one is unchanged
+  EXPECT_EQ(inserted->status, "queued");
+  EXPECT_EQ(updated->status, "running");
+  // What memory says is what the database says: a second store on the same files reads it.
+  Store reader(dir.str());
+  EXPECT_EQ(reader.cachedRun("x"), nullptr);
+  const RunRecord stored = *reader.run("x");
+  for (const RunRecord* m : {updated.get(), &stored}) {
+    EXPECT_EQ(m->id, "x");
+    EXPECT_EQ(m->ordinal, r.ordinal);
+    EXPECT_EQ(m->created_at, r.created_at);
+    EXPECT_EQ(m->started_at, r.started_at);
+    EXPECT_EQ(m->status, "running");
+    EXPECT_EQ(m->progress, 0.25);
+    EXPECT_EQ(m->metrics, r.metrics);
+    EXPECT_EQ(m->params, r.params);
+    EXPECT_EQ(m->energy_max, 100);
+    EXPECT_EQ(m->seed, 42u);
+  }
+  ASSERT_NE(reader.cachedRun("x"), nullptr);  // the read is cached
+  store.deleteRun("x");
+  EXPECT_EQ(store.cachedRun("x"), nullptr);
+  EXPECT_FALSE(store.run("x").has_value());
+}
+
+TEST(Store, RecoveryDropsTheCache) {
+  testing::TempDir dir;
+  Store store(dir.str());
+  RunRecord r = runWith("b", "running");
+  store.insertRun(r);
+  ASSERT_NE(store.cachedRun("b"), nullptr);
+  store.recover();
+  EXPECT_EQ(store.cachedRun("b"), nullptr);
+  EXPECT_EQ(store.run("b")->status, "interrupted");
+}
+
 TEST(Store, ScenesSurviveReopening) {
   testing::TempDir dir;
   {
