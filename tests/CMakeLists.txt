@@ -41,7 +41,7 @@ tauex_add_unit_test(cost_test
 
 tauex_add_unit_test(io_test
   SOURCES unit/io/catalog_test.cpp unit/io/examples_test.cpp unit/io/json_reader_test.cpp
-          unit/io/run_request_io_test.cpp
+          unit/io/run_request_io_test.cpp unit/io/robot_io_test.cpp unit/io/scene_io_test.cpp
   LIBS tauex::io)
 
 set_source_files_properties(unit/robot/simbody_model_test.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)

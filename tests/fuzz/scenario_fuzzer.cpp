@@ -2,18 +2,22 @@
 // (through the built-in catalog, with every exploration and coverage algorithm), as a robot
 // and as a scene (checked against its robot as the catalog does). Bad input must end in a
 // tauex::Error; anything else escaping (a nlohmann exception, std::out_of_range, ...) or a
-// sanitizer report is a bug. What reads successfully must survive a write-read round trip
-// (robots and run requests unchanged; scenes up to rounding of their poses).
+// sanitizer report is a bug. What reads successfully must survive a write-read round trip:
+// run requests unchanged; robots and scenes unchanged but for the rounding of the values the
+// readers compute (see sameUpToRounding).
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "tauex/core/error.hpp"
+#include "tauex/core/types.hpp"
 #include "tauex/coverage/algorithms.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
@@ -44,6 +48,53 @@ struct Fixture {
   std::abort();
 }
 
+bool isVec3(const json& j) {
+  return j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number();
+}
+
+tauex::Vec3 vec3(const json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// Where two written documents differ ("" when they do not). A written robot or scene is not a
+// bit-exact fixed point of reading and writing, for two reasons that are rounding, not lost
+// information, so these values are compared within rounding and everything else exactly:
+// - a joint axis is normalised on reading, and x/|x| has norm 1 only to within an ulp, so
+//   normalising it again can move a component by an ulp (fuzz_scenario found axis [1, 0, 3]):
+//   axes must agree to 4 eps per component;
+// - a pose's rpy passes through a rotation matrix (rpy [0.3, 0.2, 0.1] reads back as
+//   0.3000000000000001; near pitch ±pi/2 roll and yaw are not even determined one by one):
+//   rpy are compared as the rotations they denote, entry by entry to 1e-12.
+std::string differs(const json& a, const json& b, const std::string& path, const std::string& key) {
+  if (key == "axis" && isVec3(a) && isVec3(b)) {
+    const double d = (vec3(a) - vec3(b)).cwiseAbs().maxCoeff();
+    return d <= 4 * std::numeric_limits<double>::epsilon() ? "" : path;
+  }
+  if (key == "rpy" && isVec3(a) && isVec3(b)) {
+    const double d =
+        (tauex::rotationFromRpy(vec3(a)) - tauex::rotationFromRpy(vec3(b))).cwiseAbs().maxCoeff();
+    return d <= 1e-12 ? "" : path;
+  }
+  if (a.is_object() && b.is_object()) {
+    if (a.size() != b.size()) return path;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!b.contains(it.key())) return path + "/" + it.key();
+      const std::string d = differs(*it, b[it.key()], path + "/" + it.key(), it.key());
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  if (a.is_array() && b.is_array()) {
+    if (a.size() != b.size()) return path;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string d = differs(a[i], b[i], path + "/" + std::to_string(i), key);
+      if (!d.empty()) return d;
+    }
+    return "";
+  }
+  return a == b ? "" : path;
+}
+
 void runRequest(const Fixture& f, const json& j) {
   tauex::exploration::RunRequest request;
   try {
@@ -68,9 +119,9 @@ void robot(const json& j) {
     return;
   }
   try {
-    if (tauex::io::robotToJson(tauex::io::robotFromJson(written)) != written) {
-      fail("robot round trip differs", j);
-    }
+    const std::string d =
+        differs(written, tauex::io::robotToJson(tauex::io::robotFromJson(written)), "", "");
+    if (!d.empty()) fail("robot round trip differs at " + d, j);
   } catch (const Error& e) {
     fail(std::string("written robot does not read back: ") + e.what(), j);
   }
@@ -91,9 +142,10 @@ void scene(const Fixture& f, const json& j) {
   }
   const json written = tauex::io::sceneToJson(s, false);
   try {
-    // Poses pass through rotation matrices, so a written scene need not be a bit-exact fixed
-    // point (fuzz_scenario found table_top differing): it must read back.
-    tauex::io::sceneFromJson(written, f.mesh_dir);
+    const std::string d = differs(
+        written, tauex::io::sceneToJson(tauex::io::sceneFromJson(written, f.mesh_dir), false), "",
+        "");
+    if (!d.empty()) fail("scene round trip differs at " + d, j);
   } catch (const Error& e) {
     fail(std::string("written scene does not read back: ") + e.what(), j);
   }

@@ -55,6 +55,7 @@ Obstacle readObstacle(JsonReader r, const std::string& base_dir) {
     o.mesh_file = r.string("file");
     const double scale = r.number("scale", 1.0);
     checkPositive(scale, r.pathOf("scale"));
+    o.mesh_scale = scale;
     const std::string path = (std::filesystem::path(base_dir) / o.mesh_file).string();
     geometry::MeshInfo info;
     o.mesh = geometry::readTriangleMesh(path, scale, r.pathOf("file"), &info);
@@ -132,6 +133,7 @@ json sceneToJson(const Scene& s, bool include_mesh_data) {
         break;
       case ShapeType::kMesh: {
         j["file"] = o.mesh_file;
+        if (o.mesh_scale != 1.0) j["scale"] = o.mesh_scale;
         if (include_mesh_data) {
           json v = json::array(), t = json::array();
           for (const auto& p : o.mesh.vertices) v.push_back(toJson(p));
@@ -143,16 +145,20 @@ json sceneToJson(const Scene& s, bool include_mesh_data) {
     }
     obstacles.push_back(j);
   }
-  json out = {
-      {"id", s.id},
-      {"name", s.name},
-      {"description", s.description},
-      {"robot", s.robot},
-      {"workspace", {{"min", toJson(s.workspace.min)}, {"max", toJson(s.workspace.max)}}},
-      {"base", toJson(s.X_WB)},
-      {"start", s.start},
-      {"safe_region", {{"center", toJson(s.safe_region.center)}, {"radius", s.safe_region.radius}}},
-      {"obstacles", obstacles}};
+  json out = {{"id", s.id},
+              {"name", s.name},
+              {"description", s.description},
+              {"robot", s.robot},
+              {"workspace", {{"min", toJson(s.workspace.min)}, {"max", toJson(s.workspace.max)}}},
+              {"base", toJson(s.X_WB)},
+              {"start", s.start},
+              {"obstacles", obstacles}};
+  // A scene read without a safe region has radius 0 (the catalog fills one in); writing that
+  // would not read back ("radius: must be positive").
+  if (s.safe_region.radius > 0) {
+    out["safe_region"] = {{"center", toJson(s.safe_region.center)},
+                          {"radius", s.safe_region.radius}};
+  }
   if (s.coverage_goal.volume() > 0) {
     out["coverage_goal"] = {{"min", toJson(s.coverage_goal.min)},
                             {"max", toJson(s.coverage_goal.max)}};

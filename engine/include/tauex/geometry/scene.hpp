@@ -43,6 +43,7 @@ struct Obstacle {
   std::string mesh_file;     ///< mesh: the file it came from (relative to the scene)
   TriangleMesh mesh;         ///< mesh: triangles in the obstacle frame
   double mesh_volume = 0.0;  ///< mesh: enclosed volume [m³]
+  double mesh_scale = 1.0;   ///< mesh: the factor the file's coordinates were scaled by
 
   /// Whether the world point p_W lies inside the solid (closed meshes only for kMesh; see
   /// geometry/volume.hpp for meshes).

@@ -16,8 +16,9 @@ geometry::Scene sceneFromJson(const nlohmann::json& j, const std::string& base_d
 /// Loads a scene file; errors are prefixed with the file name.
 geometry::Scene loadScene(const std::string& path);
 
-/// The scene as JSON in the format it is read from (meshes by file name, plus their triangles
-/// under "mesh" so a browser can draw them without the file).
+/// The scene as JSON in the format it is read from (meshes by file name and scale, plus, with
+/// include_mesh_data, their triangles under "mesh", vertices in metres with the scale applied,
+/// so a browser can draw them without the file).
 nlohmann::json sceneToJson(const geometry::Scene& scene, bool include_mesh_data = true);
 
 }  // namespace tauex::io
