@@ -1,20 +1,39 @@
 #include "tauex/coverage/algorithms.hpp"
 
+#include <algorithm>
+#include <cassert>
+#include <string>
+
 #include "tauex/coverage/explorable_region.hpp"
 
 namespace tauex::coverage {
 namespace {
 
-ParamSpec explorableSamplesParam() {
-  return ParamSpec::integer("explorable_samples", kDefaultExplorableSamples, 0, 1000000,
-                            "valid configurations sampled to estimate the explorable region (a "
-                            "sampled under-approximation: the union of what they see)");
+// A parameter that Algorithms 1-2 and COV declare alike, by name.
+ParamSpec sharedParam(const std::string& name) {
+  static const std::vector<ParamSpec> specs = {
+      ParamSpec::real("step", 0.5, 0.01, 3.0, "extension step of the trees (longest edge)", "rad"),
+      ParamSpec::integer("K_prime", 200, 1, 100000,
+                         "RRT* samples grown from each configuration of the cover"),
+      ParamSpec::real("goal_radius", 0.2, 0.0, 3.0,
+                      "an RRT* node this close to a cover configuration may join it", "rad"),
+      ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
+                      "RRT* neighbourhood: gamma = rewire_factor * gamma*"),
+      ParamSpec::integer("explorable_samples", kDefaultExplorableSamples, 0, 1000000,
+                         "valid configurations sampled to estimate the explorable region (a "
+                         "sampled under-approximation: the union of what they see)"),
+  };
+  const auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) {
+    return s.name == name;
+  });
+  assert(it != specs.end());
+  return *it;
 }
 
 std::vector<ParamSpec> coverageParams(bool optimal) {
   std::vector<ParamSpec> p = {
       ParamSpec::integer("K", 300, 1, 100000, "RRT samples grown from q_init"),
-      ParamSpec::real("step", 0.5, 0.01, 3.0, "extension step of the trees (longest edge)", "rad"),
+      sharedParam("step"),
       ParamSpec::text("cost", "ed", {"ed", "ista"}, "edge cost c the paths are costed with"),
       ParamSpec::real("resolution", 0.04, 0.01, 0.5, "edge of the goal-region cells", "m"),
       ParamSpec::real("coverage_target", 1.0, 0.01, 1.0,
@@ -26,16 +45,12 @@ std::vector<ParamSpec> coverageParams(bool optimal) {
       ParamSpec::text("goal", "box", {"box", "explorable"},
                       "goal region: the scene's coverage_goal box, or the explorable region (the "
                       "workspace cells the sensor sees from some sampled valid configuration)"),
-      explorableSamplesParam(),
+      sharedParam("explorable_samples"),
   };
   if (optimal) {
-    p.push_back(ParamSpec::integer("K_prime", 200, 1, 100000,
-                                   "RRT* samples grown from each configuration of the cover"));
-    p.push_back(ParamSpec::real("goal_radius", 0.2, 0.0, 3.0,
-                                "an RRT* node this close to a cover configuration may join it",
-                                "rad"));
-    p.push_back(ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
-                                "RRT* neighbourhood: gamma = rewire_factor * gamma*"));
+    for (const char* name : {"K_prime", "goal_radius", "rewire_factor"}) {
+      p.push_back(sharedParam(name));
+    }
   }
   return p;
 }
@@ -65,19 +80,15 @@ const AlgorithmInfo& covAlgorithm() {
       "then its whole path is executed, sensing into the map at every vertex",
       {
           ParamSpec::integer("K", 1000, 1, 100000, "RRT samples grown from the start"),
-          ParamSpec::integer("K_prime", 200, 1, 100000,
-                             "RRT* samples grown from each configuration of the cover"),
-          ParamSpec::real("step", 0.5, 0.01, 3.0, "extension step of the trees (longest edge)",
-                          "rad"),
-          ParamSpec::real("goal_radius", 0.2, 0.0, 3.0,
-                          "an RRT* node this close to a cover configuration may join it", "rad"),
-          ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
-                          "RRT* neighbourhood: gamma = rewire_factor * gamma*"),
+          sharedParam("K_prime"),
+          sharedParam("step"),
+          sharedParam("goal_radius"),
+          sharedParam("rewire_factor"),
           ParamSpec::text("cost", "ista", {"ed", "ista"},
                           "edge cost c of the RRT* paths and the tour (Table 5.1: ISTA)"),
           ParamSpec::real("resolution", 0.04, 0.02, 0.2,
                           "octree cell size, also the edge of the explorable-region cells", "m"),
-          explorableSamplesParam(),
+          sharedParam("explorable_samples"),
           ParamSpec::real("coverage_target", 1.0, 0.01, 1.0,
                           "required fraction of the explorable cells that the RRT's nodes see"),
           ParamSpec::real("speed", 0.5, 0.05, 3.0,

@@ -1,50 +1,13 @@
 #include "tauex/exploration/algorithms.hpp"
 
+#include <initializer_list>
+
 namespace tauex::exploration {
 namespace {
 
-// Parameters every variant of Algorithm 5 shares. Names follow the dissertation where it has
-// one (K, alpha, m, dt, epsilon); the rest are documented choices of ours.
-std::vector<ParamSpec> algorithm5Params(bool ista, bool utility) {
-  std::vector<ParamSpec> p = {
-      ParamSpec::integer("K", 3000, 10, 100000,
-                         "tree samples grown from the current configuration each iteration"),
-      ParamSpec::real(
-          "step", 1.0, 0.01, 3.0,
-          "extension step of the tree (longest edge; also caps the RRT* rewiring radius)", "rad"),
-      ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
-                      "RRT* neighbourhood: gamma = rewire_factor * gamma* (Karaman-Frazzoli)"),
-      ParamSpec::real("speed", 0.5, 0.05, 3.0,
-                      "average joint speed at which chosen paths are executed", "rad/s"),
-      ParamSpec::real("resolution", 0.04, 0.02, 0.2, "octree cell size", "m"),
-      ParamSpec::integer("gain_stride", 3, 1, 25,
-                         "gain prediction casts every gain_stride-th sensor ray in each "
-                         "direction of the image"),
-      ParamSpec::real("min_gain", 0.01, 0.0, 1.0,
-                      "a configuration is informative when its predicted gain exceeds this", "m^3"),
-      ParamSpec::real("sense_step", 0.0, 0.0, 3.0,
-                      "also sense every sense_step of joint-space travel along a path (0: only at "
-                      "path vertices and at the end)",
-                      "rad"),
-      ParamSpec::integer("max_iterations", 500, 1, 100000,
-                         "stop after this many plan-move-sense iterations"),
-      ParamSpec::real("epsilon", 0.01, 0.0, 100.0,
-                      "cost of the empty path, c_0 = epsilon > 0 (eq. 5.14)"),
-  };
-  if (utility) {
-    p.push_back(
-        ParamSpec::real("alpha", 0.5, 0.0, 1.0, "utility U = v^alpha * c^(alpha-1) (eq. 5.17)"));
-  }
-  if (ista) {
-    p.push_back(ParamSpec::integer("m", 5, 2, 50, "ISTA samples per edge (eq. 3.17)"));
-    p.push_back(ParamSpec::real("dt", 0.1, 0.001, 1.0, "ISTA sample interval (eq. 3.17)", "s"));
-  }
-  return p;
-}
-
-// Parameters of the baselines (rf, mer, set) that the shared execution reads, with Algorithm 5's
-// defaults so that every algorithm senses and moves alike.
-std::vector<ParamSpec> baselineParams() {
+// How a run moves, senses and predicts gains, and when it stops: declared alike by Algorithm 5
+// and the baselines (rf, mer, set), so that every algorithm senses and moves alike.
+std::vector<ParamSpec> executionParams() {
   return {
       ParamSpec::real("speed", 0.5, 0.05, 3.0,
                       "average joint speed at which chosen paths are executed", "rad/s"),
@@ -60,19 +23,56 @@ std::vector<ParamSpec> baselineParams() {
                       "rad"),
       ParamSpec::integer("max_iterations", 500, 1, 100000,
                          "stop after this many plan-move-sense iterations"),
-      ParamSpec::real("step", 1.0, 0.01, 3.0,
-                      "extension step of the RRT (ED) that reaches targets no straight segment "
-                      "reaches",
-                      "rad"),
-      ParamSpec::integer("plan_iterations", 3000, 10, 100000,
-                         "sample limit of that RRT (Algorithm 5's K)"),
   };
 }
 
-std::vector<ParamSpec> withBaseline(std::vector<ParamSpec> own) {
-  std::vector<ParamSpec> p = baselineParams();
-  p.insert(p.end(), own.begin(), own.end());
+// The lists one after the other.
+std::vector<ParamSpec> joined(std::initializer_list<std::vector<ParamSpec>> lists) {
+  std::vector<ParamSpec> p;
+  for (const auto& l : lists) p.insert(p.end(), l.begin(), l.end());
   return p;
+}
+
+// Parameters every variant of Algorithm 5 shares. Names follow the dissertation where it has
+// one (K, alpha, m, dt, epsilon); the rest are documented choices of ours.
+std::vector<ParamSpec> algorithm5Params(bool ista, bool utility) {
+  std::vector<ParamSpec> p = joined(
+      {{ParamSpec::integer("K", 3000, 10, 100000,
+                           "tree samples grown from the current configuration each iteration"),
+        ParamSpec::real(
+            "step", 1.0, 0.01, 3.0,
+            "extension step of the tree (longest edge; also caps the RRT* rewiring radius)", "rad"),
+        ParamSpec::real("rewire_factor", 1.1, 0.1, 10.0,
+                        "RRT* neighbourhood: gamma = rewire_factor * gamma* (Karaman-Frazzoli)")},
+       executionParams(),
+       {ParamSpec::real("epsilon", 0.01, 0.0, 100.0,
+                        "cost of the empty path, c_0 = epsilon > 0 (eq. 5.14)")}});
+  if (utility) {
+    p.push_back(
+        ParamSpec::real("alpha", 0.5, 0.0, 1.0, "utility U = v^alpha * c^(alpha-1) (eq. 5.17)"));
+  }
+  if (ista) {
+    p.push_back(ParamSpec::integer("m", 5, 2, 50, "ISTA samples per edge (eq. 3.17)"));
+    p.push_back(ParamSpec::real("dt", 0.1, 0.001, 1.0, "ISTA sample interval (eq. 3.17)", "s"));
+  }
+  return p;
+}
+
+// Parameters of the baselines (rf, mer, set) that the shared execution reads: the execution
+// parameters with Algorithm 5's defaults, and the RRT that connects targets.
+std::vector<ParamSpec> baselineParams() {
+  return joined(
+      {executionParams(),
+       {ParamSpec::real("step", 1.0, 0.01, 3.0,
+                        "extension step of the RRT (ED) that reaches targets no straight segment "
+                        "reaches",
+                        "rad"),
+        ParamSpec::integer("plan_iterations", 3000, 10, 100000,
+                           "sample limit of that RRT (Algorithm 5's K)")}});
+}
+
+std::vector<ParamSpec> withBaseline(const std::vector<ParamSpec>& own) {
+  return joined({baselineParams(), own});
 }
 
 // Kruse et al. (1996) give no values that carry over to this robot; the weights, step sizes and

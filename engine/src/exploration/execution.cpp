@@ -1,6 +1,8 @@
 #include "exploration/execution.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "tauex/core/error.hpp"
 #include "tauex/cost/energy.hpp"
@@ -180,6 +182,31 @@ BaselineRun baselineRun(const std::string& algorithm) {
 }
 
 namespace baseline {
+
+Finished runIterations(RunSession& s, const Iteration& iteration) {
+  const long long max_iterations = s.p().getInt("max_iterations");
+  s.sense(0.0);
+  for (s.step = 1; s.step <= max_iterations; ++s.step) {
+    if (s.canceled()) return s.finish("canceled");
+    const std::shared_ptr<const MapValidityChecker> checker = s.checker();
+    VecX q0;
+    if (!planningRoot(s, *checker, q0)) {
+      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
+                      "the current configuration is in collision with the map");
+    }
+    if (std::optional<Finished> finished = iteration(checker, q0)) return *std::move(finished);
+  }
+  return s.finish("max_iterations");
+}
+
+std::vector<std::size_t> byDecreasing(const std::vector<double>& score) {
+  std::vector<std::size_t> order(score.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return score[a] > score[b];
+  });
+  return order;
+}
 
 std::shared_ptr<const cost::EdgeCost> edCost(const RunSession& s) {
   return cost::makeCost("ed", s.setup.robot, ParamSet(cost::costParams("ed")));

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,21 @@ Finished runSensorExplorationTree(RunSession& session);
 
 /// Shared pieces of the baselines.
 namespace baseline {
+
+/// One iteration of a baseline from `q0`, the planning root (valid for `checker`, the map's
+/// checker at the start of the iteration): std::nullopt to go on with the next iteration, or
+/// the Finished event of s.finish(...) to end the run.
+using Iteration = std::function<std::optional<Finished>(
+    const std::shared_ptr<const MapValidityChecker>& checker, const VecX& q0)>;
+
+/// The loop every baseline runs: the first sensing where the robot stands, then iterations
+/// s.step = 1 .. "max_iterations", each after a cancellation check ("canceled") and from the
+/// planning root (none: "no_valid_start" in the first iteration, "failed" later); when they are
+/// used up, "max_iterations". Returns the Finished event (also emitted).
+Finished runIterations(RunSession& s, const Iteration& iteration);
+
+/// Indices of `score` from the largest score to the smallest, ties in index order.
+std::vector<std::size_t> byDecreasing(const std::vector<double>& score);
 
 /// Joint-space Euclidean distance (ED) cost.
 std::shared_ptr<const cost::EdgeCost> edCost(const RunSession& s);

@@ -102,22 +102,15 @@ Finished runMaxEntropyReduction(RunSession& s) {
   const auto max_nodes = static_cast<std::size_t>(p.getInt("max_nodes"));
   const auto neighbors = static_cast<std::size_t>(p.getInt("neighbors"));
   const double min_entropy = p.getDouble("min_entropy");
-  const long long max_iterations = p.getInt("max_iterations");
   const auto& model = *s.setup.robot;
 
   Roadmap rm;
   planning::NearestNeighbors nn(model.dof());
   std::vector<std::pair<std::size_t, double>> near;
 
-  s.sense(0.0);
-  for (s.step = 1; s.step <= max_iterations; ++s.step) {
-    if (s.canceled()) return s.finish("canceled");
-    const std::shared_ptr<const MapValidityChecker> checker = s.checker();
-    VecX q0;
-    if (!baseline::planningRoot(s, *checker, q0)) {
-      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
-                      "the current configuration is in collision with the map");
-    }
+  const baseline::Iteration iteration =
+      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+          const VecX& q0) -> std::optional<Finished> {
     // Milestones that the map now blocks leave the roadmap.
     for (std::size_t i = 0; i < rm.q.size(); ++i) {
       if (rm.alive[i] && !checker->isValid(rm.q[i])) rm.alive[i] = 0;
@@ -179,15 +172,10 @@ Finished runMaxEntropyReduction(RunSession& s) {
       er[i] = expectedEntropyReduction(s, w, rm.q[static_cast<std::size_t>(reachable[i])]);
     });
     // Milestones by decreasing ER; the first whose roadmap path is still valid.
-    std::vector<std::size_t> order(reachable.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return er[a] > er[b];
-    });
     std::vector<VecX> path;
     double best_er = 0.0;
     int tries = 0;
-    for (const std::size_t i : order) {
+    for (const std::size_t i : baseline::byDecreasing(er)) {
       if (!(er[i] > min_entropy) || tries >= 5) break;
       ++tries;
       std::vector<VecX> cand;
@@ -210,8 +198,9 @@ Finished runMaxEntropyReduction(RunSession& s) {
     const std::string stop =
         baseline::move(s, path, gain, baseline::pathLength(path), best_er, static_cast<int>(n));
     if (!stop.empty()) return s.finish(stop);
-  }
-  return s.finish("max_iterations");
+    return std::nullopt;
+  };
+  return baseline::runIterations(s, iteration);
 }
 
 }  // namespace tauex::exploration

@@ -13,7 +13,6 @@
 // under ED. No such sample (or none reachable): the run stops.
 
 #include <algorithm>
-#include <numeric>
 
 #include "exploration/execution.hpp"
 
@@ -29,18 +28,11 @@ Finished runRatingFunctions(RunSession& s) {
   const int climb_steps = static_cast<int>(p.getInt("climb_steps"));
   const auto samples = static_cast<std::size_t>(p.getInt("samples"));
   const double min_gain = p.getDouble("min_gain");
-  const long long max_iterations = p.getInt("max_iterations");
   const int n = s.setup.robot->dof();
 
-  s.sense(0.0);
-  for (s.step = 1; s.step <= max_iterations; ++s.step) {
-    if (s.canceled()) return s.finish("canceled");
-    const std::shared_ptr<const MapValidityChecker> checker = s.checker();
-    VecX q0;
-    if (!baseline::planningRoot(s, *checker, q0)) {
-      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
-                      "the current configuration is in collision with the map");
-    }
+  const baseline::Iteration iteration =
+      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+          const VecX& q0) -> std::optional<Finished> {
     auto ratings = [&](const std::vector<VecX>& qs, std::vector<double>* gains) {
       std::vector<double> v = s.predictGains(qs);
       std::vector<double> r(qs.size());
@@ -98,21 +90,16 @@ Finished runRatingFunctions(RunSession& s) {
       const std::string stop =
           baseline::move(s, climb, vx, len, rx, static_cast<int>(climb.size()));
       if (!stop.empty()) return s.finish(stop);
-      continue;
+      return std::nullopt;
     }
 
     // Local maximum: jump to the best random configuration with positive rating.
     const std::vector<VecX> cands = baseline::sampleValid(s, *checker, samples, 100 * samples);
     std::vector<double> gc;
     const std::vector<double> rc = ratings(cands, &gc);
-    std::vector<std::size_t> order(cands.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return rc[a] > rc[b];
-    });
     bool moved = false;
     int tries = 0;
-    for (const std::size_t i : order) {
+    for (const std::size_t i : baseline::byDecreasing(rc)) {
       if (!(rc[i] > 0.0) || !(gc[i] > min_gain) || tries >= 5) break;
       ++tries;
       const std::vector<VecX> path = baseline::connect(s, checker, q0, cands[i]);
@@ -125,8 +112,9 @@ Finished runRatingFunctions(RunSession& s) {
       break;
     }
     if (!moved) return s.finish("no_informative_configuration");
-  }
-  return s.finish("max_iterations");
+    return std::nullopt;
+  };
+  return baseline::runIterations(s, iteration);
 }
 
 }  // namespace tauex::exploration

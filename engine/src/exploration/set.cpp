@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "exploration/execution.hpp"
 #include "tauex/planning/nearest_neighbors.hpp"
@@ -104,7 +103,6 @@ Finished runSensorExplorationTree(RunSession& s) {
   const long long k_samples = p.getInt("K");
   const double local_step = p.getDouble("local_step");
   const double min_gain = p.getDouble("min_gain");
-  const long long max_iterations = p.getInt("max_iterations");
   const auto& model = *s.setup.robot;
   const double lfb_radius = rho + model.sensor().max_range;
 
@@ -112,15 +110,9 @@ Finished runSensorExplorationTree(RunSession& s) {
   est.push_back({s.q, -1, {}});
   int cur = 0;
 
-  s.sense(0.0);
-  for (s.step = 1; s.step <= max_iterations; ++s.step) {
-    if (s.canceled()) return s.finish("canceled");
-    const std::shared_ptr<const MapValidityChecker> checker = s.checker();
-    VecX q0;
-    if (!baseline::planningRoot(s, *checker, q0)) {
-      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
-                      "the current configuration is in collision with the map");
-    }
+  const baseline::Iteration iteration =
+      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+          const VecX& q0) -> std::optional<Finished> {
     const auto& grid = s.map.grid();
     const Vec3 s0 = s.sensor.sensorPose(q0).translation();
     auto admissible = [&](const VecX& x) {
@@ -185,13 +177,8 @@ Finished runSensorExplorationTree(RunSession& s) {
           if (checker->isValid(lazy.q[i])) cand.push_back(lazy.q[i]);
         }
         const std::vector<double> vl = s.predictGains(cand);
-        std::vector<std::size_t> order(cand.size());
-        std::iota(order.begin(), order.end(), std::size_t{0});
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-          return vl[a] > vl[b];
-        });
         int tries = 0;
-        for (const std::size_t i : order) {
+        for (const std::size_t i : baseline::byDecreasing(vl)) {
           if (!(vl[i] > min_gain) || tries >= 3) break;
           ++tries;
           path = baseline::connect(s, checker, q0, cand[i]);
@@ -210,7 +197,7 @@ Finished runSensorExplorationTree(RunSession& s) {
       est.push_back({path.back(), cur, path});
       cur = static_cast<int>(est.size()) - 1;
       if (!stop.empty()) return s.finish(stop);
-      continue;
+      return std::nullopt;
     }
 
     // Nothing informative here: backtrack to the parent in the exploration tree.
@@ -239,8 +226,9 @@ Finished runSensorExplorationTree(RunSession& s) {
     const std::string stop = baseline::move(s, back, 0.0, baseline::pathLength(back), 0.0, 0);
     cur = parent;
     if (!stop.empty()) return s.finish(stop);
-  }
-  return s.finish("max_iterations");
+    return std::nullopt;
+  };
+  return baseline::runIterations(s, iteration);
 }
 
 }  // namespace tauex::exploration
