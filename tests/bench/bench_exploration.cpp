@@ -246,52 +246,6 @@ double peakRssMiB() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-// One iteration of Algorithm 5 (exp_tau_rrt_star, defaults: K = 3000, 16 × 16 gain pattern) on
-// E1, the first one of a run: from the home configuration after the first scan, grow τ-RRT* in
-// the map's free space and score every node (predicted gain + ISTA path cost) — the same
-// ViewPlanner::choose the Explorer calls. Argument: gain-prediction threads. Counters: the
-// wall-clock split in ms (map snapshot for collision checking, tree growth, gain prediction,
-// utilities + best path) and the process CPU time of tree growth and gain prediction, averaged
-// over the iterations.
-void BM_Algorithm5Iteration(benchmark::State& state) {
-  World& w = world();
-  map::OccupancyMap m(sensor::mapConfigFor(w.scene));
-  const VecX home = w.model->home();
-  m.integrateScan(w.sensor.scan(home));
-  const exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star",
-                                         defaults("exp_tau_rrt_star"),
-                                         static_cast<int>(state.range(0)));
-  exploration::ViewTimings sum;
-  exploration::ViewChoice choice;
-  for (auto _ : state) {
-    Rng rng(1);
-    choice = planner.choose(m.grid(), home, rng);
-    sum.checker_s += choice.timings.checker_s;
-    sum.tree_s += choice.timings.tree_s;
-    sum.gain_s += choice.timings.gain_s;
-    sum.utility_s += choice.timings.utility_s;
-    sum.tree_cpu_s += choice.timings.tree_cpu_s;
-    sum.gain_cpu_s += choice.timings.gain_cpu_s;
-  }
-  const double k = 1e3 / static_cast<double>(state.iterations());
-  state.counters["checker_ms"] = sum.checker_s * k;
-  state.counters["tree_ms"] = sum.tree_s * k;
-  state.counters["gain_ms"] = sum.gain_s * k;
-  state.counters["utility_ms"] = sum.utility_s * k;
-  state.counters["tree_cpu_ms"] = sum.tree_cpu_s * k;
-  state.counters["gain_cpu_ms"] = sum.gain_cpu_s * k;
-  state.counters["tree_size"] = choice.tree_size;
-  state.counters["best_gain_m3"] = choice.predicted_gain;
-  state.counters["threads"] = planner.threads();
-}
-BENCHMARK(BM_Algorithm5Iteration)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(3)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Unit(benchmark::kMillisecond);
-
 // Counts a run's scans and keeps the last configuration it moved to.
 struct CountingSink : EventSink {
   long scans = 0;
@@ -314,32 +268,49 @@ exploration::ExplorationSetup e1Setup(const io::Catalog& catalog) {
   return setup;
 }
 
-// The map and configuration of the E1 run (seed 1, defaults) after its first 20 iterations,
-// when much of the reachable space is free and the tree keeps most of its K samples.
-struct MidRun {
+// Where an iteration of Algorithm 5 starts: the map and the configuration.
+struct IterationStart {
   map::DenseGrid grid;
   VecX q;
-  double explored = 0;
+  double explored = 0;  ///< explored volume of the map [m³]
 };
 
-const MidRun& midRun() {
-  static const MidRun mid = [] {
+// The first iteration of an E1 run: the home configuration after the first scan.
+const IterationStart& firstIteration() {
+  static const IterationStart first = [] {
+    World& w = world();
+    map::OccupancyMap m(sensor::mapConfigFor(w.scene));
+    const VecX home = w.model->home();
+    m.integrateScan(w.sensor.scan(home));
+    return IterationStart{m.grid(), home, m.volumes().explored};
+  }();
+  return first;
+}
+
+// Later in the E1 run (seed 1, defaults): the map and configuration after its first 20
+// iterations, when much of the reachable space is free and the tree keeps most of its K samples.
+const IterationStart& midRun() {
+  static const IterationStart mid = [] {
     const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
     exploration::ExplorationSetup setup = e1Setup(catalog);
     setup.request.params.setNumber("max_iterations", 20);
     exploration::Explorer explorer(setup);
     CountingSink sink;
     explorer.run(sink);
-    return MidRun{explorer.map().grid(), sink.q, explorer.map().volumes().explored};
+    return IterationStart{explorer.map().grid(), sink.q, explorer.map().volumes().explored};
   }();
   return mid;
 }
 
-// An iteration of Algorithm 5 later in the same E1 run (after 20 iterations, see MidRun), as
-// BM_Algorithm5Iteration. Argument: gain-prediction threads.
-void BM_Algorithm5IterationMidRun(benchmark::State& state) {
+// One iteration of Algorithm 5 (exp_tau_rrt_star, defaults: K = 3000, 16 × 16 gain pattern) on
+// E1 from `start` (first: firstIteration, mid_run: midRun): grow τ-RRT* in the map's free space
+// and score every node (predicted gain + ISTA path cost) — the same ViewPlanner::choose the
+// Explorer calls. Argument: gain-prediction threads. Counters: the wall-clock split in ms (map
+// snapshot for collision checking, tree growth, gain prediction, utilities + best path) and the
+// process CPU time of tree growth and gain prediction, averaged over the iterations.
+void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*start)()) {
   World& w = world();
-  const MidRun& mid = midRun();
+  const IterationStart& at = start();
   const exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star",
                                          defaults("exp_tau_rrt_star"),
                                          static_cast<int>(state.range(0)));
@@ -347,7 +318,7 @@ void BM_Algorithm5IterationMidRun(benchmark::State& state) {
   exploration::ViewChoice choice;
   for (auto _ : state) {
     Rng rng(1);
-    choice = planner.choose(mid.grid, mid.q, rng);
+    choice = planner.choose(at.grid, at.q, rng);
     sum.checker_s += choice.timings.checker_s;
     sum.tree_s += choice.timings.tree_s;
     sum.gain_s += choice.timings.gain_s;
@@ -363,16 +334,18 @@ void BM_Algorithm5IterationMidRun(benchmark::State& state) {
   state.counters["tree_cpu_ms"] = sum.tree_cpu_s * k;
   state.counters["gain_cpu_ms"] = sum.gain_cpu_s * k;
   state.counters["tree_size"] = choice.tree_size;
-  state.counters["explored_m3"] = mid.explored;
+  state.counters["best_gain_m3"] = choice.predicted_gain;
+  state.counters["explored_m3"] = at.explored;
   state.counters["threads"] = planner.threads();
 }
-BENCHMARK(BM_Algorithm5IterationMidRun)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(3)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime()
-    ->Unit(benchmark::kMillisecond);
+
+// 1 and 2 threads, 3 timed iterations each, wall and process CPU time.
+void iterationCases(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime()->Unit(
+      benchmark::kMillisecond);
+}
+BENCHMARK_CAPTURE(BM_Algorithm5Iteration, first, &firstIteration)->Apply(iterationCases);
+BENCHMARK_CAPTURE(BM_Algorithm5Iteration, mid_run, &midRun)->Apply(iterationCases);
 
 // A whole E1 run of exp_tau_rrt_star to its natural stop with the defaults (seed 1, no budget,
 // gain prediction on all cores): wall time (real_time), CPU time of the process, and the peak

@@ -1,13 +1,18 @@
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <variant>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "tauex/core/events.hpp"
 #include "tauex/core/types.hpp"
+#include "tauex/exploration/explorer.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/io/event_json.hpp"
 
 namespace tauex::testing {
 
@@ -39,6 +44,65 @@ inline geometry::Scene tinyRoomScene(const io::Catalog& catalog) {
   crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
   s.obstacles = {crate};
   return s;
+}
+
+/// Expects the volumes of every scan of a run to add up to the workspace volume [m³] and the
+/// explored volume, energy and time never to decrease; returns the last explored volume [m³].
+inline double expectMonotoneScans(const RecordingSink& rec, double workspace_volume) {
+  double explored = 0, energy = 0, t = 0;
+  for (const auto& s : rec.all<ScanApplied>()) {
+    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace_volume, 1e-9);
+    EXPECT_GE(s.volumes.explored, explored - 1e-12);
+    EXPECT_GE(s.energy, energy - 1e-12);
+    EXPECT_GE(s.t, t - 1e-12);
+    explored = s.volumes.explored;
+    energy = s.energy;
+    t = s.t;
+  }
+  return explored;
+}
+
+/// The budget a test sets.
+enum class Budget { kEnergy, kTime };
+
+/// Runs `st` with the energy budget (kEnergy) or the time budget [s] (kTime) `limit` and expects
+/// it to stop there, within one 1 ms control step; with an energy budget, the last EnergySpent
+/// event is at the final energy. Returns the run's events (the last one is Finished).
+inline RecordingSink expectBudgetStop(exploration::ExplorationSetup st, Budget budget,
+                                      double limit) {
+  const bool energy = budget == Budget::kEnergy;
+  (energy ? st.request.budget.energy_max : st.request.budget.time_max) = limit;
+  RecordingSink rec;
+  const Finished fin = exploration::Explorer(st).run(rec);
+  EXPECT_EQ(fin.reason, energy ? "energy_budget" : "time_budget");
+  const double reached = energy ? fin.energy : fin.t;
+  EXPECT_GE(reached, limit);
+  // One control step of arm6 costs |τ|²·h: far below 0.1 for any motion it can make.
+  EXPECT_LT(reached - limit, energy ? 0.1 : 0.0011);
+  if (energy) {
+    const auto spent = rec.all<EnergySpent>();
+    EXPECT_FALSE(spent.empty());
+    if (!spent.empty()) {
+      EXPECT_DOUBLE_EQ(spent.back().energy, fin.energy);
+    }
+  }
+  return rec;
+}
+
+/// Runs `st` as it is and again with `threads` threads and expects the same events, in order,
+/// to the last bit of their JSON. Returns the events of the first run.
+inline RecordingSink expectSameRunWithThreads(const exploration::ExplorationSetup& st,
+                                              int threads) {
+  exploration::ExplorationSetup other = st;
+  other.threads = threads;
+  RecordingSink a, b;
+  exploration::Explorer(st).run(a);
+  exploration::Explorer(other).run(b);
+  EXPECT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < std::min(a.events.size(), b.events.size()); ++i) {
+    EXPECT_EQ(io::eventToJson(a.events[i]).dump(), io::eventToJson(b.events[i]).dump()) << i;
+  }
+  return a;
 }
 
 }  // namespace tauex::testing

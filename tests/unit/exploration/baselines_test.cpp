@@ -110,17 +110,7 @@ TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
   EXPECT_GE(fin.steps, 2);
   EXPECT_EQ(rec.all<PlanChosen>().size(), static_cast<std::size_t>(fin.steps));
 
-  const double workspace = explorer.map().workspaceVolume();
-  double explored = 0, energy = 0, t = 0;
-  for (const auto& s : rec.all<ScanApplied>()) {
-    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace, 1e-9);
-    EXPECT_GE(s.volumes.explored, explored - 1e-12);
-    EXPECT_GE(s.energy, energy - 1e-12);
-    EXPECT_GE(s.t, t - 1e-12);
-    explored = s.volumes.explored;
-    energy = s.energy;
-    t = s.t;
-  }
+  const double explored = testing::expectMonotoneScans(rec, explorer.map().workspaceVolume());
   for (const auto& e : rec.all<EnergySpent>()) EXPECT_LE(e.energy, fin.energy + 1e-9);
   EXPECT_GT(explored, 0.3);
   EXPECT_DOUBLE_EQ(fin.volumes.explored, explored);
@@ -158,42 +148,20 @@ TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
 }
 
 TEST_P(BaselineTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
-  ExplorationSetup st = setup(GetParam());
-  st.request.budget.energy_max = 40.0;
-  Explorer explorer(st);
-  Recorder rec;
-  const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "energy_budget");
-  EXPECT_GE(fin.energy, 40.0);
-  EXPECT_LT(fin.energy - 40.0, 0.1);  // one 1 ms control step of arm6 costs far less
-  const auto spent = rec.all<EnergySpent>();
-  ASSERT_FALSE(spent.empty());
-  EXPECT_DOUBLE_EQ(spent.back().energy, fin.energy);
-  EXPECT_DOUBLE_EQ(rec.all<ScanApplied>().back().energy, fin.energy);  // sensed where it stopped
+  const Recorder rec = testing::expectBudgetStop(setup(GetParam()), testing::Budget::kEnergy, 40.0);
+  const auto fin = rec.all<Finished>();
+  ASSERT_EQ(fin.size(), 1U);
+  EXPECT_DOUBLE_EQ(rec.all<ScanApplied>().back().energy, fin[0].energy);  // sensed where it stopped
 }
 
 TEST_P(BaselineTest, TimeBudgetStopsTheRun) {
-  ExplorationSetup st = setup(GetParam());
-  st.request.budget.time_max = 2.0;
-  Recorder rec;
-  const Finished fin = Explorer(st).run(rec);
-  EXPECT_EQ(fin.reason, "time_budget");
-  EXPECT_GE(fin.t, 2.0);
-  EXPECT_LT(fin.t, 2.0 + 0.0011);
+  testing::expectBudgetStop(setup(GetParam()), testing::Budget::kTime, 2.0);
 }
 
 TEST_P(BaselineTest, SameSeedSameRunWithAnyThreadCount) {
   ExplorationSetup a = setup(GetParam());
   a.request.params.setNumber("max_iterations", 4);
-  ExplorationSetup b = a;
-  b.threads = 3;
-  Recorder ra, rb;
-  Explorer(a).run(ra);
-  Explorer(b).run(rb);
-  ASSERT_EQ(ra.events.size(), rb.events.size());
-  for (std::size_t i = 0; i < ra.events.size(); ++i) {
-    EXPECT_EQ(io::eventToJson(ra.events[i]).dump(), io::eventToJson(rb.events[i]).dump()) << i;
-  }
+  const Recorder ra = testing::expectSameRunWithThreads(a, 3);
   // Another seed is another run.
   ExplorationSetup c = a;
   c.request.seed = 6;

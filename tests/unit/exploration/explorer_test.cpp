@@ -51,17 +51,7 @@ TEST_F(ExplorerTest, TinySceneExploresToCompletion) {
   EXPECT_TRUE(std::holds_alternative<Finished>(rec.events.back()));
 
   // Volumes add up after every scan; explored volume, energy and time never decrease.
-  const double workspace = explorer.map().workspaceVolume();
-  double explored = 0, energy = 0, t = 0;
-  for (const auto& s : rec.all<ScanApplied>()) {
-    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace, 1e-9);
-    EXPECT_GE(s.volumes.explored, explored - 1e-12);
-    EXPECT_GE(s.energy, energy - 1e-12);
-    EXPECT_GE(s.t, t - 1e-12);
-    explored = s.volumes.explored;
-    energy = s.energy;
-    t = s.t;
-  }
+  const double explored = testing::expectMonotoneScans(rec, explorer.map().workspaceVolume());
   EXPECT_GT(explored, 0.3);  // much of the 1.2 m³ room is visible from the arm
   EXPECT_GT(fin.energy, 0.0);
   EXPECT_GE(fin.steps, 2);
@@ -86,43 +76,17 @@ TEST_F(ExplorerTest, TinySceneExploresToCompletion) {
 }
 
 TEST_F(ExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
-  ExplorationSetup st = setup(tinyScene());
-  st.request.budget.energy_max = 100.0;
-  Explorer explorer(st);
-  Recorder rec;
-  const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "energy_budget");
-  EXPECT_GE(fin.energy, 100.0);
-  // One control step (1 ms) of arm6 costs |τ|²·h: far below 0.1 for any motion it can make.
-  EXPECT_LT(fin.energy - 100.0, 0.1);
-  const auto spent = rec.all<EnergySpent>();
-  ASSERT_FALSE(spent.empty());
-  EXPECT_DOUBLE_EQ(spent.back().energy, fin.energy);
+  testing::expectBudgetStop(setup(tinyScene()), testing::Budget::kEnergy, 100.0);
 }
 
 TEST_F(ExplorerTest, TimeBudgetStopsTheRun) {
-  ExplorationSetup st = setup(tinyScene());
-  st.request.budget.time_max = 2.0;
-  Explorer explorer(st);
-  Recorder rec;
-  const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "time_budget");
-  EXPECT_GE(fin.t, 2.0);
-  EXPECT_LT(fin.t, 2.0 + 0.0011);
+  testing::expectBudgetStop(setup(tinyScene()), testing::Budget::kTime, 2.0);
 }
 
 TEST_F(ExplorerTest, SameSeedSameRunWithAnyThreadCount) {
   ExplorationSetup a = setup(tinyScene());
   a.request.params.setNumber("max_iterations", 4);
-  ExplorationSetup b = a;
-  b.threads = 2;
-  Recorder ra, rb;
-  Explorer(a).run(ra);
-  Explorer(b).run(rb);
-  ASSERT_EQ(ra.events.size(), rb.events.size());
-  for (std::size_t i = 0; i < ra.events.size(); ++i) {
-    EXPECT_EQ(io::eventToJson(ra.events[i]).dump(), io::eventToJson(rb.events[i]).dump()) << i;
-  }
+  testing::expectSameRunWithThreads(a, 2);
 }
 
 TEST_F(ExplorerTest, VariantsRun) {
