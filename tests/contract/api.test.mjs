@@ -1,9 +1,9 @@
 // Contract tests: the real `tauex serve` against api/openapi.yaml.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { apiDir, checkProblem, checkResponse, spec, specText } from './contract.mjs';
+import { apiDir, checkProblem, checkResponse, postJson, spec, specText, useLiveServer } from './contract.mjs';
 import { makeDataDir, startServer } from './server.mjs';
 
 const kMethods = ['get', 'put', 'post', 'delete', 'patch', 'head', 'options'];
@@ -18,14 +18,6 @@ function sceneUpload(file) {
     if (fs.existsSync(p)) files[o.file] = fs.readFileSync(p, 'utf8');
   }
   return Object.keys(files).length > 0 ? { scene, files } : scene;
-}
-
-function postJson(url, body, headers = {}) {
-  return fetch(url, {
-    method: 'POST',
-    headers: { 'content-type': 'application/json', ...headers },
-    body: typeof body === 'string' ? body : JSON.stringify(body),
-  });
 }
 
 describe('the spec', () => {
@@ -99,17 +91,9 @@ describe('the spec', () => {
 });
 
 describe('the live server', () => {
-  let server;
   let base;
-  const dataDir = makeDataDir();
-
-  before(async () => {
-    server = await startServer(dataDir);
+  useLiveServer((server) => {
     base = server.base;
-  });
-  after(async () => {
-    await server?.stop();
-    fs.rmSync(dataDir, { recursive: true, force: true });
   });
 
   test('service endpoints', async () => {

@@ -4,8 +4,9 @@ import path from 'node:path';
 import assert from 'node:assert/strict';
 import Ajv2020 from 'ajv/dist/2020.js';
 import addFormats from 'ajv-formats';
+import { after, before } from 'node:test';
 import YAML from 'yaml';
-import { sourceDir } from './server.mjs';
+import { makeDataDir, sourceDir, startServer } from './server.mjs';
 
 export const apiDir = path.join(sourceDir, 'api');
 export const specText = fs.readFileSync(path.join(apiDir, 'openapi.yaml'), 'utf8');
@@ -109,4 +110,61 @@ export function validateStream(message, what) {
   const validate = ajv.getSchema('urn:tauex:schemas:stream.schema.json');
   assert.ok(validate(message), `${what} does not match the stream schema: ` +
                                `${ajv.errorsText(validate.errors)}\n${JSON.stringify(message).slice(0, 2000)}`);
+}
+
+/** POSTs `body` (an object, sent as JSON, or a string, sent as it is) to `url`. */
+export function postJson(url, body, headers = {}) {
+  return fetch(url, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json', ...headers },
+    body: typeof body === 'string' ? body : JSON.stringify(body),
+  });
+}
+
+/** GET /runs/{id}, checked against the spec. */
+export async function getRun(base, id) {
+  return checkResponse('GET', '/runs/{id}', await fetch(`${base}/runs/${id}`));
+}
+
+/** The statuses a run ends in. */
+export const kTerminal = ['succeeded', 'failed', 'canceled', 'interrupted'];
+/** Whether a run (GET /runs/{id} body) has ended. */
+export const ended = (run) => kTerminal.includes(run.status);
+
+/**
+ * Polls `get()` every 50 ms until `done(value)` holds and returns that value; throws naming
+ * `what` after `timeoutMs`.
+ */
+export async function poll(get, done, what, timeoutMs = 90000) {
+  const deadline = Date.now() + timeoutMs;
+  for (;;) {
+    const value = await get();
+    if (done(value)) return value;
+    if (Date.now() > deadline) {
+      throw new Error(`timed out waiting for ${what}: ${JSON.stringify(value).slice(0, 2000)}`);
+    }
+    await new Promise((r) => setTimeout(r, 50));
+  }
+}
+
+/** Polls run `id` (GET /runs/{id}) until `done(run)` holds; returns the run. */
+export function waitForStatus(base, id, done, what, timeoutMs = 90000) {
+  return poll(() => getRun(base, id), done, `run ${id}: ${what}`, timeoutMs);
+}
+
+/**
+ * Starts a real server on a fresh data directory before the tests of the enclosing describe
+ * (then calls `onStart(server)`) and stops it and removes the directory after them.
+ */
+export function useLiveServer(onStart, extraArgs = []) {
+  const dataDir = makeDataDir();
+  let server;
+  before(async () => {
+    server = await startServer(dataDir, extraArgs);
+    onStart(server);
+  });
+  after(async () => {
+    await server?.stop();
+    fs.rmSync(dataDir, { recursive: true, force: true });
+  });
 }

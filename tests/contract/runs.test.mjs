@@ -1,9 +1,11 @@
 // Contract tests with real runs: the engine's exploration on a small scenario, driven through
 // the API of the real `tauex serve`, its stream watched, canceled, and the server killed.
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { checkProblem, checkResponse } from './contract.mjs';
+import {
+  checkProblem, checkResponse, ended, getRun, poll, postJson, useLiveServer, waitForStatus,
+} from './contract.mjs';
 import { makeDataDir, startServer } from './server.mjs';
 import { Viewer, voxelMap } from './stream.mjs';
 
@@ -11,14 +13,6 @@ import { Viewer, voxelMap } from './stream.mjs';
 const kSmall = { K: 20, max_iterations: 3, resolution: 0.08, gain_stride: 6 };
 // The same, with iterations enough to be still running when a test interrupts it.
 const kLong = { ...kSmall, max_iterations: 100000 };
-
-function postJson(url, body) {
-  return fetch(url, {
-    method: 'POST',
-    headers: { 'content-type': 'application/json' },
-    body: JSON.stringify(body),
-  });
-}
 
 function streamUrl(base, id) {
   return `${base.replace(/^http/, 'ws')}/runs/${id}/stream`;
@@ -35,34 +29,11 @@ async function createRun(base, params, seed = 1) {
   return run;
 }
 
-async function getRun(base, id) {
-  return checkResponse('GET', '/runs/{id}', await fetch(`${base}/runs/${id}`));
-}
-
-/** Polls a run until `done(run)` holds (bounded in time). */
-async function waitForRun(base, id, done, what, timeoutMs = 90000) {
-  const deadline = Date.now() + timeoutMs;
-  for (;;) {
-    const run = await getRun(base, id);
-    if (done(run)) return run;
-    if (Date.now() > deadline) throw new Error(`run ${id}: timed out waiting for ${what}: ${JSON.stringify(run)}`);
-    await new Promise((r) => setTimeout(r, 50));
-  }
-}
-
-const kTerminal = ['succeeded', 'failed', 'canceled', 'interrupted'];
-const ended = (run) => kTerminal.includes(run.status);
-
 /** Waits until a run is running and has recorded at least one trace sample. */
 async function waitUntilExploring(base, id) {
-  await waitForRun(base, id, (r) => r.status === 'running', 'running');
-  const deadline = Date.now() + 60000;
-  for (;;) {
-    const trace = await (await fetch(`${base}/runs/${id}/trace`)).json();
-    if (trace.samples.length > 0) return trace;
-    assert.ok(Date.now() < deadline, 'the run records a trace sample');
-    await new Promise((r) => setTimeout(r, 50));
-  }
+  await waitForStatus(base, id, (r) => r.status === 'running', 'running');
+  return poll(async () => (await fetch(`${base}/runs/${id}/trace`)).json(),
+              (trace) => trace.samples.length > 0, `run ${id}: a trace sample`, 60000);
 }
 
 async function download(base, id) {
@@ -76,24 +47,16 @@ async function download(base, id) {
 }
 
 describe('a real run', () => {
-  let server;
   let base;
-  const dataDir = makeDataDir();
-
-  before(async () => {
-    server = await startServer(dataDir);
+  useLiveServer((server) => {
     base = server.base;
-  });
-  after(async () => {
-    await server?.stop();
-    fs.rmSync(dataDir, { recursive: true, force: true });
   });
 
   test('goes queued → running → succeeded; its trace, trajectory and map download', async () => {
     const run = await createRun(base, kSmall);
     const viewer = new Viewer(streamUrl(base, run.id));
     await viewer.opened;
-    const done = await waitForRun(base, run.id, ended, 'the end');
+    const done = await waitForStatus(base, run.id, ended, 'the end');
     assert.equal(done.status, 'succeeded', JSON.stringify(done));
     assert.equal(done.progress, 1);
     assert.ok(done.started_at && done.finished_at);
@@ -196,7 +159,7 @@ describe('a real run', () => {
     const cancelRes = await fetch(`${base}/runs/${run.id}/cancel`, { method: 'POST' });
     await checkResponse('POST', '/runs/{id}/cancel', cancelRes);
     assert.equal(cancelRes.status, 202);
-    const done = await waitForRun(base, run.id, ended, 'the cancel', 30000);
+    const done = await waitForStatus(base, run.id, ended, 'the cancel', 30000);
     assert.equal(done.status, 'canceled');
     assert.equal(done.stop_reason, 'canceled');
     const traceAfter = (await (await fetch(`${base}/runs/${run.id}/trace`)).json()).samples.length;
@@ -225,7 +188,7 @@ describe('runs survive the server', () => {
     let server = await startServer(dataDir);
     try {
       const finished = await createRun(server.base, kSmall, 3);
-      const done = await waitForRun(server.base, finished.id, ended, 'the end');
+      const done = await waitForStatus(server.base, finished.id, ended, 'the end');
       assert.equal(done.status, 'succeeded');
       const files = await download(server.base, finished.id);
       const running = await createRun(server.base, kLong, 4);
