@@ -1,7 +1,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -9,6 +11,7 @@
 
 #include "tauex/core/events.hpp"
 #include "tauex/core/types.hpp"
+#include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/io/catalog.hpp"
@@ -44,6 +47,24 @@ inline geometry::Scene tinyRoomScene(const io::Catalog& catalog) {
   crate.X_WO = poseFromXyzRpy(Vec3(0.8, 0.15, 1.1), Vec3::Zero());
   s.obstacles = {crate};
   return s;
+}
+
+/// An exploration of `scene` by arm6 with `algorithm` (an exploration algorithm) at its default
+/// parameters, seed `seed`, one thread; tests set what they vary on top.
+inline exploration::ExplorationSetup explorationSetup(const io::Catalog& catalog,
+                                                      std::shared_ptr<const geometry::Scene> scene,
+                                                      const std::string& algorithm,
+                                                      std::uint64_t seed) {
+  exploration::ExplorationSetup st;
+  st.robot = catalog.robot("arm6");
+  st.scene = std::move(scene);
+  st.request.scene = st.scene->id;
+  st.request.algorithm = algorithm;
+  st.request.params = ParamSet(
+      findAlgorithm(exploration::explorationAlgorithms(), algorithm, "exploration").params);
+  st.request.seed = seed;
+  st.threads = 1;
+  return st;
 }
 
 /// Expects the volumes of every scan of a run to add up to the workspace volume [m³] and the

@@ -53,13 +53,7 @@ class BaselineTest : public ::testing::TestWithParam<std::string> {
 
   // Small sample counts so that each run ends in seconds.
   ExplorationSetup setup(const std::string& algorithm) const {
-    ExplorationSetup st;
-    st.robot = catalog_.robot("arm6");
-    st.scene = tinyScene();
-    st.request.scene = st.scene->id;
-    st.request.algorithm = algorithm;
-    st.request.params =
-        ParamSet(findAlgorithm(explorationAlgorithms(), algorithm, "exploration").params);
+    ExplorationSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 5);
     st.request.params.setNumber("max_iterations", 60);
     st.request.params.setNumber("min_gain", 0.02);
     st.request.params.setNumber("plan_iterations", 600);
@@ -70,8 +64,6 @@ class BaselineTest : public ::testing::TestWithParam<std::string> {
       st.request.params.setNumber("min_entropy", 0.02);
     }
     if (algorithm == "set") st.request.params.setNumber("K", 150);
-    st.request.seed = 5;
-    st.threads = 1;
     return st;
   }
 };

@@ -26,18 +26,10 @@ class ExplorerTest : public ::testing::Test {
 
   ExplorationSetup setup(std::shared_ptr<const geometry::Scene> scene,
                          const std::string& algorithm = "exp_tau_rrt_star") const {
-    ExplorationSetup st;
-    st.robot = catalog_.robot("arm6");
-    st.scene = std::move(scene);
-    st.request.scene = st.scene->id;
-    st.request.algorithm = algorithm;
-    st.request.params =
-        ParamSet(findAlgorithm(explorationAlgorithms(), algorithm, "exploration").params);
+    ExplorationSetup st = testing::explorationSetup(catalog_, std::move(scene), algorithm, 3);
     st.request.params.setNumber("K", 150);
     st.request.params.setNumber("max_iterations", 60);
     st.request.params.setNumber("min_gain", 0.02);
-    st.request.seed = 3;
-    st.threads = 1;
     return st;
   }
 };

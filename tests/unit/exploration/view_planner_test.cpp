@@ -34,16 +34,10 @@ class ViewPlannerTest : public ::testing::Test {
   }
 
   ExplorationSetup setup(int threads, const std::string& algorithm = "exp_tau_rrt_star") const {
-    ExplorationSetup st;
-    st.robot = robot_;
-    st.scene = tinyScene();
-    st.request.scene = st.scene->id;
-    st.request.algorithm = algorithm;
-    st.request.params = defaults(algorithm);
+    ExplorationSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 11);
     st.request.params.setNumber("K", 200);
     st.request.params.setNumber("max_iterations", 3);
     st.request.params.setNumber("min_gain", 0.02);
-    st.request.seed = 11;
     st.threads = threads;
     return st;
   }
