@@ -64,18 +64,8 @@ TEST_F(CovExplorerTest, ExecutesTheWholeCoveragePathAndExplores) {
   EXPECT_LE(r.tree_covered_cells, r.coverable_cells);
 
   // Volumes add up; explored volume, energy and time never decrease.
-  const double workspace = cov.map().workspaceVolume();
+  const double explored = testing::expectMonotoneScans(rec, cov.map().workspaceVolume());
   const auto scans = rec.all<ScanApplied>();
-  double explored = 0, energy = 0, t = 0;
-  for (const auto& s : scans) {
-    EXPECT_NEAR(s.volumes.unknown + s.volumes.free + s.volumes.occupied, workspace, 1e-9);
-    EXPECT_GE(s.volumes.explored, explored - 1e-12);
-    EXPECT_GE(s.energy, energy - 1e-12);
-    EXPECT_GE(s.t, t - 1e-12);
-    explored = s.volumes.explored;
-    energy = s.energy;
-    t = s.t;
-  }
   // One sensing at the start and one per path vertex after the first.
   EXPECT_EQ(scans.size(), plan->path.size());
   EXPECT_DOUBLE_EQ(scans.back().predicted_gain, plan->predicted_gain);
