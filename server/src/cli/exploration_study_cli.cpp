@@ -1,25 +1,20 @@
 #include "cli/exploration_study_cli.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/args.hpp"
 #include "cli/output.hpp"
 
+#include "jobs/experiment_study.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/experiments/exploration_study.hpp"
 #include "tauex/io/catalog.hpp"
-#include "tauex/io/json_reader.hpp"
 
 namespace tauex::cli {
 
@@ -64,12 +59,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kEnergyUnitBasis =
-    "one energy unit = energy_unit N²·m²·s of true energy (∫τᵀτ dt of the simulated "
-    "execution); the default 320 puts the dissertation's 30 units of Fig. 5.8, where its E1 "
-    "volume has converged, at our measured E1 natural stop (EXP-τ-RRT*, seed 1, all defaults: "
-    "9602 N²·m²·s ≈ 30 × 320)";
-
 std::vector<std::string> splitNames(const std::string& text, const std::string& where) {
   std::vector<std::string> names;
   std::string item;
@@ -80,144 +69,6 @@ std::vector<std::string> splitNames(const std::string& text, const std::string& 
   }
   TAUEX_CHECK(!names.empty(), ErrorCode::kInvalidArgument, where, "needs at least one name");
   return names;
-}
-
-nlohmann::json definitionToJson(const experiments::ExplorationStudyDefinition& d) {
-  nlohmann::json params = nlohmann::json::object();
-  for (const auto& [name, value] : d.params) params[name] = value;
-  return {{"algorithms", d.algorithms}, {"scenes", d.scenes},           {"seeds", d.seeds},
-          {"budgets", d.budgets},       {"energy_unit", d.energy_unit}, {"params", params}};
-}
-
-experiments::ExplorationStudyDefinition definitionFromJson(const nlohmann::json& j,
-                                                           const std::string& file) {
-  experiments::ExplorationStudyDefinition d;
-  try {
-    d.algorithms = j.at("algorithms").get<std::vector<std::string>>();
-    d.scenes = j.at("scenes").get<std::vector<std::string>>();
-    d.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
-    d.budgets = j.at("budgets").get<std::vector<double>>();
-    d.energy_unit = j.at("energy_unit").get<double>();
-    for (const auto& [name, value] : j.at("params").items()) {
-      d.params.emplace_back(name, value.get<double>());
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorCode::kParseError, file, std::string("not a study definition: ") + e.what());
-  }
-  return d;
-}
-
-void writeTextAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, tmp.string(), "cannot write");
-    out << text;
-    out.flush();
-    TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, tmp.string(), "write failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  TAUEX_CHECK(!ec, ErrorCode::kIoError, path.string(), "cannot rename into place: " + ec.message());
-}
-
-experiments::ExplorationStudyDefinition readManifest(const fs::path& dir) {
-  const fs::path file = dir / "study.json";
-  TAUEX_CHECK(fs::exists(file), ErrorCode::kInvalidArgument, dir.string(),
-              "has no study.json: not a study directory");
-  const nlohmann::json j = io::readJsonFile(file.string());
-  TAUEX_CHECK(j.is_object() && j.contains("definition"), ErrorCode::kParseError, file.string(),
-              "not a study manifest (no \"definition\")");
-  return definitionFromJson(j.at("definition"), file.string());
-}
-
-// DIR/study.json records the study a directory belongs to; a directory of another study is
-// refused rather than mixed.
-void claimDirectory(const fs::path& dir, const experiments::ExplorationStudyDefinition& d) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  TAUEX_CHECK(!ec, ErrorCode::kIoError, dir.string(), "cannot create directory: " + ec.message());
-  if (fs::exists(dir / "study.json")) {
-    TAUEX_CHECK(readManifest(dir) == d, ErrorCode::kInvalidArgument, dir.string(),
-                "holds a different study (see its study.json); use another directory");
-    return;
-  }
-  writeTextAtomically(
-      dir / "study.json",
-      nlohmann::json({{"experiment", "exploration"}, {"definition", definitionToJson(d)}}).dump(2) +
-          "\n");
-}
-
-nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json resultsJson(const experiments::StudyResults& r) {
-  const auto& d = r.definition;
-  nlohmann::json curves = nlohmann::json::array();
-  for (const auto& c : r.curves) {
-    nlohmann::json points = nlohmann::json::array();
-    for (const auto& p : c.points) {
-      points.push_back({{"budget", p.budget},
-                        {"energy", p.energy},
-                        {"mean", number(p.volume.mean)},
-                        {"std", number(p.volume.std)},
-                        {"ci95", number(p.volume.ci95)},
-                        {"n", p.volume.n}});
-    }
-    curves.push_back({{"algorithm", c.algorithm},
-                      {"scene", c.scene},
-                      {"stop_reasons", c.stop_reasons},
-                      {"points", points}});
-  }
-  nlohmann::json thresholds = nlohmann::json::array();
-  for (const auto& t : r.thresholds) {
-    thresholds.push_back({{"algorithm", t.algorithm},
-                          {"scene", t.scene},
-                          {"fraction", t.fraction},
-                          {"reached", t.reached},
-                          {"energy", t.reached ? number(t.energy) : nlohmann::json(nullptr)},
-                          {"budget", t.reached ? number(t.budget) : nlohmann::json(nullptr)}});
-  }
-  nlohmann::json figures = nlohmann::json::array();
-  for (const auto& f : experiments::studyFigures(d)) {
-    figures.push_back({{"name", f.name},
-                       {"reproduces", f.title},
-                       {"scene", f.scene},
-                       {"algorithms", f.algorithms},
-                       {"max_budget", f.max_budget},
-                       {"files", {f.name + ".svg", f.name + ".csv"}}});
-  }
-  nlohmann::json runs = nlohmann::json::array();
-  for (const auto& t : r.runs) {
-    runs.push_back({{"algorithm", t.key.algorithm},
-                    {"scene", t.key.scene},
-                    {"seed", t.key.seed},
-                    {"stop_reason", t.stop_reason},
-                    {"steps", t.steps},
-                    {"energy", t.energy},
-                    {"time_s", t.time_s},
-                    {"explored", t.explored}});
-  }
-  return {
-      {"experiment", "exploration"},
-      {"definition", definitionToJson(d)},
-      {"energy_unit", {{"value", d.energy_unit}, {"unit", "N²·m²·s"}, {"basis", kEnergyUnitBasis}}},
-      {"volume_at_budget",
-       "explored volume [m³] of the last sensing whose true energy was at most J_max (the "
-       "sensing where a run stopped at its own budget counts at that budget); each run goes "
-       "once to the largest J_max"},
-      {"confidence_interval", "95 % of the mean, Student t with n - 1 degrees of freedom"},
-      {"threshold_reference",
-       "per scene, the largest mean explored volume any algorithm reached at the largest "
-       "J_max; energy = smallest energy at which an algorithm's mean volume reaches the "
-       "fraction of it"},
-      {"reference_volume", r.reference_volume},
-      {"curves", curves},
-      {"thresholds", thresholds},
-      {"figures", figures},
-      {"runs", runs},
-      {"timing", {{"run_wall_time_s", r.run_wall_time_s}}}};
 }
 
 // The volume at the largest budget of the grid not above `units`.
@@ -267,8 +118,7 @@ void printResults(const experiments::StudyResults& r) {
 }
 
 void writeOutputs(const fs::path& dir, const experiments::StudyResults& r) {
-  experiments::writeStudyTables(r, dir.string());
-  writeTextAtomically(dir / "results.json", resultsJson(r).dump(2) + "\n");
+  server::writeStudyResults(dir.string(), r);
   printResults(r);
   std::cout << "wrote " << (dir / "results.json").string()
             << ", curves.csv, thresholds.csv, runs.csv and a CSV and SVG per figure\n";
@@ -335,7 +185,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   };
 
   const fs::path dir(*out);
-  claimDirectory(dir, d);
+  server::claimStudyDirectory(dir.string(), d);
   const long shard_runs = static_cast<long>(experiments::shardRuns(d, shard).size());
   std::cerr << "exploration study: " << d.algorithms.size() << " algorithms x " << d.scenes.size()
             << " scenes x " << d.seeds.size() << " seeds = " << experiments::studyRuns(d).size()
@@ -372,12 +222,12 @@ int runStudyMergeCommand(const std::vector<std::string>& argv) {
               "expected OUT and at least one shard directory: tauex experiment merge OUT DIR...");
   const fs::path out(pos[1]);
   std::vector<std::string> shards(pos.begin() + 2, pos.end());
-  const experiments::ExplorationStudyDefinition d = readManifest(shards.front());
+  const experiments::ExplorationStudyDefinition d = server::readStudyManifest(shards.front());
   for (const auto& s : shards) {
-    TAUEX_CHECK(readManifest(s) == d, ErrorCode::kInvalidArgument, s,
+    TAUEX_CHECK(server::readStudyManifest(s) == d, ErrorCode::kInvalidArgument, s,
                 "holds a different study than " + shards.front() + " (compare their study.json)");
   }
-  claimDirectory(out, d);
+  server::claimStudyDirectory(out.string(), d);
   const long present = experiments::mergeRunFiles(d, shards, out.string());
   std::cout << "merged " << shards.size() << " directories: " << present << " of "
             << experiments::studyRuns(d).size() << " runs in " << out.string() << "\n";

@@ -49,6 +49,16 @@ experiments::ExplorationStudyDefinition studyDefinitionFromJson(const nlohmann::
   return d;
 }
 
+experiments::ExplorationStudyDefinition readStudyManifest(const std::string& dir) {
+  const std::string manifest = (fs::path(dir) / "study.json").string();
+  TAUEX_CHECK(fs::exists(manifest), ErrorCode::kInvalidArgument, dir,
+              "has no study.json: not a study directory");
+  const nlohmann::json j = io::readJsonFile(manifest);
+  TAUEX_CHECK(j.is_object() && j.contains("definition"), ErrorCode::kParseError, manifest,
+              "not a study manifest (no \"definition\")");
+  return studyDefinitionFromJson(j.at("definition"), manifest);
+}
+
 void claimStudyDirectory(const std::string& dir,
                          const experiments::ExplorationStudyDefinition& definition) {
   std::error_code ec;
@@ -56,11 +66,7 @@ void claimStudyDirectory(const std::string& dir,
   TAUEX_CHECK(!ec, ErrorCode::kIoError, dir, "cannot create directory: " + ec.message());
   const std::string manifest = (fs::path(dir) / "study.json").string();
   if (fs::exists(manifest)) {
-    const nlohmann::json j = io::readJsonFile(manifest);
-    TAUEX_CHECK(j.is_object() && j.contains("definition"), ErrorCode::kParseError, manifest,
-                "not a study manifest (no \"definition\")");
-    TAUEX_CHECK(studyDefinitionFromJson(j.at("definition"), manifest) == definition,
-                ErrorCode::kInvalidArgument, dir,
+    TAUEX_CHECK(readStudyManifest(dir) == definition, ErrorCode::kInvalidArgument, dir,
                 "holds a different study (see its study.json); use another directory");
     return;
   }

@@ -6,6 +6,11 @@
 
 #include "tauex/experiments/exploration_study.hpp"
 
+// The one reader and writer of exploration study directories (study.json, results.json and
+// the tables and figures) for both `tauex experiment exploration|merge` and the server's
+// experiments resource, so the two write the same files. It depends on the engine only (no
+// server state), which is why the command line may use it.
+
 namespace tauex::server {
 
 /// The definition as study.json and results.json record it: {algorithms, scenes, seeds,
@@ -17,6 +22,11 @@ nlohmann::json studyDefinitionJson(const experiments::ExplorationStudyDefinition
 /// \throws tauex::Error parse_error naming `where` if the document is not one.
 experiments::ExplorationStudyDefinition studyDefinitionFromJson(const nlohmann::json& j,
                                                                 const std::string& where);
+
+/// The definition recorded in DIR/study.json.
+/// \throws tauex::Error invalid_argument if DIR has no study.json; parse_error if it is not a
+///         study manifest.
+experiments::ExplorationStudyDefinition readStudyManifest(const std::string& dir);
 
 /// Makes DIR a directory of this study: creates it and writes DIR/study.json, or checks that
 /// the study.json already there records the same definition.

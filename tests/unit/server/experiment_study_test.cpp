@@ -45,10 +45,20 @@ TEST(ExperimentStudy, ADirectoryBelongsToOneStudy) {
   const nlohmann::json manifest = io::readJsonFile(dir + "/study.json");
   EXPECT_EQ(manifest.at("experiment"), "exploration");
   EXPECT_EQ(studyDefinitionFromJson(manifest.at("definition"), "study.json"), d);
+  EXPECT_EQ(readStudyManifest(dir), d);
   EXPECT_NO_THROW(claimStudyDirectory(dir, d));  // the same study resumes
   auto other = d;
   other.budgets.push_back(2.0);
   TAUEX_EXPECT_ERROR(claimStudyDirectory(dir, other), ErrorCode::kInvalidArgument, dir);
+  // A directory without a manifest is not a study directory; a manifest without a definition
+  // is not a manifest.
+  TAUEX_EXPECT_ERROR(readStudyManifest(tmp.path().string()), ErrorCode::kInvalidArgument,
+                     tmp.path().string());
+  const std::string bad = (tmp.path() / "bad").string();
+  std::filesystem::create_directories(bad);
+  io::writeTextFile(bad + "/study.json", R"({"experiment": "exploration"})");
+  TAUEX_EXPECT_ERROR(readStudyManifest(bad), ErrorCode::kParseError, "study.json");
+  TAUEX_EXPECT_ERROR(claimStudyDirectory(bad, d), ErrorCode::kParseError, "study.json");
 }
 
 }  // namespace
