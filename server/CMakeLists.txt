@@ -9,6 +9,7 @@ add_library(tauex_server STATIC
   src/stream/stream_encoder.cpp
   src/stream/run_hub.cpp
   src/storage/store.cpp
+  src/jobs/cpu_affinity.cpp
   src/jobs/job_pool.cpp
   src/jobs/run_executor.cpp
   src/jobs/exploration_executor.cpp

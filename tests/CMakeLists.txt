@@ -121,7 +121,7 @@ tauex_add_unit_test(server_test
           unit/server/static_files_test.cpp unit/server/stream_encoder_test.cpp
           unit/server/run_hub_test.cpp unit/server/store_test.cpp
           unit/server/http_server_test.cpp unit/server/motion_plan_test.cpp
-          unit/server/plan_request_test.cpp
+          unit/server/plan_request_test.cpp unit/server/cpu_affinity_test.cpp
   LIBS tauex_server)
 
 tauex_add_unit_test(server_experiments_test

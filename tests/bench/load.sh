@@ -11,8 +11,14 @@
 #    against GET /api/v1/runs/{id} for WRK_SECONDS (tests/bench/load_wrk.lua).
 # 3. The run's own speed (steps per wall second) against the baseline.
 #
+# CPU placement (PIN=1, the default, on a machine with at least 2 CPUs this process may use):
+# the server gets `--run-cpus FIRST --io-cpus REST`, so its runs have the first CPU and its
+# I/O and request threads the others; the load generators (wrk, the viewers) run on REST too,
+# as clients elsewhere would not take the run's CPU; the CLI baseline runs on FIRST, so both
+# runs have the same CPU. PIN=0: no placement, everything shares every CPU.
+#
 # Environment: VIEWERS (20), CONNECTIONS (64), WRK_THREADS (2), WRK_SECONDS (20),
-# RUN_TIMEOUT_S (600), SKIP_CLI=1 to skip the baseline, SCENARIO (a run request; default: E1,
+# RUN_TIMEOUT_S (600), PIN (1), SKIP_CLI=1 to skip the baseline, SCENARIO (a run request; default: E1,
 # exp_tau_rrt_star, seed 1, everything else default).
 # Reach (issue 7): p99 <= 10 ms, no viewer lags more than 250 ms, run speed within 10 % of the
 # CLI's.
@@ -26,6 +32,7 @@ connections=${CONNECTIONS:-64}
 wrk_threads=${WRK_THREADS:-2}
 wrk_seconds=${WRK_SECONDS:-20}
 run_timeout=${RUN_TIMEOUT_S:-600}
+pin=${PIN:-1}
 
 die() { echo "load.sh: $*" >&2; exit 1; }
 [ -x "$tauex" ] || die "no tauex binary at $tauex (build it: cmake --build build/server-release --target tauex)"
@@ -45,6 +52,20 @@ cleanup() {
 }
 trap cleanup EXIT
 
+# CPU placement: the first allowed CPU for runs, the rest for I/O and the load generators.
+run_cpus="" io_cpus=""
+on_run_cpus=() on_io_cpus=() serve_cpus=()
+if [ "$pin" = 1 ] && command -v taskset >/dev/null; then
+  mapfile -t cpus < <(python3 -c "import os; print('\n'.join(map(str, sorted(os.sched_getaffinity(0)))))")
+  if [ "${#cpus[@]}" -ge 2 ]; then
+    run_cpus=${cpus[0]}
+    io_cpus=$(IFS=,; echo "${cpus[*]:1}")
+    on_run_cpus=(taskset -c "$run_cpus")
+    on_io_cpus=(taskset -c "$io_cpus")
+    serve_cpus=(--run-cpus "$run_cpus" --io-cpus "$io_cpus")
+  fi
+fi
+
 scenario=${SCENARIO:-'{"kind": "exploration", "scene": "E1", "algorithm": "exp_tau_rrt_star", "seed": 1}'}
 json_field() { node -e "const j=JSON.parse(require('fs').readFileSync(0,'utf8'));const v=$1;process.stdout.write(v===undefined||v===null?'':String(v))"; }
 
@@ -53,14 +74,14 @@ cli_json=null
 if [ "${SKIP_CLI:-0}" != 1 ]; then
   echo "$scenario" > "$tmp/e1.json"
   echo "load.sh: baseline: tauex run e1.json --threads 1" >&2
-  timeout "$run_timeout" "$tauex" run "$tmp/e1.json" --out "$tmp/cli" --threads 1 --quiet >/dev/null
+  timeout "$run_timeout" "${on_run_cpus[@]}" "$tauex" run "$tmp/e1.json" --out "$tmp/cli" --threads 1 --quiet >/dev/null
   cli_json=$(node -e "const s=JSON.parse(require('fs').readFileSync('$tmp/cli/summary.json','utf8'));
     console.log(JSON.stringify({stop_reason: s.stop_reason, steps: s.steps, energy: s.energy,
       wall_time_s: s.wall_time_s, steps_per_s: s.steps / s.wall_time_s}))")
 fi
 
 # 2. The server and the same run through the API.
-"$tauex" serve --port 0 --data-dir "$tmp/data" --max-runs 2 >"$tmp/serve.log" 2>&1 &
+"$tauex" serve --port 0 --data-dir "$tmp/data" --max-runs 2 "${serve_cpus[@]}" >"$tmp/serve.log" 2>&1 &
 server_pid=$!
 port=""
 for _ in $(seq 1 100); do
@@ -78,7 +99,7 @@ run_id=$(echo "$created" | json_field 'j.id')
 [ -n "$run_id" ] || die "POST /runs failed: $created"
 echo "load.sh: run $run_id" >&2
 
-node "$here/load_viewers.mjs" "$base" "$run_id" "$viewers" "$run_timeout" >"$tmp/viewers.json" &
+"${on_io_cpus[@]}" node "$here/load_viewers.mjs" "$base" "$run_id" "$viewers" "$run_timeout" >"$tmp/viewers.json" &
 viewers_pid=$!
 
 status=""
@@ -91,7 +112,7 @@ done
 [ "$status" = running ] || die "run did not start"
 
 echo "load.sh: wrk -t$wrk_threads -c$connections -d${wrk_seconds}s GET /api/v1/runs/$run_id" >&2
-wrk -t"$wrk_threads" -c"$connections" -d"${wrk_seconds}s" --timeout 5s \
+"${on_io_cpus[@]}" wrk -t"$wrk_threads" -c"$connections" -d"${wrk_seconds}s" --timeout 5s \
   -s "$here/load_wrk.lua" "$base/api/v1/runs/$run_id" >"$tmp/wrk.out" 2>&1 ||
   die "wrk failed: $(cat "$tmp/wrk.out")"
 wrk_json=$(grep '^{' "$tmp/wrk.out" | tail -n 1)
@@ -116,6 +137,7 @@ node -e "
 const wrk = $wrk_json, viewers = $(cat "$tmp/viewers.json"), server = $server_json, cli = $cli_json;
 const out = {
   machine: {cores: require('os').cpus().length, load_average_1m: require('os').loadavg()[0]},
+  cpus: {run: '$run_cpus' || 'any', io_and_load_generators: '$io_cpus' || 'any'},
   scenario: $scenario,
   wrk: Object.assign({connections: $connections, threads: $wrk_threads,
                       run_status_after: '$status_after_wrk'}, wrk),

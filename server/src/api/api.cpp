@@ -163,7 +163,7 @@ Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentMa
       runs_(runs),
       experiments_(experiments),
       started_(std::chrono::steady_clock::now()),
-      plan_pool_(std::max<std::size_t>(1, config_.plan_workers)) {
+      plan_pool_(std::max<std::size_t>(1, config_.plan_workers), config_.plan_cpus) {
   addRoutes();
   if (experiments_ != nullptr) addExperimentRoutes(router_, *experiments_);
 }

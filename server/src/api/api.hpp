@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "api/scene_library.hpp"
 #include "http/problem.hpp"
@@ -29,6 +30,7 @@ struct ApiConfig {
   long long max_plan_iterations = 20000;  ///< cap on POST /plans "iterations"
   std::size_t plan_workers = 1;           ///< threads that compute motion plans
   std::size_t max_plans = 4;              ///< plans queued or computing at once (then 429)
+  std::vector<int> plan_cpus;             ///< CPUs of the plan workers (empty: any)
 };
 
 /// The HTTP API and the static client: routes every request, and maps every error to an

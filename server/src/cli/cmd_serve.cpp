@@ -1,11 +1,13 @@
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <thread>
 
 #include "cli/args.hpp"
 
 #include "api/api.hpp"
 #include "api/scene_library.hpp"
+#include "jobs/cpu_affinity.hpp"
 #include "jobs/experiment_manager.hpp"
 #include "jobs/run_manager.hpp"
 #include "net/http_server.hpp"
@@ -25,7 +27,7 @@ constexpr const char* kUsage =
                    [--max-scene-body BYTES] [--max-header BYTES] [--idle-timeout S]
                    [--handshake-timeout S] [--stream-queue N] [--allow-origin ORIGIN]
                    [--max-plan-iterations N] [--max-plans N] [--max-experiment-runs N]
-                   [--max-experiments N]
+                   [--max-experiments N] [--run-cpus LIST] [--io-cpus LIST]
 
 Runs the tauex server: the REST + WebSocket API under /api/v1 (contract: api/openapi.yaml,
 also served at /api/v1/openapi.yaml) and the web client from web/dist at /. Prints the URL
@@ -55,7 +57,33 @@ queued ones run on the next start; experiments queued or running resume on the n
                            422 too_many_experiment_runs (default 2000). Experiments run one at
                            a time on one worker of their own, besides the --max-runs workers
   --max-experiments N      experiments queued or running at once; more get 429 (default 8)
+  --run-cpus LIST          CPUs for runs, plans and experiments, e.g. 0 or 0-2 (default: any)
+  --io-cpus LIST           CPUs for the I/O and request threads, e.g. 3 (default: any). With
+                           both, status polls and streams cannot take CPU time from the runs
 )";
+
+/// The options of `tauex serve` that take a value.
+const std::set<std::string> kValueOptions = {"bind",
+                                             "port",
+                                             "data-dir",
+                                             "token",
+                                             "max-runs",
+                                             "threads",
+                                             "scenes-dir",
+                                             "web-dir",
+                                             "max-body",
+                                             "max-scene-body",
+                                             "max-header",
+                                             "idle-timeout",
+                                             "handshake-timeout",
+                                             "stream-queue",
+                                             "allow-origin",
+                                             "max-plan-iterations",
+                                             "max-plans",
+                                             "max-experiment-runs",
+                                             "max-experiments",
+                                             "run-cpus",
+                                             "io-cpus"};
 
 std::size_t positive(const Args& args, const std::string& name, double fallback, double max) {
   const double v = args.number(name).value_or(fallback);
@@ -66,12 +94,7 @@ std::size_t positive(const Args& args, const std::string& name, double fallback,
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv,
-                  {"bind", "port", "data-dir", "token", "max-runs", "threads", "scenes-dir",
-                   "web-dir", "max-body", "max-scene-body", "max-header", "idle-timeout",
-                   "handshake-timeout", "stream-queue", "allow-origin", "max-plan-iterations",
-                   "max-plans", "max-experiment-runs", "max-experiments"},
-                  {"help"});
+  const Args args(argv, kValueOptions, {"help"});
   if (args.flag("help")) {
     std::cout << kUsage;
     return 0;
@@ -109,13 +132,22 @@ int run(const std::vector<std::string>& argv) {
   experiment_limits.max_runs = positive(args, "max-experiment-runs", 2000, 1e6);
   experiment_limits.max_active = positive(args, "max-experiments", 8, 1024);
 
+  std::vector<int> run_cpus, io_cpus;
+  if (auto list = args.option("run-cpus")) run_cpus = server::parseCpuList(*list, "--run-cpus");
+  if (auto list = args.option("io-cpus")) io_cpus = server::parseCpuList(*list, "--io-cpus");
+  api_config.plan_cpus = run_cpus;
+  // Every thread started from here on (I/O, request handlers, SQLite) inherits the I/O CPUs;
+  // the run, plan and experiment workers restrict themselves to the run CPUs.
+  TAUEX_CHECK(server::pinCurrentThread(io_cpus), ErrorCode::kInvalidArgument, "--io-cpus",
+              "the operating system refused to restrict the server to these CPUs");
+
   server::Store store(args.option("data-dir", server::defaultDataDir()));
   const std::vector<std::string> queued = store.recover();
   const std::vector<std::string> queued_experiments = store.recoverExperiments();
   server::SceneLibrary library(args.option("scenes-dir", io::Catalog::defaultDir()), store);
-  server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs);
+  server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs, run_cpus);
   server::ExperimentManager experiments(store, library, coverage::explorationRunAlgorithms(), {},
-                                        experiment_limits);
+                                        experiment_limits, run_cpus);
   server::Api api(api_config, library, runs, &experiments);
   server::HttpServer http(config, api);
   const std::uint16_t bound = http.start();

@@ -51,13 +51,14 @@ nlohmann::json experimentJson(const ExperimentRecord& e) {
 
 ExperimentManager::ExperimentManager(Store& store, SceneLibrary& library,
                                      std::vector<AlgorithmInfo> algorithms,
-                                     experiments::StudyRunner runner, ExperimentLimits limits)
+                                     experiments::StudyRunner runner, ExperimentLimits limits,
+                                     std::vector<int> cpus)
     : store_(store),
       library_(library),
       algorithms_(std::move(algorithms)),
       runner_(std::move(runner)),
       limits_(limits),
-      pool_(1) {
+      pool_(1, std::move(cpus)) {
   if (!runner_) {
     runner_ = [](const exploration::ExplorationSetup& setup, EventSink& sink,
                  const CancelToken* cancel) {

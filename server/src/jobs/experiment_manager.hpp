@@ -38,8 +38,10 @@ class ExperimentManager {
  public:
   /// \param algorithms the exploration algorithms a study may use (with their parameters).
   /// \param runner runs one study run; empty: the engine's (coverage::makeExplorationRun).
+  /// \param cpus the CPUs of the experiment worker (empty: wherever the OS puts it).
   ExperimentManager(Store& store, SceneLibrary& library, std::vector<AlgorithmInfo> algorithms,
-                    experiments::StudyRunner runner, ExperimentLimits limits);
+                    experiments::StudyRunner runner, ExperimentLimits limits,
+                    std::vector<int> cpus = {});
   ~ExperimentManager();
   ExperimentManager(const ExperimentManager&) = delete;
   ExperimentManager& operator=(const ExperimentManager&) = delete;

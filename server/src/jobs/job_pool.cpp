@@ -1,11 +1,20 @@
 #include "jobs/job_pool.hpp"
 
+#include <iostream>
+
+#include "jobs/cpu_affinity.hpp"
+
 namespace tauex::server {
 
-JobPool::JobPool(std::size_t workers) {
+JobPool::JobPool(std::size_t workers) : JobPool(workers, {}) {}
+
+JobPool::JobPool(std::size_t workers, std::vector<int> cpus) {
   threads_.reserve(workers);
   for (std::size_t i = 0; i < workers; ++i)
-    threads_.emplace_back([this] {
+    threads_.emplace_back([this, cpus] {
+      if (!pinCurrentThread(cpus)) {
+        std::cerr << "tauex serve: could not restrict a worker to its CPUs; it runs anywhere\n";
+      }
       work();
     });
 }

@@ -14,6 +14,8 @@ namespace tauex::server {
 class JobPool {
  public:
   explicit JobPool(std::size_t workers);
+  /// Workers restricted to `cpus` (pinCurrentThread; empty: wherever the OS puts them).
+  JobPool(std::size_t workers, std::vector<int> cpus);
   ~JobPool();
   JobPool(const JobPool&) = delete;
   JobPool& operator=(const JobPool&) = delete;

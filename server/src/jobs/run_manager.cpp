@@ -68,12 +68,12 @@ HttpError runNotFound(const std::string& id) {
 }  // namespace
 
 RunManager::RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
-                       std::size_t max_runs)
+                       std::size_t max_runs, std::vector<int> cpus)
     : store_(store),
       library_(library),
       algorithms_(std::move(algorithms)),
       max_runs_(std::max<std::size_t>(1, max_runs)),
-      pool_(max_runs_) {}
+      pool_(max_runs_, std::move(cpus)) {}
 
 RunManager::~RunManager() {
   shutdown();

@@ -24,8 +24,9 @@ namespace tauex::server {
 class RunManager {
  public:
   /// \param max_runs most runs queued or running at once (also the number of workers).
+  /// \param cpus the CPUs the workers run on (empty: wherever the OS puts them).
   RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
-             std::size_t max_runs);
+             std::size_t max_runs, std::vector<int> cpus = {});
   ~RunManager();
 
   /// Validates a POST /runs body and queues the run.
