@@ -469,6 +469,17 @@ paths:
             application/json:
               schema: {$ref: '#/components/schemas/Experiment'}
         '404': {$ref: '#/components/responses/Problem'}
+    delete:
+      tags: [experiments]
+      operationId: deleteExperiment
+      summary: Delete an experiment that has ended, with its study directory (run files and results).
+      description: |
+        409 `experiment_active` while it is queued or running (cancel it first).
+      responses:
+        '204': {description: Deleted.}
+        '401': {$ref: '#/components/responses/Problem'}
+        '404': {$ref: '#/components/responses/Problem'}
+        '409': {$ref: '#/components/responses/Problem'}
   /experiments/{id}/cancel:
     parameters:
       - {name: id, in: path, required: true, schema: {type: string}}
@@ -542,7 +553,7 @@ components:
   schemas:
     Health:
       type: object
-      required: [status, version, git_revision, build, uptime_s, runs, auth]
+      required: [status, version, git_revision, build, uptime_s, runs, experiments, auth]
       properties:
         status: {const: ok}
         version: {type: string}
@@ -562,6 +573,13 @@ components:
           properties:
             active: {type: integer, minimum: 0}
             max: {type: integer, minimum: 1}
+        experiments:
+          type: object
+          description: experiments queued or running, and how many may be (`--max-experiments`; 0 without the experiments resource)
+          required: [active, max]
+          properties:
+            active: {type: integer, minimum: 0}
+            max: {type: integer, minimum: 0}
         auth: {enum: [none, token]}
     Links:
       type: object

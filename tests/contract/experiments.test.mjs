@@ -181,7 +181,7 @@ describe('experiments on the live server', () => {
     assert.equal(after, before);
   });
 
-  test('results wait for the end; cancel stops a running experiment, which then has none', async () => {
+  test('results wait for the end; cancel stops a running experiment, which then has none; DELETE removes it once ended', async () => {
     // Runs that would go on for a while (to 30 units, no iteration limit).
     const long = await createExperiment(base, {
       ...kTiny, algorithms: ['exp_tau_rrt_star'], budgets: [0, 30], params: { ...kSmall, max_iterations: 100000 },
@@ -190,6 +190,8 @@ describe('experiments on the live server', () => {
     const early = await checkProblem('GET', '/experiments/{id}/results',
                                      await fetch(`${base}/experiments/${long.id}/results`), 409, 'experiment_not_finished');
     assert.match(early.detail, /running/);
+    const del = () => fetch(`${base}/experiments/${long.id}`, { method: 'DELETE' });
+    await checkProblem('DELETE', '/experiments/{id}', await del(), 409, 'experiment_active');
     const res = await fetch(`${base}/experiments/${long.id}/cancel`, { method: 'POST' });
     await checkResponse('POST', '/experiments/{id}/cancel', res);
     assert.equal(res.status, 202);
@@ -198,6 +200,18 @@ describe('experiments on the live server', () => {
     assert.ok(done.progress.done < done.progress.total);
     await checkProblem('GET', '/experiments/{id}/results', await fetch(`${base}/experiments/${long.id}/results`),
                        409, 'experiment_has_no_results');
+
+    // Ended: DELETE removes its record and its directory (the runs it had finished).
+    const studyDir = path.join(dataDir, 'experiments', long.id);
+    assert.ok(fs.existsSync(path.join(studyDir, 'study.json')));
+    const gone = await del();
+    assert.equal(gone.status, 204);
+    await checkResponse('DELETE', '/experiments/{id}', gone);
+    assert.ok(!fs.existsSync(studyDir));
+    await checkProblem('GET', '/experiments/{id}', await fetch(`${base}/experiments/${long.id}`), 404, 'experiment_not_found');
+    await checkProblem('DELETE', '/experiments/{id}', await del(), 404, 'experiment_not_found');
+    const list = (await (await fetch(`${base}/experiments?limit=100`)).json()).experiments;
+    assert.ok(!list.some((e) => e.id === long.id));
   });
 });
 

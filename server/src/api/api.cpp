@@ -379,6 +379,7 @@ void Api::addRoutes() {
                            {"sqlite", sqlite3_libversion()}}},
                          {"uptime_s", uptime},
                          {"runs", {{"active", runs_.activeRuns()}, {"max", runs_.maxRuns()}}},
+                         {"experiments", experimentsHealth(experiments_)},
                          {"auth", tokenRequired() ? "token" : "none"}});
   });
 

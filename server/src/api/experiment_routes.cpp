@@ -58,6 +58,11 @@ std::string readFile(const std::string& path, const std::string& missing) {
 
 }  // namespace
 
+nlohmann::json experimentsHealth(const ExperimentManager* experiments) {
+  if (experiments == nullptr) return {{"active", 0}, {"max", 0}};
+  return {{"active", experiments->activeExperiments()}, {"max", experiments->limits().max_active}};
+}
+
 void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
   using V = http::verb;
   const std::string base = "/api/v1/experiments";
@@ -97,6 +102,11 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
 
   router.add(V::get, base + "/{id}", [&experiments](const RequestContext& ctx) {
     return jsonReply(http::status::ok, experimentJson(experiments.get(ctx.param("id"))));
+  });
+
+  router.add(V::delete_, base + "/{id}", [&experiments](const RequestContext& ctx) {
+    experiments.remove(ctx.param("id"));
+    return HttpResponse{http::status::no_content, 11};
   });
 
   router.add(V::post, base + "/{id}/cancel", [&experiments](const RequestContext& ctx) {

@@ -6,10 +6,15 @@
 namespace tauex::server {
 
 /// Adds the experiments resource under /api/v1: POST /experiments (202 + Location), GET
-/// /experiments (newest first, paged like /runs), GET /experiments/{id}, POST
+/// /experiments (newest first, paged like /runs), GET /experiments/{id}, DELETE
+/// /experiments/{id} (204; one that has ended, with its directory), POST
 /// /experiments/{id}/cancel, GET /experiments/{id}/results (results.json as JSON, or curves.csv
 /// with `Accept: text/csv` or ?format=csv) and GET /experiments/{id}/results/figures/{name}.svg.
 /// Token checks and the error mapping are the Api's, as for every route.
 void addExperimentRoutes(Router& router, ExperimentManager& experiments);
+
+/// The experiments part of GET /health: {active: experiments queued or running, max: how many
+/// may be (--max-experiments)}; both 0 when the server has no experiments resource (nullptr).
+nlohmann::json experimentsHealth(const ExperimentManager* experiments);
 
 }  // namespace tauex::server

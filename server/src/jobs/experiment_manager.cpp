@@ -226,6 +226,17 @@ ExperimentRecord ExperimentManager::cancel(const std::string& id) {
   return e;
 }
 
+void ExperimentManager::remove(const std::string& id) {
+  // Under the lock, so that no cancel() of a queued experiment writes its record meanwhile.
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ExperimentRecord e = get(id);
+  if (!isTerminalStatus(e.status)) {
+    throw HttpError(409, "experiment_active",
+                    "experiment '" + id + "' is " + e.status + "; cancel it before deleting it");
+  }
+  store_.deleteExperiment(id);
+}
+
 std::string ExperimentManager::resultsDir(const std::string& id) const {
   const ExperimentRecord e = get(id);
   if (!isTerminalStatus(e.status)) {

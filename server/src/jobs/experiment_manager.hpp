@@ -62,6 +62,11 @@ class ExperimentManager {
   /// its next step); the runs it finished stay in its directory.
   /// \throws HttpError 404 experiment_not_found, 409 experiment_finished.
   ExperimentRecord cancel(const std::string& id);
+  /// Deletes an experiment that has ended (succeeded, failed, canceled, interrupted): its record
+  /// and its study directory with every run file and result.
+  /// \throws HttpError 404 experiment_not_found, 409 experiment_active (queued or running:
+  ///         cancel it first).
+  void remove(const std::string& id);
   /// The directory holding the results of a succeeded experiment.
   /// \throws HttpError 404 experiment_not_found, 409 experiment_not_finished (queued or
   ///         running), 409 experiment_has_no_results (failed, canceled, interrupted).

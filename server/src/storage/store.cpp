@@ -439,6 +439,15 @@ std::vector<std::string> Store::recoverExperiments() {
   return queued;
 }
 
+void Store::deleteExperiment(const std::string& id) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Statement(db_, "DELETE FROM experiments WHERE id=?").bind(1, id).step();
+  }
+  std::error_code ec;
+  fs::remove_all(fs::path(data_dir_) / "experiments" / id, ec);
+}
+
 std::string Store::experimentDir(const std::string& experiment_id) const {
   const fs::path dir = fs::path(data_dir_) / "experiments" / experiment_id;
   std::error_code ec;

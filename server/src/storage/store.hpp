@@ -118,6 +118,8 @@ class Store {
   /// Recovery after a restart: experiments left `running` are queued again (their study
   /// directories hold the runs they finished). \return the ids of the queued ones, oldest first.
   std::vector<std::string> recoverExperiments();
+  /// Deletes an experiment's record and its study directory (DATA_DIR/experiments/ID).
+  void deleteExperiment(const std::string& id);
   /// DATA_DIR/experiments/ID: the study directory of an experiment, created on demand.
   std::string experimentDir(const std::string& experiment_id) const;
 

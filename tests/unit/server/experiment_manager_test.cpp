@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -126,6 +127,65 @@ TEST_F(ExperimentManagerTest, ACanceledQueuedExperimentNeverRuns) {
   } catch (const HttpError& e) {
     EXPECT_EQ(e.problem().code, "experiment_has_no_results");
   }
+}
+
+std::string problemCode(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const HttpError& e) {
+    return std::to_string(e.problem().status) + " " + e.problem().code;
+  }
+  return "no error";
+}
+
+TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
+  // The worker runs a first experiment whose runs wait for a gate; a second one is queued.
+  std::atomic<bool> open{false};
+  experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
+                                        const CancelToken* cancel) {
+    while (!open) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+  };
+  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), runner, {});
+  const ExperimentRecord first = m.create(kTiny);
+  const ExperimentRecord second = m.create(kTiny);
+  // Queued or running: 409, and nothing is deleted.
+  EXPECT_EQ(problemCode([&] {
+              m.remove(first.id);
+            }),
+            "409 experiment_active");
+  EXPECT_EQ(problemCode([&] {
+              m.remove(second.id);
+            }),
+            "409 experiment_active");
+  EXPECT_EQ(problemCode([&] {
+              m.remove("nope");
+            }),
+            "404 experiment_not_found");
+  EXPECT_TRUE(store_.experiment(first.id).has_value());
+  // Canceled while queued: deleted at once, and the worker that comes to it later skips it.
+  m.cancel(second.id);
+  m.remove(second.id);
+  EXPECT_EQ(problemCode([&] {
+              m.get(second.id);
+            }),
+            "404 experiment_not_found");
+  open = true;
+  ASSERT_EQ(waitUntilEnded(m, first.id).status, "succeeded");
+  const fs::path dir = fs::path(dir_.str()) / "experiments";
+  ASSERT_TRUE(fs::exists(dir / first.id / "results.json"));
+  EXPECT_FALSE(fs::exists(dir / second.id));
+  m.remove(first.id);
+  EXPECT_FALSE(fs::exists(dir / first.id));
+  EXPECT_EQ(problemCode([&] {
+              m.get(first.id);
+            }),
+            "404 experiment_not_found");
+  EXPECT_EQ(problemCode([&] {
+              m.remove(first.id);
+            }),
+            "404 experiment_not_found");
+  EXPECT_TRUE(store_.experiments(10, 0, "").empty());
 }
 
 TEST_F(ExperimentManagerTest, TooManyActiveExperimentsGet429) {
