@@ -17,6 +17,7 @@ add_library(tauex_server STATIC
   src/jobs/run_manager.cpp
   src/api/scene_library.cpp
   src/api/api.cpp
+  src/api/page_query.cpp
   src/net/http_server.cpp
   src/plan/motion_plan.cpp
   src/api/plan_request.cpp)

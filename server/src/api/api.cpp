@@ -2,13 +2,13 @@
 
 #include <fstream>
 #include <iostream>
-#include <set>
 #include <sstream>
 
 #include <boost/version.hpp>
 #include <sqlite3.h>
 
 #include "api/experiment_routes.hpp"
+#include "api/page_query.hpp"
 #include "api/plan_request.hpp"
 #include "http/problem.hpp"
 #include "http/static_files.hpp"
@@ -96,39 +96,6 @@ nlohmann::json sceneVolumesJson(const geometry::SceneVolumes& v) {
           {"free_m3", v.free},
           {"occupied_m3", v.occupied},
           {"resolution_m", v.resolution}};
-}
-
-std::size_t limitParam(const RequestContext& ctx) {
-  const std::string text = ctx.queryOr("limit", "20");
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
-  }
-  if (used != text.size() || v < 1 || v > 100) {
-    throw HttpError(400, "invalid_request", "limit must be an integer from 1 to 100",
-                    {{"limit", "must be an integer from 1 to 100"}});
-  }
-  return static_cast<std::size_t>(v);
-}
-
-std::int64_t cursorParam(const RequestContext& ctx) {
-  const std::string text = ctx.queryOr("cursor", "");
-  if (text.empty()) return 0;
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
-  }
-  if (used != text.size() || v < 1) {
-    throw HttpError(400, "invalid_request", "cursor is not one this server gave out",
-                    {{"cursor", "use next_cursor of the previous page"}});
-  }
-  return v;
 }
 
 }  // namespace
@@ -452,18 +419,9 @@ void Api::addRoutes() {
   });
 
   router_.add(V::get, base + "/runs", [this](const RequestContext& ctx) {
-    const std::size_t limit = limitParam(ctx);
-    const std::int64_t before = cursorParam(ctx);
-    const std::string status = ctx.queryOr("status", "");
-    static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
-                                                    "failed", "canceled", "interrupted"};
-    if (!status.empty() && kStatuses.count(status) == 0) {
-      throw HttpError(400, "invalid_request",
-                      "status must be one of queued, running, succeeded, failed, canceled, "
-                      "interrupted",
-                      {{"status", "unknown status '" + status + "'"}});
-    }
-    const std::vector<RunRecord> page = runs_.store().runs(limit + 1, before, status);
+    const PageQuery q = pageQuery(ctx);
+    const std::size_t limit = q.limit;
+    const std::vector<RunRecord> page = runs_.store().runs(limit + 1, q.before, q.status);
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t i = 0; i < page.size() && i < limit; ++i) list.push_back(runJson(page[i]));
     nlohmann::json next = nullptr;

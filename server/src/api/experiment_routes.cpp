@@ -1,8 +1,8 @@
 #include "api/experiment_routes.hpp"
 
 #include <filesystem>
-#include <set>
 
+#include "api/page_query.hpp"
 #include "http/problem.hpp"
 #include "jobs/experiment_study.hpp"
 #include "tauex/io/json_reader.hpp"
@@ -33,23 +33,6 @@ nlohmann::json jsonBody(const RequestContext& ctx) {
   return io::parseJson(ctx.request.body(), "body");
 }
 
-long long integerQuery(const RequestContext& ctx, const std::string& name, long long fallback,
-                       long long min, long long max, const std::string& message) {
-  const std::string text = ctx.queryOr(name, "");
-  if (text.empty()) return fallback;
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::logic_error&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || v < min || v > max) {
-    throw HttpError(400, "invalid_request", name + " " + message, {{name, message}});
-  }
-  return v;
-}
-
 std::string readFile(const std::string& path, const std::string& missing) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw HttpError(404, "experiment_file_not_found", missing);
@@ -76,21 +59,10 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
   });
 
   router.add(V::get, base, [&experiments](const RequestContext& ctx) {
-    const auto limit = static_cast<std::size_t>(
-        integerQuery(ctx, "limit", 20, 1, 100, "must be an integer from 1 to 100"));
-    const std::int64_t before = integerQuery(ctx, "cursor", 0, 1, INT64_MAX,
-                                             "is not one this server gave out (use next_cursor)");
-    const std::string status = ctx.queryOr("status", "");
-    static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
-                                                    "failed", "canceled", "interrupted"};
-    if (!status.empty() && kStatuses.count(status) == 0) {
-      throw HttpError(400, "invalid_request",
-                      "status must be one of queued, running, succeeded, failed, canceled, "
-                      "interrupted",
-                      {{"status", "unknown status '" + status + "'"}});
-    }
+    const PageQuery q = pageQuery(ctx);
+    const std::size_t limit = q.limit;
     const std::vector<ExperimentRecord> page =
-        experiments.store().experiments(limit + 1, before, status);
+        experiments.store().experiments(limit + 1, q.before, q.status);
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t i = 0; i < page.size() && i < limit; ++i) {
       list.push_back(experimentJson(page[i]));

@@ -1,0 +1,53 @@
+#include "api/page_query.hpp"
+
+#include <set>
+#include <stdexcept>
+
+#include "http/problem.hpp"
+
+namespace tauex::server {
+
+namespace {
+
+/// The whole of `text` as an integer in [min, max], or false.
+bool integerIn(const std::string& text, long long min, long long max, long long& v) {
+  std::size_t used = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::logic_error&) {
+    return false;
+  }
+  return used == text.size() && v >= min && v <= max;
+}
+
+}  // namespace
+
+PageQuery pageQuery(const RequestContext& ctx) {
+  PageQuery q;
+  long long v = 0;
+  if (!integerIn(ctx.queryOr("limit", "20"), 1, 100, v)) {
+    throw HttpError(400, "invalid_request", "limit must be an integer from 1 to 100",
+                    {{"limit", "must be an integer from 1 to 100"}});
+  }
+  q.limit = static_cast<std::size_t>(v);
+  const std::string cursor = ctx.queryOr("cursor", "");
+  if (!cursor.empty()) {
+    if (!integerIn(cursor, 1, INT64_MAX, v)) {
+      throw HttpError(400, "invalid_request", "cursor is not one this server gave out",
+                      {{"cursor", "use next_cursor of the previous page"}});
+    }
+    q.before = v;
+  }
+  q.status = ctx.queryOr("status", "");
+  static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
+                                                  "failed", "canceled", "interrupted"};
+  if (!q.status.empty() && kStatuses.count(q.status) == 0) {
+    throw HttpError(400, "invalid_request",
+                    "status must be one of queued, running, succeeded, failed, canceled, "
+                    "interrupted",
+                    {{"status", "unknown status '" + q.status + "'"}});
+  }
+  return q;
+}
+
+}  // namespace tauex::server
