@@ -41,6 +41,21 @@ double IstaCost::sampleSum(const VecX& from, const VecX& to, int first, double i
   return cost;
 }
 
+double IstaCost::staticEdgeCost(const VecX& from, const VecX& to) const {
+  const int n = rnea_.dof();
+  assert(from.size() == n && to.size() == n);
+  const robot::JointVec delta = to - from;
+  const robot::JointVec zero = robot::JointVec::Zero(n);
+  robot::JointVec q(n), tau(n);
+  double cost = 0.0;
+  for (const trajectory::QuinticBlend& b : blends_) {
+    q = from + b.p * delta;
+    rnea_.inverseDynamics(q, zero, zero, tau);
+    cost += tau.squaredNorm() * options_.dt;
+  }
+  return cost;
+}
+
 double IstaCost::edgeCost(const VecX& from, const VecX& to) const {
   return sampleSum(from, to, 0, 0.0);
 }

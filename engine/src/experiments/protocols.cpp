@@ -11,6 +11,7 @@
 #include "tauex/core/parallel.hpp"
 #include "tauex/cost/energy.hpp"
 #include "tauex/cost/factory.hpp"
+#include "tauex/cost/ista.hpp"
 #include "tauex/experiments/statistics.hpp"
 #include "tauex/planning/planner.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
@@ -125,10 +126,18 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
 
   IstaQualityResult result;
   result.paths.resize(static_cast<std::size_t>(n));
+  cost::IstaOptions static_options;
+  static_options.samples = options.ista_samples;
+  static_options.dt = options.ista_dt;
+  const cost::IstaCost ista_static(model, static_options);  // the same m and Δt as `ista`
   for (long i = 0; i < n; ++i) {
     auto& p = result.paths[static_cast<std::size_t>(i)];
     p.ed = cost::pathCost(*ed, paths[static_cast<std::size_t>(i)]);
     p.ista = cost::pathCost(*ista, paths[static_cast<std::size_t>(i)]);
+    for (std::size_t k = 1; k < paths[static_cast<std::size_t>(i)].size(); ++k) {
+      p.ista_static += ista_static.staticEdgeCost(paths[static_cast<std::size_t>(i)][k - 1],
+                                                  paths[static_cast<std::size_t>(i)][k]);
+    }
     p.vertices = paths[static_cast<std::size_t>(i)].size();
     result.attempts += attempts[static_cast<std::size_t>(i)];
   }
@@ -147,7 +156,7 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
               trueEnergy(*model, paths[static_cast<std::size_t>(i)], speed);
         },
         report("simulate at " + speedLabel(speed) + " rad/s", n));
-    std::vector<double> e, s_ista, s_ed;
+    std::vector<double> e, s_ista, s_ed, s_static;
     for (long i = 0; i < n; ++i) {
       auto& p = result.paths[static_cast<std::size_t>(i)];
       p.energy.push_back(energy[static_cast<std::size_t>(i)]);
@@ -155,6 +164,7 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
       e.push_back(energy[static_cast<std::size_t>(i)]);
       s_ista.push_back(p.ista);
       s_ed.push_back(p.ed);
+      s_static.push_back(p.ista_static);
     }
     IstaQualityRow row;
     row.speed = speed;
@@ -162,6 +172,7 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
     row.admissible_fraction = static_cast<double>(e.size()) / static_cast<double>(n);
     row.rho_ista = e.size() >= 2 ? spearmanRho(s_ista, e) : kNaN;
     row.rho_ed = e.size() >= 2 ? spearmanRho(s_ed, e) : kNaN;
+    row.rho_ista_static = e.size() >= 2 ? spearmanRho(s_static, e) : kNaN;
     result.rows.push_back(row);
     if (default_series && row.admissible_fraction < 0.5) break;
   }
@@ -187,10 +198,27 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
 
   auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
   const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", model);
-  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model);
+  ParamSet ista_params(cost::costParams("ista"));
+  ista_params.setNumber("m", options.ista_samples, "ista_samples");
+  ista_params.setNumber("dt", options.ista_dt, "ista_dt");
+  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model, ista_params);
+  cost::IstaOptions static_options;
+  static_options.samples = options.ista_samples;
+  static_options.dt = options.ista_dt;
+  const cost::IstaCost ista_static(model, static_options);  // the same m and Δt as `ista`
   planning::PlannerSettings settings;
   settings.step = options.step;
   settings.iterations = options.iterations;
+  auto score = [&](const std::vector<VecX>& path) {
+    PathScores s;
+    s.ed = cost::pathCost(*ed, path);
+    s.ista = cost::pathCost(*ista, path);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      s.ista_static += ista_static.staticEdgeCost(path[k - 1], path[k]);
+    }
+    s.vertices = path.size();
+    return s;
+  };
 
   const long n = options.instances;
   EnergyTableResult result;
@@ -207,7 +235,8 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
         const VecX goal = sampleValid(*model, valid, rng);
         const Rng plan_rng = rng.split(1);
         auto plan = [&](const std::shared_ptr<const cost::EdgeCost>& cost, bool& found,
-                        std::vector<double>& energies, std::vector<double>& times) {
+                        PathScores& scores, std::vector<double>& energies,
+                        std::vector<double>& times) {
           auto planner = planning::makePlanner("rrt_star", checker, cost, model->lowerLimits(),
                                                model->upperLimits(), settings);
           times.assign(checkpoints.size(), kNaN);
@@ -225,12 +254,13 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
           found = res.found() && res.path.size() >= 2;
           energies.assign(options.speeds.size(), kNaN);
           if (!found) return;
+          scores = score(res.path);
           for (std::size_t k = 0; k < options.speeds.size(); ++k) {
             energies[k] = trueEnergy(*model, res.path, options.speeds[k]);
           }
         };
-        plan(ista, inst.found_tau, inst.energy_tau, inst.time_tau_s);
-        plan(ed, inst.found_d, inst.energy_d, inst.time_d_s);
+        plan(ista, inst.found_tau, inst.scores_tau, inst.energy_tau, inst.time_tau_s);
+        plan(ed, inst.found_d, inst.scores_d, inst.energy_d, inst.time_d_s);
       },
       [&](long done) {
         if (progress) progress("plan and simulate", done, n);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,13 +39,16 @@ into DIR. Instances run on --threads worker threads; instance i is seeded from
 
   ista-quality   Fig. 3.4: N random RRT paths scored by ED, ISTA (m=5, dt=0.1) and the true
                  energy at 0.2, 0.4, ... rad/s (until fewer than half are admissible, or at
-                 --speeds); Spearman rho of ISTA and ED against the true energy per speed.
-                 --paths N (default 5000), --iterations K RRT limit (default 3000).
+                 --speeds); Spearman rho of ISTA, ED and ISTA's static part (the same
+                 samples at rest: |g|² only) against the true energy per speed; paths.csv
+                 holds every path's scores. --paths N (default 5000), --iterations K RRT
+                 limit (default 3000).
   energy-table   Table 3.1, Fig. 3.6: N random instances planned by tau-RRT* (ISTA) and d-RRT*
                  (ED) from the same seed; true energy at 0.5, 0.6, 0.8, 1.0, 1.2, 1.6 rad/s
                  (or --speeds), saving and Wilcoxon signed-rank p-value; run-time ratio at
-                 500, 1000, 2000, 3000 iterations. --instances N (default 100), --iterations K
-                 (default 3000).
+                 500, 1000, 2000, 3000 iterations; instances.csv scores both paths of each
+                 instance (ED, ISTA, its static part). --instances N (default 100),
+                 --iterations K (default 3000).
   illustrations  Figs. 3.7-3.9: tau-RRT* and d-RRT* in 2-D joint subspaces (shoulder around a
                  sphere; shoulder + elbow lowering the arm in an empty scene) at 1000 and 5000
                  iterations (or --iterations K); SVG of tree and path with each path's energy
@@ -53,6 +57,8 @@ into DIR. Instances run on --threads worker threads; instance i is seeded from
                  experiment exploration --help); merge joins its shards; report tests
                  the dissertation's chapter-5 claims on finished studies.
 
+  --ista-m M, --ista-dt S   ISTA's samples per edge and time step (defaults 5, 0.1 s; an edge
+                     lasts (m-1)dt): the cost of tau-RRT* and the ISTA column of ista-quality
   --out DIR          output directory (created)
   --seed S           random seed (default 1)
   --threads N        worker threads (default: all cores)
@@ -77,6 +83,16 @@ long positiveInteger(const Args& args, const std::string& name, long fallback) {
   TAUEX_CHECK(*v >= 1 && *v == std::floor(*v) && *v < 1e12, ErrorCode::kInvalidArgument,
               "--" + name, "must be a positive integer");
   return static_cast<long>(*v);
+}
+
+// --ista-m M and --ista-dt S: ISTA's samples per edge and time step (an edge lasts (m−1)Δt).
+void istaOptions(const Args& args, int& samples, double& dt) {
+  if (args.number("ista-m")) samples = static_cast<int>(positiveInteger(args, "ista-m", samples));
+  if (auto v = args.number("ista-dt")) {
+    TAUEX_CHECK(std::isfinite(*v) && *v > 0.0, ErrorCode::kInvalidArgument, "ista-dt",
+                "must be a positive time step [s]");
+    dt = *v;
+  }
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
@@ -123,6 +139,7 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
   experiments::IstaQualityOptions o;
   o.paths = positiveInteger(args, "paths", 5000);
   o.rrt_iterations = positiveInteger(args, "iterations", 3000);
+  istaOptions(args, o.ista_samples, o.ista_dt);
   o.seed = seed;
   o.threads = threads;
   if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
@@ -133,27 +150,52 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
 
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "speed,rho_ista,rho_ed,admissible_fraction,paths\n";
-  experiments::PlotSeries s_ista = experiments::makeSeries("ISTA (m=5, dt=0.1 s)");
+  csv << "speed,rho_ista,rho_ed,rho_ista_static,admissible_fraction,paths\n";
+  experiments::PlotSeries s_ista = experiments::makeSeries(
+      "ISTA (m=" + std::to_string(o.ista_samples) + ", dt=" + fixed(o.ista_dt, 2) + " s)");
   experiments::PlotSeries s_ed = experiments::makeSeries("ED");
-  Table t({"speed [rad/s]", "rho ISTA", "rho ED", "admissible", "paths"});
+  experiments::PlotSeries s_static = experiments::makeSeries("ISTA's static part");
+  Table t({"speed [rad/s]", "rho ISTA", "rho ED", "rho static", "admissible", "paths"});
   for (const auto& row : r.rows) {
     rows.push_back({{"speed", row.speed},
                     {"rho_ista", row.rho_ista},
                     {"rho_ed", row.rho_ed},
+                    {"rho_ista_static", row.rho_ista_static},
                     {"admissible_fraction", row.admissible_fraction},
                     {"paths", row.paths}});
     csv << csvNumber(row.speed) << ',' << csvNumber(row.rho_ista) << ',' << csvNumber(row.rho_ed)
-        << ',' << csvNumber(row.admissible_fraction) << ',' << row.paths << '\n';
+        << ',' << csvNumber(row.rho_ista_static) << ',' << csvNumber(row.admissible_fraction)
+        << ',' << row.paths << '\n';
     s_ista.x.push_back(row.speed);
     s_ista.y.push_back(row.rho_ista);
     s_ed.x.push_back(row.speed);
     s_ed.y.push_back(row.rho_ed);
+    s_static.x.push_back(row.speed);
+    s_static.y.push_back(row.rho_ista_static);
     t.addRow({fixed(row.speed, 2), fixed(row.rho_ista, 4), fixed(row.rho_ed, 4),
-              fixed(row.admissible_fraction, 3), std::to_string(row.paths)});
+              fixed(row.rho_ista_static, 4), fixed(row.admissible_fraction, 3),
+              std::to_string(row.paths)});
   }
+  // Per path: ED, ISTA, ISTA's static part and the true energy at each simulated speed.
+  std::ostringstream paths_csv;
+  paths_csv << "path,vertices,ed,ista,ista_static";
+  for (const auto& row : r.rows) paths_csv << ",energy_" << csvNumber(row.speed);
+  paths_csv << '\n';
   std::size_t vertices = 0;
-  for (const auto& p : r.paths) vertices += p.vertices;
+  std::vector<double> static_share;
+  for (std::size_t i = 0; i < r.paths.size(); ++i) {
+    const auto& p = r.paths[i];
+    vertices += p.vertices;
+    if (p.ista > 0) static_share.push_back(p.ista_static / p.ista);
+    paths_csv << i << ',' << p.vertices << ',' << csvNumber(p.ed) << ',' << csvNumber(p.ista) << ','
+              << csvNumber(p.ista_static);
+    for (std::size_t k = 0; k < r.rows.size(); ++k)
+      paths_csv << ',' << (k < p.energy.size() ? csvNumber(p.energy[k]) : std::string());
+    paths_csv << '\n';
+  }
+  std::sort(static_share.begin(), static_share.end());
+  const double median_static_share =
+      static_share.empty() ? 0.0 : static_share[static_share.size() / 2];
   const nlohmann::json doc = {
       {"experiment", "ista-quality"},
       {"robot", model->id()},
@@ -165,18 +207,22 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
       {"ista", {{"m", o.ista_samples}, {"dt", o.ista_dt}}},
       {"pairs_drawn", r.attempts},
       {"mean_vertices", static_cast<double>(vertices) / static_cast<double>(r.paths.size())},
+      {"median_ista_static_share", median_static_share},
       {"rows", rows}};
   writeFile(out / "results.json", doc.dump(2) + "\n");
   writeFile(out / "ista_quality.csv", csv.str());
+  writeFile(out / "paths.csv", paths_csv.str());
   experiments::PlotOptions plot;
   plot.title = "Spearman rho against the true energy (" + std::to_string(o.paths) + " paths)";
   plot.x_label = "average joint speed [rad/s]";
   plot.y_label = "Spearman rho";
   plot.y_max = 1.0;
-  writeFile(out / "ista_quality.svg", experiments::svgPlot({s_ista, s_ed}, plot));
+  writeFile(out / "ista_quality.svg", experiments::svgPlot({s_ista, s_ed, s_static}, plot));
   t.print(std::cout);
+  std::cout << "median share of ISTA's static part (|g|² at its samples): "
+            << fixed(median_static_share, 3) << '\n';
   std::cout << "wrote " << (out / "results.json").string()
-            << ", ista_quality.csv, ista_quality.svg\n";
+            << ", ista_quality.csv, paths.csv, ista_quality.svg\n";
   return 0;
 }
 
@@ -186,6 +232,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   experiments::EnergyTableOptions o;
   o.instances = positiveInteger(args, "instances", 100);
   o.iterations = positiveInteger(args, "iterations", 3000);
+  istaOptions(args, o.ista_samples, o.ista_dt);
   o.seed = seed;
   o.threads = threads;
   if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
@@ -240,6 +287,45 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
     ratio.x.push_back(static_cast<double>(row.iterations));
     ratio.y.push_back(row.ratio);
   }
+  // Per instance and planner: the path's ED, ISTA, ISTA's static part and true energies; and
+  // their means over the instances both planners solved, to see what tau-RRT* traded.
+  std::ostringstream icsv;
+  icsv << "instance,planner,found,vertices,ed,ista,ista_static";
+  for (double v : o.speeds) icsv << ",energy_" << csvNumber(v);
+  icsv << '\n';
+  double sum[2][4] = {};
+  long both = 0;
+  for (std::size_t i = 0; i < r.instances.size(); ++i) {
+    const auto& inst = r.instances[i];
+    const experiments::PathScores* scores[2] = {&inst.scores_tau, &inst.scores_d};
+    const bool found[2] = {inst.found_tau, inst.found_d};
+    const std::vector<double>* energies[2] = {&inst.energy_tau, &inst.energy_d};
+    for (int k = 0; k < 2; ++k) {
+      icsv << i << ',' << (k == 0 ? "tau" : "d") << ',' << (found[k] ? 1 : 0) << ','
+           << scores[k]->vertices << ',' << csvNumber(scores[k]->ed) << ','
+           << csvNumber(scores[k]->ista) << ',' << csvNumber(scores[k]->ista_static);
+      for (double e : *energies[k]) icsv << ',' << csvNumber(e);
+      icsv << '\n';
+    }
+    if (!inst.found_tau || !inst.found_d) continue;
+    ++both;
+    for (int k = 0; k < 2; ++k) {
+      sum[k][0] += static_cast<double>(scores[k]->vertices);
+      sum[k][1] += scores[k]->ed;
+      sum[k][2] += scores[k]->ista;
+      sum[k][3] += scores[k]->ista_static;
+    }
+  }
+  nlohmann::json path_scores = nlohmann::json::object();
+  Table ps({"planner", "vertices", "ED [rad]", "ISTA", "static part", "dynamic part"});
+  for (int k = 0; k < 2; ++k) {
+    const double b = both > 0 ? static_cast<double>(both) : 1.0;
+    const double v = sum[k][0] / b, e = sum[k][1] / b, ista = sum[k][2] / b, st = sum[k][3] / b;
+    path_scores[k == 0 ? "tau" : "d"] = {
+        {"vertices", v}, {"ed", e}, {"ista", ista}, {"ista_static", st}, {"instances", both}};
+    ps.addRow({k == 0 ? "tau-RRT*" : "d-RRT*", fixed(v, 2), fixed(e, 3), fixed(ista, 2),
+               fixed(st, 2), fixed(ista - st, 2)});
+  }
   const nlohmann::json doc = {{"experiment", "energy-table"},
                               {"robot", model->id()},
                               {"scene", scene->id},
@@ -247,14 +333,17 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
                               {"instances", o.instances},
                               {"iterations", o.iterations},
                               {"step", o.step},
+                              {"ista", {{"m", o.ista_samples}, {"dt", o.ista_dt}}},
                               {"found_tau", found_tau},
                               {"found_d", found_d},
                               {"significance_test", "wilcoxon_signed_rank_normal_approximation"},
                               {"rows", rows},
+                              {"path_scores", path_scores},
                               {"runtime", runtime}};
   writeFile(out / "results.json", doc.dump(2) + "\n");
   writeFile(out / "energy_table.csv", csv.str());
   writeFile(out / "runtime_ratio.csv", rcsv.str());
+  writeFile(out / "instances.csv", icsv.str());
   experiments::PlotOptions plot;
   plot.title = "Mean true energy (" + std::to_string(o.instances) + " instances, " +
                std::to_string(o.iterations) + " iterations)";
@@ -272,8 +361,10 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
             << o.instances << " instances\n";
   t.print(std::cout);
   rt.print(std::cout);
+  std::cout << "path scores, means over the " << both << " instances both planners solved:\n";
+  ps.print(std::cout);
   std::cout << "wrote " << (out / "results.json").string()
-            << ", energy_table.csv/.svg, runtime_ratio.csv/.svg\n";
+            << ", energy_table.csv/.svg, runtime_ratio.csv/.svg, instances.csv\n";
   return 0;
 }
 

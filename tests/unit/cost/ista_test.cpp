@@ -62,6 +62,27 @@ TEST_F(IstaTest, MatchesTheDefinitionThroughTheQuinticTrajectory) {
   }
 }
 
+TEST_F(IstaTest, StaticPartIsTheGravityAtTheSamePoints) {
+  Rng rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    const VecX a = randomConfiguration(rng), b = randomConfiguration(rng);
+    // Zero-length edge: nothing moves, so the static part is the whole cost.
+    EXPECT_NEAR(ista_.staticEdgeCost(a, a), ista_.edgeCost(a, a), 1e-12 * ista_.edgeCost(a, a));
+    const trajectory::QuinticTrajectory traj(a, b, 0.4);
+    double expected = 0.0;
+    for (int i = 0; i <= 3; ++i) {
+      VecX q, qd, qdd;
+      traj.evaluate(0.1 * i, q, qd, qdd);
+      expected += rnea_.gravity(q).squaredNorm() * 0.1;
+    }
+    EXPECT_NEAR(ista_.staticEdgeCost(a, b), expected, 1e-10 * (1.0 + expected));
+    // The static part is not symmetric either: the first sample sits on the edge's start.
+    EXPECT_NEAR(ista_.staticEdgeCost(a, b) - ista_.staticEdgeCost(b, a),
+                0.1 * (rnea_.gravity(a).squaredNorm() - rnea_.gravity(b).squaredNorm()),
+                1e-9 * (1.0 + expected));
+  }
+}
+
 TEST_F(IstaTest, PathCostIsAdditive) {
   Rng rng(4);
   std::vector<VecX> path;

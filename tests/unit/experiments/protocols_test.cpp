@@ -64,8 +64,10 @@ TEST(IstaQuality, TinyRunIsDeterministicAcrossThreadCounts) {
   for (std::size_t i = 0; i < a.paths.size(); ++i) {
     EXPECT_EQ(a.paths[i].ed, b.paths[i].ed);
     EXPECT_EQ(a.paths[i].ista, b.paths[i].ista);
+    EXPECT_EQ(a.paths[i].ista_static, b.paths[i].ista_static);
     EXPECT_GT(a.paths[i].ed, 0);
     EXPECT_GT(a.paths[i].ista, 0);
+    EXPECT_GT(a.paths[i].ista_static, 0);  // arm6 has gravity torques in every configuration
     ASSERT_EQ(a.paths[i].energy.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
       EXPECT_TRUE((std::isnan(a.paths[i].energy[k]) && std::isnan(b.paths[i].energy[k])) ||
@@ -83,6 +85,9 @@ TEST(IstaQuality, TinyRunIsDeterministicAcrossThreadCounts) {
       EXPECT_LE(r.rho_ista, 1.0);
       EXPECT_EQ(r.rho_ista, b.rows[k].rho_ista);
       EXPECT_EQ(r.rho_ed, b.rows[k].rho_ed);
+      EXPECT_EQ(r.rho_ista_static, b.rows[k].rho_ista_static);
+      EXPECT_GE(r.rho_ista_static, -1.0);
+      EXPECT_LE(r.rho_ista_static, 1.0);
     }
   }
   // faster executions need larger torques: no path admissible at 1.6 rad/s is inadmissible at
@@ -125,7 +130,45 @@ TEST(EnergyTable, TinyRunIsDeterministicAcrossThreadCounts) {
   for (std::size_t i = 0; i < a.instances.size(); ++i) {
     EXPECT_EQ(a.instances[i].found_tau, b.instances[i].found_tau);
     EXPECT_EQ(a.instances[i].found_d, b.instances[i].found_d);
+    const PathScores* sa[2] = {&a.instances[i].scores_tau, &a.instances[i].scores_d};
+    const PathScores* sb[2] = {&b.instances[i].scores_tau, &b.instances[i].scores_d};
+    const bool found[2] = {a.instances[i].found_tau, a.instances[i].found_d};
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(sa[k]->ista, sb[k]->ista);
+      EXPECT_EQ(sa[k]->ista_static, sb[k]->ista_static);
+      if (!found[k]) {
+        EXPECT_EQ(sa[k]->vertices, 0u);
+        continue;
+      }
+      EXPECT_GE(sa[k]->vertices, 2u);
+      EXPECT_GT(sa[k]->ed, 0);
+      EXPECT_GT(sa[k]->ista_static, 0);
+    }
   }
+}
+
+TEST(EnergyTable, IstaTimeStepIsTheCostOfTauRrtStar) {
+  const FourSpheres f = fourSpheres();
+  EnergyTableOptions o;
+  o.instances = 1;
+  o.iterations = 100;
+  o.speeds = {1.0};
+  o.checkpoints = {100};
+  o.seed = 5;
+  o.threads = 1;
+  const EnergyTableResult a = runEnergyTable(f.model, f.scene, o);
+  o.ista_dt = 0.25;
+  const EnergyTableResult b = runEnergyTable(f.model, f.scene, o);
+  // d-RRT* does not use ISTA: the same path, scored by the longer-step ISTA
+  ASSERT_TRUE(a.instances[0].found_d && b.instances[0].found_d);
+  EXPECT_EQ(a.instances[0].scores_d.ed, b.instances[0].scores_d.ed);
+  EXPECT_EQ(a.instances[0].energy_d, b.instances[0].energy_d);
+  // Δt 2.5× longer: every sample's gravity hold counts 2.5× and the accelerations are
+  // (1/2.5)² as large, so the static part scales by exactly 2.5
+  EXPECT_NEAR(b.instances[0].scores_d.ista_static, 2.5 * a.instances[0].scores_d.ista_static,
+              1e-9 * b.instances[0].scores_d.ista_static);
+  o.ista_dt = 0.0;
+  TAUEX_EXPECT_ERROR(runEnergyTable(f.model, f.scene, o), ErrorCode::kInvalidParameter, "dt");
 }
 
 TEST(EnergyTable, BadOptionsThrow) {

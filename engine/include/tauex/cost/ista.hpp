@@ -41,6 +41,10 @@ class IstaCost final : public EdgeCost {
   /// Ĵ(from→to) = from_term + the samples i = 1 … m−2 (one inverse-dynamics call fewer).
   double edgeCostFromTerm(const VecX& from, double from_term, const VecX& to) const override;
 
+  /// ISTA's static part of the edge: the same samples with q̇ = q̈ = 0, Σ_{i=0}^{m−2}
+  /// |g(q(t_i))|² Δt [N²·m²·s]; edgeCost minus this is what the accelerations of an edge
+  /// lasting (m−1)Δt add. Equal to edgeCost for a zero-length edge.
+  double staticEdgeCost(const VecX& from, const VecX& to) const;
   const IstaOptions& options() const { return options_; }
   const robot::RobotModel& model() const { return *model_; }
 

@@ -42,6 +42,7 @@ struct IstaQualityRow {
   double speed = 0;                ///< average joint speed [rad/s]
   double rho_ista = 0;             ///< Spearman ρ of ISTA against the true energy (admissible)
   double rho_ed = 0;               ///< Spearman ρ of ED against the true energy (admissible)
+  double rho_ista_static = 0;  ///< Spearman ρ of ISTA's static part against the true energy
   double admissible_fraction = 0;  ///< fraction of the paths executed within the torque limits
   long paths = 0;                  ///< admissible paths the ρ are computed over
 };
@@ -51,6 +52,9 @@ struct IstaQualityRow {
 struct IstaQualityPath {
   double ed = 0;
   double ista = 0;
+  /// ISTA's static part: the same samples with q̇ = q̈ = 0, Σ |g(q(t_i))|² Δt [N²·m²·s]; the
+  /// rest of ISTA comes from the accelerations of edges that last a fixed (m−1)Δt.
+  double ista_static = 0;
   std::vector<double> energy;
   std::size_t vertices = 0;
 };
@@ -79,6 +83,8 @@ struct EnergyTableOptions {
   std::vector<double> speeds = {0.5, 0.6, 0.8, 1.0, 1.2, 1.6};   ///< [rad/s]
   std::vector<long long> checkpoints = {500, 1000, 2000, 3000};  ///< run-time ratio iterations
   double step = 1.0;       ///< extension step of both planners [rad]
+  int ista_samples = 5;    ///< ISTA m of τ-RRT*'s cost
+  double ista_dt = 0.1;    ///< ISTA Δt of τ-RRT*'s cost [s]; an edge lasts (m−1)Δt
   std::uint64_t seed = 1;  ///< instance i uses Rng(seed).split(i) for its pair and planners
   int threads = 0;         ///< worker threads (≤ 0: all cores)
 };
@@ -103,9 +109,19 @@ struct RuntimeRow {
   long instances = 0;
 };
 
-/// Per instance: found flags and true energies per speed (NaN if not found/inadmissible).
+/// A planned path scored by ED [rad], ISTA and ISTA's static part [N²·m²·s] (zero: no path).
+struct PathScores {
+  double ed = 0;
+  double ista = 0;
+  double ista_static = 0;  ///< IstaCost::staticEdgeCost summed over the edges
+  std::size_t vertices = 0;
+};
+
+/// Per instance: found flags, the two paths' scores and true energies per speed (NaN if not
+/// found/inadmissible).
 struct EnergyTableInstance {
   bool found_tau = false, found_d = false;
+  PathScores scores_tau, scores_d;
   std::vector<double> energy_tau, energy_d;
   std::vector<double> time_tau_s,
       time_d_s;  ///< wall-clock time at each checkpoint (NaN: not reached)
