@@ -59,3 +59,22 @@ if(rc EQUAL 0)
   message(FATAL_ERROR "a report on a directory that holds no study succeeded")
 endif()
 expect_contains("${err}" "study.json")
+
+# A tiny Table 3.1 with a longer ISTA step: the step reaches tau-RRT*'s cost and the outputs.
+set(et_out "${CMAKE_CURRENT_BINARY_DIR}/cli_smoke_energy_table")
+file(REMOVE_RECURSE "${et_out}")
+run_ok(experiment energy-table --out ${et_out} --instances 1 --iterations 60 --speeds 1.0
+       --ista-dt 0.2 --threads 1 --quiet)
+expect_contains("${OUT}" "path scores")
+file(READ "${et_out}/results.json" et_json)
+expect_contains("${et_json}" "\"dt\": 0.2")
+expect_contains("${et_json}" "\"path_scores\"")
+file(READ "${et_out}/instances.csv" et_csv)
+expect_contains("${et_csv}" "instance,planner,found,vertices,ed,ista,ista_static,energy_1")
+execute_process(COMMAND ${TAUEX} experiment energy-table --out ${et_out} --ista-dt 0
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "an energy table with a zero ISTA step succeeded")
+endif()
+expect_contains("${err}" "ista-dt")
+file(REMOVE_RECURSE "${et_out}")

@@ -482,7 +482,7 @@ int runExperiment(const std::vector<std::string>& argv) {
   if (!argv.empty() && argv.front() == "shards") return runStudyShardsCommand(argv);
   const Args args(argv,
                   {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
-                   "max-speed", "scenes-dir", "scene", "robot"},
+                   "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt"},
                   {"quiet", "help"});
   if (args.flag("help")) {
     std::cout << kUsage;
