@@ -172,7 +172,9 @@ std::string RunSession::executeAndSense(const std::vector<VecX>& path, double pr
 }
 
 std::shared_ptr<MapValidityChecker> RunSession::checker() const {
-  return std::make_shared<MapValidityChecker>(setup.robot, setup.scene->X_WB, map.grid(), q);
+  auto c = std::make_shared<MapValidityChecker>(setup.robot, setup.scene->X_WB, map.grid(), q);
+  c->setMotionCertificates(setup.motion_certificates);
+  return c;
 }
 
 int RunSession::threadCount() const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "tauex/core/error.hpp"
 
@@ -80,6 +81,61 @@ MapValidityChecker::MapValidityChecker(std::shared_ptr<const robot::RobotModel> 
   }
   if (q_body != nullptr) selfFilter(grid, *q_body);
   buildPrefix();
+  buildReach();
+}
+
+namespace {
+
+// Extra inflation of motion certificates for rounding (forward kinematics, distances) [m]: far
+// above it, far below a cell.
+constexpr double kMargin = 1e-6;
+
+// Runs of states proved at once inflate capsules by about this much [m] (a few centimetres:
+// longer runs seldom prove free where the tree grows, next to unknown space).
+constexpr double kRunInflation = 0.035;
+
+// A linear map that preserves lengths (to 1e-9): a rotation, possibly improper.
+bool isometric(const Mat3& R) {
+  return (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9;
+}
+
+}  // namespace
+
+void MapValidityChecker::buildReach() {
+  const auto& joints = model_->joints();
+  const std::size_t nj = joints.size();
+  // The certificate's bound needs rigid motions: unit axes, rigid joint frames and base pose.
+  bool rigid = isometric(X_WB_.linear());
+  for (const auto& jt : joints) {
+    rigid = rigid && std::abs(jt.axis.norm() - 1.0) <= 1e-9 && isometric(jt.X_PJ.linear());
+  }
+  ancestor_.assign(nj * nj, 0);
+  for (std::size_t j = 0; j < nj; ++j) {
+    for (int k = static_cast<int>(j); k >= 0; k = joints[static_cast<std::size_t>(k)].parent) {
+      ancestor_[j * nj + static_cast<std::size_t>(k)] = 1;
+    }
+  }
+  num_capsules_ = 0;
+  for (const auto& jt : joints) num_capsules_ += static_cast<int>(jt.collision.size());
+  reach_.assign(static_cast<std::size_t>(num_capsules_) * nj, 0.0);
+  if (!rigid) {
+    num_capsules_ = -1;  // no certificates: every state is checked
+    return;
+  }
+  std::size_t c = 0;
+  for (std::size_t j = 0; j < nj; ++j) {
+    for (const robot::Capsule& cap : joints[j].collision) {
+      // Distance bound from joint k's origin (on its axis) to any point of the capsule's axis
+      // segment: the segment's farthest end from link j's origin, then the joint offsets up the
+      // chain (each constant: the rotation of a joint does not change its child's offset).
+      double len = std::max(cap.p0.norm(), cap.p1.norm());
+      for (int k = static_cast<int>(j); k >= 0; k = joints[static_cast<std::size_t>(k)].parent) {
+        reach_[c * nj + static_cast<std::size_t>(k)] = len;
+        len += joints[static_cast<std::size_t>(k)].X_PJ.translation().norm();
+      }
+      ++c;
+    }
+  }
 }
 
 void MapValidityChecker::selfFilter(const map::DenseGrid& grid, const VecX& q_body) {
@@ -203,6 +259,13 @@ bool MapValidityChecker::inSelfCollision(const std::vector<robot::WorldCapsule>&
   return false;
 }
 
+bool MapValidityChecker::collisionFree(const std::vector<robot::WorldCapsule>& capsules) const {
+  for (const auto& c : capsules) {
+    if (capsuleBlocked(c)) return false;
+  }
+  return !inSelfCollision(capsules);
+}
+
 bool MapValidityChecker::isValid(const VecX& q) const {
   TAUEX_CHECK(q.size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
               "has " + std::to_string(q.size()) + " entries, the robot has " +
@@ -210,10 +273,113 @@ bool MapValidityChecker::isValid(const VecX& q) const {
   if (!model_->withinLimits(q)) return false;
   thread_local std::vector<robot::WorldCapsule> capsules;
   robot::worldCapsules(*model_, X_WB_, q, capsules);
-  for (const auto& c : capsules) {
+  return collisionFree(capsules);
+}
+
+bool MapValidityChecker::inflatedFree(const std::vector<robot::WorldCapsule>& caps,
+                                      const std::vector<double>& inflate,
+                                      const std::vector<double>& travel) const {
+  for (std::size_t i = 0; i < caps.size(); ++i) {
+    robot::WorldCapsule c = caps[i];
+    c.radius += inflate[i];
     if (capsuleBlocked(c)) return false;
   }
-  return !inSelfCollision(capsules);
+  // Two links move relative to each other only through the joints that are ancestors of one
+  // of them and not of the other (the common ancestors move both rigidly).
+  const std::size_t nj = model_->joints().size();
+  for (std::size_t i = 0; i < caps.size(); ++i) {
+    for (std::size_t j = i + 1; j < caps.size(); ++j) {
+      if (model_->selfCollisionIgnored(caps[i].joint, caps[j].joint)) continue;
+      const auto li = static_cast<std::size_t>(caps[i].joint);
+      const auto lj = static_cast<std::size_t>(caps[j].joint);
+      double rel = 2.0 * kMargin;
+      for (std::size_t k = 0; k < nj; ++k) {
+        if (ancestor_[li * nj + k] != ancestor_[lj * nj + k]) {
+          rel += travel[k] * (reach_[i * nj + k] + reach_[j * nj + k]);
+        }
+      }
+      const double rr = caps[i].radius + caps[j].radius + rel;
+      if (robot::segmentSegmentDistanceSquared(caps[i].p0, caps[i].p1, caps[j].p0, caps[j].p1) <
+          rr * rr) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
+  if (!certify_ || num_capsules_ < 0) return planning::ValidityChecker::isMotionValid(a, b);
+  for (const VecX* q : {&a, &b}) {
+    TAUEX_CHECK(q->size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
+                "has " + std::to_string(q->size()) + " entries, the robot has " +
+                    std::to_string(model_->dof()) + " planning joints");
+  }
+  // The states of ValidityChecker::isMotionValid, computed the same way (the same roundings).
+  const double d = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(d / resolution())));
+  const auto state = [&](int i) -> VecX {
+    return a + (b - a) * (static_cast<double>(i) / n);
+  };
+  // Each joint's value is monotone in the state index (every rounding step is), so all states
+  // are within the limits (and finite) iff both ends are.
+  thread_local VecX q_m, q_lo, q_hi;
+  thread_local std::vector<robot::WorldCapsule> caps;
+  thread_local std::vector<double> inflate, travel;
+  thread_local std::vector<std::pair<int, int>> runs;
+  q_lo = state(0);
+  q_hi = state(n);
+  if (!model_->withinLimits(q_hi) || !model_->withinLimits(q_lo)) return false;
+  robot::worldCapsules(*model_, X_WB_, q_hi, caps);
+  if (!collisionFree(caps)) return false;  // the far end first, as the base class
+  const auto& joints = model_->joints();
+  const std::size_t nj = joints.size();
+  constexpr int kShortRun = 2;  // runs of fewer states are checked state by state
+  // Runs as long as inflate their capsules by about kRunInflation: longer ones rarely prove.
+  double per_state = 0.0;  // largest capsule inflation per state of the motion [m]
+  for (std::size_t c = 0; c < static_cast<std::size_t>(num_capsules_); ++c) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < nj; ++j) {
+      const int k = model_->planningIndex(static_cast<int>(j));
+      if (k >= 0) sum += reach_[c * nj + j] * std::abs(b[k] - a[k]);
+    }
+    per_state = std::max(per_state, sum / n);
+  }
+  const int half =
+      per_state > 0.0 ? static_cast<int>(std::min<double>(n, kRunInflation / per_state)) : n;
+  const int run = 2 * half + 1;
+  runs.clear();  // [0, n − 1] in runs of `run` states, the first on top
+  for (int lo = ((n - 1) / run) * run; lo >= 0; lo -= run) {
+    runs.emplace_back(lo, std::min(n - 1, lo + run - 1));
+  }
+  while (!runs.empty()) {
+    const auto [lo, hi] = runs.back();
+    runs.pop_back();
+    if (hi < lo) continue;
+    const int m = lo + (hi - lo) / 2;
+    q_m = state(m);
+    robot::worldCapsules(*model_, X_WB_, q_m, caps);
+    if (hi - lo + 1 > kShortRun && static_cast<int>(caps.size()) == num_capsules_) {
+      q_lo = state(lo);
+      q_hi = state(hi);
+      travel.assign(nj, 0.0);
+      for (std::size_t j = 0; j < nj; ++j) {
+        const int k = model_->planningIndex(static_cast<int>(j));
+        if (k < 0) continue;  // held fixed
+        travel[j] =
+            std::max(std::abs(q_lo[k] - q_m[k]), std::abs(q_hi[k] - q_m[k])) * (1.0 + 1e-9);
+      }
+      inflate.assign(caps.size(), kMargin);
+      for (std::size_t c = 0; c < caps.size(); ++c) {
+        for (std::size_t j = 0; j < nj; ++j) inflate[c] += reach_[c * nj + j] * travel[j];
+      }
+      if (inflatedFree(caps, inflate, travel)) continue;  // every state of [lo, hi] is free
+    }
+    if (!collisionFree(caps)) return false;
+    runs.emplace_back(m + 1, hi);
+    runs.emplace_back(lo, m - 1);
+  }
+  return true;
 }
 
 }  // namespace tauex::exploration

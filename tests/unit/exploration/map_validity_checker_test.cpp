@@ -152,6 +152,38 @@ TEST_F(MapValidityCheckerTest, AgreesWithABruteForceCapsuleCellTest) {
   EXPECT_GT(free_caps, 20);
 }
 
+TEST_F(MapValidityCheckerTest, CertifiedMotionsAreTheStateByStateAnswers) {
+  // Partly explored E1 maps (4 cm cells), motions of every length up to 1.5 rad from valid
+  // configurations near home and anywhere: motion certificates give the state-by-state answer.
+  map::MapConfig c = sensor::mapConfigFor(scene_, 0.04);
+  map::OccupancyMap m(c);
+  const auto caster = std::make_shared<sensor::SceneRayCaster>(scene_);
+  const sensor::RangeSensor sensor(model_, caster, scene_.X_WB);
+  Rng rng(5);
+  int valid = 0, invalid = 0;
+  for (int scans = 0; scans < 3; ++scans) {
+    for (int i = 0; i < 4; ++i) m.integrateScan(sensor.scan(randomQ(*model_, rng)));
+    MapValidityChecker checker(model_, scene_.X_WB, m.grid(), model_->home());
+    EXPECT_TRUE(checker.motionCertificates());
+    for (int trial = 0; trial < 400; ++trial) {
+      VecX a = model_->home() + 0.4 * (randomQ(*model_, rng) - model_->home());
+      if (trial % 3 == 0) a = model_->home();
+      const VecX dir = randomQ(*model_, rng) - a;
+      const double len = rng.uniform(0.0, 1.5);
+      const VecX b = dir.norm() > 0 ? VecX(a + dir * (len / dir.norm())) : a;
+      checker.setMotionCertificates(false);
+      const bool reference = checker.isMotionValid(a, b);
+      checker.setMotionCertificates(true);
+      ASSERT_EQ(checker.isMotionValid(a, b), reference) << scans << " " << trial;
+      ASSERT_EQ(checker.isMotionValid(b, a), checker.planning::ValidityChecker::isMotionValid(b, a))
+          << scans << " " << trial;
+      (reference ? valid : invalid) += 1;
+    }
+  }
+  EXPECT_GT(valid, 100);
+  EXPECT_GT(invalid, 100);
+}
+
 // A hit in a cell that the arm's capsules meet where it stands (the straddling cell of a
 // surface the arm is close to) and another hit away from the arm.
 struct StraddledMap {

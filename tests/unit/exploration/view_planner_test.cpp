@@ -213,6 +213,37 @@ TEST_F(ViewPlannerTest, PrunedRunsAreEventForEventEqualOnTheThreeScenes) {
   }
 }
 
+TEST_F(ViewPlannerTest, CertifiedMotionRunsAreEventForEventEqualOnTheThreeScenes) {
+  // Algorithm 5 and a baseline that plans RRT connections (set), with motion certificates off
+  // and on: the same events.
+  for (const std::string algorithm : {"exp_tau_rrt_star", "set"}) {
+    for (const std::string scene_id : {"E1", "E2", "E3"}) {
+      std::vector<std::string> reference;
+      for (const bool certify : {false, true}) {
+        ExplorationSetup st = testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene,
+                                                        algorithm, 2);
+        st.request.params.setNumber(algorithm == "set" ? "plan_iterations" : "K", 300);
+        st.request.params.setNumber("max_iterations", algorithm == "set" ? 3 : 5);
+        st.threads = 2;
+        st.motion_certificates = certify;
+        Recorder rec;
+        const Finished fin = Explorer(st).run(rec);
+        EXPECT_GE(fin.steps, 1) << algorithm << " " << scene_id;
+        std::vector<std::string> dumped;
+        for (const auto& e : rec.events) dumped.push_back(io::eventToJson(e).dump());
+        if (!certify) {
+          reference = dumped;
+          continue;
+        }
+        ASSERT_EQ(dumped.size(), reference.size()) << algorithm << " " << scene_id;
+        for (std::size_t i = 0; i < dumped.size(); ++i) {
+          EXPECT_EQ(dumped[i], reference[i]) << algorithm << " " << scene_id << ", event " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST_F(ViewPlannerTest, ViewPlannerRejectsOtherAlgorithms) {
   TAUEX_EXPECT_ERROR(ViewPlanner(robot_, Pose::Identity(), "rf", defaults("exp_tau_rrt_star")),
                      ErrorCode::kUnknownAlgorithm, "algorithm");

@@ -21,6 +21,9 @@ struct ExplorationSetup {
   RunRequest request;
   /// Threads that score tree nodes (0: all cores). The result does not depend on it.
   int threads = 0;
+  /// Motion checks prove runs of states free at once (MapValidityChecker::isMotionValid);
+  /// off: every state checked one by one. The result does not depend on it.
+  bool motion_certificates = true;
 };
 
 /// Algorithm 5 (EXP-τ-RRT*) and its variants (Table 5.1): from the current configuration grow

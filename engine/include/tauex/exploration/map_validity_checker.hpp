@@ -59,6 +59,27 @@ class MapValidityChecker : public planning::ValidityChecker {
   /// \throws tauex::Error (invalid_argument) if q.size() != dof().
   bool isValid(const VecX& q) const override;
 
+  /// Whether every state of the motion a→b that ValidityChecker::isMotionValid checks (at most
+  /// resolution() apart, ends included) is valid: the same answer, always. With motion
+  /// certificates on (the default) it proves runs of states free at once before checking them
+  /// one by one: every point of a link's capsule moves, between the state at the middle of a run
+  /// and any state of the run, by at most Σ_k |Δq_k|·R_k over the joints k above the link (R_k:
+  /// a configuration-independent bound on its distance from joint k's axis, from the chain's
+  /// link lengths); so if the middle state's capsules inflated by that (plus 1 µm for rounding)
+  /// meet no blocked cell, and no two capsules come closer than their radii plus their relative
+  /// motion (through the joints above one link and not the other), no state of the run
+  /// collides. The limits hold for every state iff for both ends (each joint is monotone along
+  /// the states). After the far end, the motion is cut into runs that inflate capsules by about
+  /// 3.5 cm; a run that cannot be proved is halved around its middle state, which is checked
+  /// exactly, and runs of two states or fewer are checked state by state.
+  /// \throws tauex::Error (invalid_argument) if a.size() or b.size() != dof().
+  bool isMotionValid(const VecX& a, const VecX& b) const override;
+
+  /// Motion certificates on (default) or off (every state checked one by one, as the base
+  /// class does); the answers are the same either way.
+  void setMotionCertificates(bool on) { certify_ = on; }
+  bool motionCertificates() const { return certify_; }
+
   /// Whether two capsules of different, non-ignored links overlap.
   bool inSelfCollision(const std::vector<robot::WorldCapsule>& capsules) const;
   /// Whether the capsule (W) meets a blocked cell or leaves the grid.
@@ -73,6 +94,16 @@ class MapValidityChecker : public planning::ValidityChecker {
                      const map::DenseGrid& grid, const VecX* q_body);
   /// Unblocks the occupied cells of `grid` that meet the robot's capsules at q_body.
   void selfFilter(const map::DenseGrid& grid, const VecX& q_body);
+  /// Whether capsules (of one configuration) meet no blocked cell and no other capsule: the
+  /// collision part of isValid.
+  bool collisionFree(const std::vector<robot::WorldCapsule>& capsules) const;
+  /// Whether the capsules inflated by inflate[i] [m] (capsule i) are all inside the grid and
+  /// meet no blocked cell, and whether no two capsules can meet when each joint j travels at
+  /// most travel[j] [rad].
+  bool inflatedFree(const std::vector<robot::WorldCapsule>& capsules,
+                    const std::vector<double>& inflate, const std::vector<double>& travel) const;
+  /// Lever arms of each capsule (worldCapsules order) about each joint: reach_[c * n + j].
+  void buildReach();
   /// Builds the summed-volume table of blocked_.
   void buildPrefix();
   /// Index range [i0, i1] of the cells of the grid that the box [lo, hi] meets (clamped).
@@ -89,6 +120,10 @@ class MapValidityChecker : public planning::ValidityChecker {
   std::vector<std::uint8_t> blocked_;
   std::vector<std::int32_t> prefix_;  ///< summed-volume table, (nx+1)(ny+1)(nz+1)
   int self_filtered_ = 0;
+  bool certify_ = true;
+  std::vector<double> reach_;  ///< capsules × joints, [m] (0: the joint does not move it)
+  std::vector<std::uint8_t> ancestor_;  ///< joints × joints: 1 iff k is j or above it
+  int num_capsules_ = 0;
 };
 
 }  // namespace tauex::exploration
