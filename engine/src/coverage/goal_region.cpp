@@ -1,6 +1,8 @@
 #include "tauex/coverage/goal_region.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 
 #include "tauex/core/error.hpp"
@@ -98,9 +100,35 @@ SensorCoverage::SensorCoverage(std::shared_ptr<const sensor::RangeSensor> sensor
   TAUEX_CHECK(goal_ != nullptr, ErrorCode::kInvalidArgument, "goal", "is null");
 }
 
+namespace {
+std::atomic<bool> g_marked_cells{true};
+}  // namespace
+
+void SensorCoverage::setMarkedCells(bool on) {
+  g_marked_cells.store(on);
+}
+
+bool SensorCoverage::markedCells() {
+  return g_marked_cells.load();
+}
+
 std::vector<ElementId> SensorCoverage::covered(const VecX& q) const {
   const map::Scan scan = sensor_->scan(q);
+  const bool marked = g_marked_cells.load(std::memory_order_relaxed);
+  // Marks of this thread's last call (a cell is seen iff mark[id] == stamp).
+  thread_local std::vector<std::uint16_t> mark;
+  thread_local std::uint16_t stamp = 0;
+  thread_local std::vector<ElementId> samples;
+  if (marked) {
+    if (mark.size() < goal_->size()) mark.resize(goal_->size(), 0);
+    if (++stamp == 0) {  // wrapped: forget every mark
+      std::fill(mark.begin(), mark.end(), 0);
+      stamp = 1;
+    }
+  }
   std::vector<ElementId> out;
+  std::vector<ElementId>& put = marked ? samples : out;
+  put.clear();
   for (std::size_t i = 0; i < scan.endpoints.size(); ++i) {
     const map::RayOutcome o = scan.outcomes[i];
     if (o == map::RayOutcome::kNoReturn) continue;
@@ -110,13 +138,26 @@ std::vector<ElementId> SensorCoverage::covered(const VecX& q) const {
     if (len <= 0) continue;
     // Up to just before the end point; the end cell only for a hit.
     const double back = std::min(len, 0.25 * goal_->resolution());
-    goal_->segmentCells(scan.origin, e - d * (back / len), out);
+    goal_->segmentCells(scan.origin, e - d * (back / len), put);
     if (o == map::RayOutcome::kHit) {
       ElementId id = 0;
-      if (goal_->cellOf(e, id)) out.push_back(id);
+      if (goal_->cellOf(e, id)) put.push_back(id);
+    }
+    if (marked) {
+      for (const ElementId id : samples) {
+        if (mark[id] != stamp) {
+          mark[id] = stamp;
+          out.push_back(id);
+        }
+      }
+      samples.clear();
     }
   }
-  sortUnique(out);
+  if (marked) {
+    std::sort(out.begin(), out.end());
+  } else {
+    sortUnique(out);
+  }
   return out;
 }
 

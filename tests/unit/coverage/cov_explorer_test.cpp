@@ -4,7 +4,9 @@
 
 #include "tauex/coverage/algorithms.hpp"
 #include "tauex/exploration/algorithms.hpp"
+#include "tauex/coverage/goal_region.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/io/event_json.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -181,6 +183,27 @@ TEST_F(CovExplorerTest, SameSeedSameRunThroughTheFactory) {
   ASSERT_EQ(ra.events.size(), rb.events.size());
   EXPECT_EQ(rb.all<PlanChosen>().front().path, ra.all<PlanChosen>().front().path);
   EXPECT_EQ(fb.metrics, fa.metrics);
+}
+
+TEST_F(CovExplorerTest, MarkedCellsRunIsEventForEventTheSortedSamplesRun) {
+  // SensorCoverage::setMarkedCells off and on: the same events, on E1.
+  std::vector<std::string> dumped[2];
+  for (const bool marked : {false, true}) {
+    exploration::ExplorationSetup st = setup(3);
+    st.scene = catalog_.scene("E1").scene;
+    st.request.scene = "E1";
+    st.request.params.setNumber("K", 60);
+    st.request.params.setNumber("K_prime", 25);
+    st.request.params.setNumber("explorable_samples", 20);
+    SensorCoverage::setMarkedCells(marked);
+    Recorder rec;
+    CovExplorer(st).run(rec);
+    for (const auto& e : rec.events) dumped[marked].push_back(io::eventToJson(e).dump());
+  }
+  SensorCoverage::setMarkedCells(true);
+  ASSERT_EQ(dumped[1].size(), dumped[0].size());
+  ASSERT_GT(dumped[0].size(), 3u);
+  for (std::size_t i = 0; i < dumped[0].size(); ++i) EXPECT_EQ(dumped[1][i], dumped[0][i]) << i;
 }
 
 TEST_F(CovExplorerTest, CanceledBeforePlanning) {

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "tauex/core/random.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/robot/kinematics.hpp"
+#include "tauex/sensor/range_sensor.hpp"
+#include "tauex/sensor/scene_ray_caster.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::coverage {
@@ -118,6 +121,31 @@ TEST(SensorCoverage, SeesCellsInFrontOfTheSensorAndNothingBehindAWall) {
                              << (seen2.empty()
                                      ? 0.0
                                      : (g->cellCenter(seen2[0]) - X_WS.translation()).norm());
+}
+
+TEST(SensorCoverage, MarkedCellsAreTheSortedDistinctSamples) {
+  // E1 at 4 cm, from random configurations: the same cells with and without marking.
+  const io::Catalog cat = io::Catalog::load(testing::scenesDir());
+  const auto model = cat.robot("arm6");
+  const auto& e1 = *cat.scene("E1").scene;
+  auto g = std::make_shared<GoalRegion>(e1.coverage_goal, 0.04);
+  auto caster = std::make_shared<sensor::SceneRayCaster>(e1);
+  const SensorCoverage f(std::make_shared<sensor::RangeSensor>(model, caster, e1.X_WB), g);
+  ASSERT_TRUE(SensorCoverage::markedCells());
+  Rng rng(2);
+  std::size_t cells = 0;
+  for (int i = 0; i < 40; ++i) {
+    VecX q(model->dof());
+    for (int j = 0; j < model->dof(); ++j) {
+      q[j] = rng.uniform(model->lowerLimits()[j], model->upperLimits()[j]);
+    }
+    SensorCoverage::setMarkedCells(false);
+    const auto reference = f.covered(q);
+    SensorCoverage::setMarkedCells(true);
+    EXPECT_EQ(f.covered(q), reference) << i;
+    cells += reference.size();
+  }
+  EXPECT_GT(cells, 1000u);
 }
 
 }  // namespace

@@ -64,6 +64,12 @@ class SensorCoverage final : public CoverageFunction {
   std::vector<ElementId> covered(const VecX& q) const override;
   const char* kind() const override { return "sensor"; }
 
+  /// How covered() makes its cells distinct, for every SensorCoverage of the process: marking
+  /// each cell the first time a ray sample falls in it, then sorting the distinct cells (on, the
+  /// default), or sorting every sample and dropping repeats (off). The same cells either way.
+  static void setMarkedCells(bool on);
+  static bool markedCells();
+
  private:
   std::shared_ptr<const sensor::RangeSensor> sensor_;
   std::shared_ptr<const GoalRegion> goal_;
