@@ -12,6 +12,7 @@
 #include <sys/resource.h>
 
 #include "tauex/core/random.hpp"
+#include "tauex/coverage/goal_region.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
 #include "tauex/exploration/map_validity_checker.hpp"
@@ -305,8 +306,9 @@ const IterationStart& midRun() {
 // One iteration of Algorithm 5 (exp_tau_rrt_star, defaults: K = 3000, 16 × 16 gain pattern) on
 // E1 from `start` (first: firstIteration, mid_run: midRun): grow τ-RRT* in the map's free space
 // and score the nodes (predicted gain + ISTA path cost) — the same ViewPlanner::choose the
-// Explorer calls. Arguments: threads, and prune_gain (0: every node ray cast, 1: the exact
-// pruned search). Counters: the wall-clock split in ms (map snapshot for collision checking,
+// Explorer calls. Arguments: threads, prune_gain (0: every node ray cast, 1: the exact
+// pruned search) and motion certificates (0: every state of a motion checked, 1: runs of states
+// proved free at once; the map snapshot is then made outside the timed choice). Counters: the wall-clock split in ms (map snapshot for collision checking,
 // tree growth, gain search, best path) and the process CPU time of tree growth and gain search,
 // averaged over the iterations; the tree size, the nodes whose coarse bound was marched and the
 // nodes ray cast (the pruning rate is ray_cast / (tree_size − 1)).
@@ -321,7 +323,10 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   exploration::ViewChoice choice;
   for (auto _ : state) {
     Rng rng(1);
-    choice = planner.choose(at.grid, at.q, rng);
+    auto checker =
+        std::make_shared<exploration::MapValidityChecker>(w.model, w.scene.X_WB, at.grid, at.q);
+    checker->setMotionCertificates(state.range(2) != 0);
+    choice = planner.choose(at.grid, at.q, rng, nullptr, checker);
     sum.checker_s += choice.timings.checker_s;
     sum.tree_s += choice.timings.tree_s;
     sum.gain_s += choice.timings.gain_s;
@@ -344,10 +349,11 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   state.counters["threads"] = planner.threads();
 }
 
-// 1 and 2 threads, pruning off and on, 3 timed iterations each, wall and process CPU time.
+// 1 and 2 threads, pruning off and on, certificates off and on, 3 timed iterations each, wall
+// and process CPU time.
 void iterationCases(benchmark::internal::Benchmark* b) {
-  b->ArgsProduct({{1, 2}, {0, 1}})
-      ->ArgNames({"threads", "prune"})
+  b->ArgsProduct({{1, 2}, {0, 1}, {0, 1}})
+      ->ArgNames({"threads", "prune", "certify"})
       ->Iterations(3)
       ->UseRealTime()
       ->MeasureProcessCPUTime()
@@ -356,14 +362,39 @@ void iterationCases(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(BM_Algorithm5Iteration, first, &firstIteration)->Apply(iterationCases);
 BENCHMARK_CAPTURE(BM_Algorithm5Iteration, mid_run, &midRun)->Apply(iterationCases);
 
+// COV's coverage function F(q) on E1 (4 cm goal cells, the full 50 × 50 ray pattern) at the
+// seeded random configurations: the cells seen by one scan, made distinct by sorting every ray
+// sample (arg 0, the reference) or by marking cells as the samples fall in them (arg 1). COV
+// evaluates F at every tree node (K + K' per target) and along the whole path.
+void BM_SensorCoverage(benchmark::State& state) {
+  World& w = world();
+  const auto goal = std::make_shared<coverage::GoalRegion>(w.scene.coverage_goal, 0.04);
+  const coverage::SensorCoverage f(
+      std::make_shared<sensor::RangeSensor>(w.model, w.caster, w.scene.X_WB), goal);
+  coverage::SensorCoverage::setMarkedCells(state.range(0) != 0);
+  std::size_t i = 0, cells = 0;
+  for (auto _ : state) cells += f.covered(w.qs[i++ % w.qs.size()]).size();
+  coverage::SensorCoverage::setMarkedCells(true);
+  state.counters["cells"] = static_cast<double>(cells) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_SensorCoverage)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("marked")
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
 // A whole E1 run of exp_tau_rrt_star to its natural stop (seed 1, defaults, no budget) with
-// every optimisation off (arg 0: dynamics = simbody, prune_gain = false) or on (arg 1: fast,
-// pruned), on 1 or 2 threads: wall time (real_time), CPU time of the process, the outcome, and
-// the peak resident memory of the process (run one case alone, e.g.
-// --benchmark_filter='BM_ExplorationRunE1/optimised:1/threads:1', for the run's own peak).
+// every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
+// certificates), the fast plant and pruning but no certificates (arg 1) or every optimisation
+// on (arg 2: fast, pruned, certified motions), on 1 or 2 threads: wall time (real_time), CPU
+// time of the process, the outcome, and the peak resident memory of the process (run one case
+// alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
+// peak).
 void BM_ExplorationRunE1(benchmark::State& state) {
   const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
   const bool optimised = state.range(0) != 0;
+  const bool certified = state.range(0) == 2;
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -371,6 +402,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
     setup.request.params.setString("dynamics", optimised ? "fast" : "simbody");
     setup.request.params.setNumber("prune_gain", optimised ? 1 : 0);
     setup.threads = static_cast<int>(state.range(1));
+    setup.motion_certificates = certified;
     exploration::Explorer explorer(setup);
     fin = explorer.run(sink);
   }
@@ -384,7 +416,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_ExplorationRunE1)
-    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2}, {1, 2}})
     ->ArgNames({"optimised", "threads"})
     ->Iterations(1)
     ->UseRealTime()
