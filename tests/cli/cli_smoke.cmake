@@ -64,11 +64,12 @@ expect_contains("${err}" "study.json")
 set(et_out "${CMAKE_CURRENT_BINARY_DIR}/cli_smoke_energy_table")
 file(REMOVE_RECURSE "${et_out}")
 run_ok(experiment energy-table --out ${et_out} --instances 1 --iterations 60 --speeds 1.0
-       --ista-dt 0.2 --threads 1 --quiet)
+       --ista-dt 0.2 --dynamics fast --threads 1 --quiet)
 expect_contains("${OUT}" "path scores")
 file(READ "${et_out}/results.json" et_json)
 expect_contains("${et_json}" "\"dt\": 0.2")
 expect_contains("${et_json}" "\"path_scores\"")
+expect_contains("${et_json}" "\"dynamics\": \"fast\"")
 file(READ "${et_out}/instances.csv" et_csv)
 expect_contains("${et_csv}" "instance,planner,found,vertices,ed,ista,ista_static,energy_1")
 execute_process(COMMAND ${TAUEX} experiment energy-table --out ${et_out} --ista-dt 0

@@ -28,9 +28,11 @@ std::string speedLabel(double speed) {
 }
 
 /// True energy of `path` at `speed`, NaN if the execution exceeds a torque limit.
-double trueEnergy(const robot::RobotModel& model, const std::vector<VecX>& path, double speed) {
+double trueEnergy(const robot::RobotModel& model, const std::vector<VecX>& path, double speed,
+                  cost::ExecutionOptions::Dynamics dynamics) {
   cost::ExecutionOptions options;
   options.speed = speed;
+  options.dynamics = dynamics;
   options.record_every = 0;
   const cost::ExecutionResult e = cost::executePath(model, path, options);
   return e.admissible ? e.energy : kNaN;
@@ -153,7 +155,7 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
         n, options.threads,
         [&](long i) {
           energy[static_cast<std::size_t>(i)] =
-              trueEnergy(*model, paths[static_cast<std::size_t>(i)], speed);
+              trueEnergy(*model, paths[static_cast<std::size_t>(i)], speed, options.dynamics);
         },
         report("simulate at " + speedLabel(speed) + " rad/s", n));
     std::vector<double> e, s_ista, s_ed, s_static;
@@ -256,7 +258,7 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
           if (!found) return;
           scores = score(res.path);
           for (std::size_t k = 0; k < options.speeds.size(); ++k) {
-            energies[k] = trueEnergy(*model, res.path, options.speeds[k]);
+            energies[k] = trueEnergy(*model, res.path, options.speeds[k], options.dynamics);
           }
         };
         plan(ista, inst.found_tau, inst.scores_tau, inst.energy_tau, inst.time_tau_s);

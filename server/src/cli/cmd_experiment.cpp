@@ -59,6 +59,9 @@ into DIR. Instances run on --threads worker threads; instance i is seeded from
 
   --ista-m M, --ista-dt S   ISTA's samples per edge and time step (defaults 5, 0.1 s; an edge
                      lasts (m-1)dt): the cost of tau-RRT* and the ISTA column of ista-quality
+  --dynamics P       plant of the executions that give the true energies: simbody (default,
+                     the reference) or fast (the engine's forward dynamics, about 10x faster,
+                     held to Simbody within 1e-4 relative energy by the unit tests)
   --out DIR          output directory (created)
   --seed S           random seed (default 1)
   --threads N        worker threads (default: all cores)
@@ -83,6 +86,15 @@ long positiveInteger(const Args& args, const std::string& name, long fallback) {
   TAUEX_CHECK(*v >= 1 && *v == std::floor(*v) && *v < 1e12, ErrorCode::kInvalidArgument,
               "--" + name, "must be a positive integer");
   return static_cast<long>(*v);
+}
+
+// --dynamics simbody|fast: the plant of the chapter-3 experiments' executions.
+cost::ExecutionOptions::Dynamics plantOption(const Args& args) {
+  const std::string v = args.option("dynamics").value_or("simbody");
+  if (v == "simbody") return cost::ExecutionOptions::Dynamics::kSimbody;
+  TAUEX_CHECK(v == "fast", ErrorCode::kInvalidArgument, "dynamics",
+              "expected simbody or fast, got '" + v + "'");
+  return cost::ExecutionOptions::Dynamics::kFast;
 }
 
 // --ista-m M and --ista-dt S: ISTA's samples per edge and time step (an edge lasts (m−1)Δt).
@@ -140,6 +152,7 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
   o.paths = positiveInteger(args, "paths", 5000);
   o.rrt_iterations = positiveInteger(args, "iterations", 3000);
   istaOptions(args, o.ista_samples, o.ista_dt);
+  o.dynamics = plantOption(args);
   o.seed = seed;
   o.threads = threads;
   if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
@@ -205,6 +218,7 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
       {"rrt_iterations", o.rrt_iterations},
       {"step", o.step},
       {"ista", {{"m", o.ista_samples}, {"dt", o.ista_dt}}},
+      {"dynamics", args.option("dynamics").value_or("simbody")},
       {"pairs_drawn", r.attempts},
       {"mean_vertices", static_cast<double>(vertices) / static_cast<double>(r.paths.size())},
       {"median_ista_static_share", median_static_share},
@@ -233,6 +247,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   o.instances = positiveInteger(args, "instances", 100);
   o.iterations = positiveInteger(args, "iterations", 3000);
   istaOptions(args, o.ista_samples, o.ista_dt);
+  o.dynamics = plantOption(args);
   o.seed = seed;
   o.threads = threads;
   if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
@@ -334,6 +349,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
                               {"iterations", o.iterations},
                               {"step", o.step},
                               {"ista", {{"m", o.ista_samples}, {"dt", o.ista_dt}}},
+                              {"dynamics", args.option("dynamics").value_or("simbody")},
                               {"found_tau", found_tau},
                               {"found_d", found_d},
                               {"significance_test", "wilcoxon_signed_rank_normal_approximation"},
@@ -482,7 +498,8 @@ int runExperiment(const std::vector<std::string>& argv) {
   if (!argv.empty() && argv.front() == "shards") return runStudyShardsCommand(argv);
   const Args args(argv,
                   {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
-                   "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt"},
+                   "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt",
+                   "dynamics"},
                   {"quiet", "help"});
   if (args.flag("help")) {
     std::cout << kUsage;

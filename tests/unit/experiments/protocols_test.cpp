@@ -171,6 +171,32 @@ TEST(EnergyTable, IstaTimeStepIsTheCostOfTauRrtStar) {
   TAUEX_EXPECT_ERROR(runEnergyTable(f.model, f.scene, o), ErrorCode::kInvalidParameter, "dt");
 }
 
+TEST(EnergyTable, FastPlantGivesTheReferenceEnergies) {
+  const FourSpheres f = fourSpheres();
+  EnergyTableOptions o;
+  o.instances = 2;
+  o.iterations = 100;
+  o.speeds = {0.8, 1.6};
+  o.checkpoints = {100};
+  o.seed = 7;
+  o.threads = 1;
+  const EnergyTableResult simbody = runEnergyTable(f.model, f.scene, o);
+  o.dynamics = cost::ExecutionOptions::Dynamics::kFast;
+  const EnergyTableResult fast = runEnergyTable(f.model, f.scene, o);
+  int compared = 0;
+  for (std::size_t i = 0; i < simbody.instances.size(); ++i) {
+    // the plans do not depend on the plant; only the executions do
+    EXPECT_EQ(simbody.instances[i].scores_tau.ista, fast.instances[i].scores_tau.ista);
+    for (std::size_t k = 0; k < o.speeds.size(); ++k) {
+      const double a = simbody.instances[i].energy_tau[k], b = fast.instances[i].energy_tau[k];
+      if (std::isnan(a) || std::isnan(b)) continue;
+      EXPECT_NEAR(b, a, 1e-4 * a);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 0);
+}
+
 TEST(EnergyTable, BadOptionsThrow) {
   const FourSpheres f = fourSpheres();
   EnergyTableOptions o;

@@ -8,6 +8,7 @@
 
 #include "tauex/core/random.hpp"
 #include "tauex/core/types.hpp"
+#include "tauex/cost/energy.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/robot/robot_model.hpp"
 
@@ -35,6 +36,9 @@ struct IstaQualityOptions {
   double ista_dt = 0.1;             ///< ISTA Δt [s]
   std::uint64_t seed = 1;           ///< path i uses Rng(seed).split(i)
   int threads = 0;                  ///< worker threads (≤ 0: all cores)
+  /// Plant of the simulated executions that give the true energies (Simbody: the reference;
+  /// fast: the engine's forward dynamics, held to Simbody within 1e-4 relative energy).
+  cost::ExecutionOptions::Dynamics dynamics = cost::ExecutionOptions::Dynamics::kSimbody;
 };
 
 /// One speed of the ISTA-quality protocol.
@@ -87,6 +91,8 @@ struct EnergyTableOptions {
   double ista_dt = 0.1;    ///< ISTA Δt of τ-RRT*'s cost [s]; an edge lasts (m−1)Δt
   std::uint64_t seed = 1;  ///< instance i uses Rng(seed).split(i) for its pair and planners
   int threads = 0;         ///< worker threads (≤ 0: all cores)
+  /// Plant of the simulated executions (as IstaQualityOptions::dynamics).
+  cost::ExecutionOptions::Dynamics dynamics = cost::ExecutionOptions::Dynamics::kSimbody;
 };
 
 /// One speed row of Table 3.1: means over the instances where both planners found a path
