@@ -12,6 +12,8 @@
 #include <sys/resource.h>
 
 #include "tauex/core/random.hpp"
+#include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/coverage/goal_region.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
@@ -383,6 +385,49 @@ BENCHMARK(BM_SensorCoverage)
     ->ArgName("marked")
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
+
+// A whole COV run as the study runs it (E3, seed 1, the study's protocol: K = K' = 3000, whole
+// path, sensing every 0.2 rad, 1000 explorable samples, the fast plant, 30 energy units), with
+// SensorCoverage's marked cells off (arg 0) or on (arg 1): CPU time and the outcome.
+void BM_CovRunE3(benchmark::State& state) {
+  const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
+  Finished fin;
+  CountingSink sink;
+  coverage::SensorCoverage::setMarkedCells(state.range(0) != 0);
+  for (auto _ : state) {
+    exploration::ExplorationSetup setup;
+    setup.robot = catalog.robot("arm6");
+    setup.scene = catalog.scene("E3").scene;
+    setup.request.scene = "E3";
+    setup.request.algorithm = "cov";
+    setup.request.params = ParamSet(coverage::covAlgorithm().params);
+    setup.request.params.setNumber("K", 3000);
+    setup.request.params.setNumber("K_prime", 3000);
+    setup.request.params.setNumber("step", 0.5);
+    setup.request.params.setNumber("explorable_samples", 1000);
+    setup.request.params.setNumber("coverage_target", 1.0);
+    setup.request.params.setNumber("sense_step", 0.2);
+    setup.request.params.setNumber("whole_path", 1);
+    setup.request.params.setString("dynamics", "fast");
+    setup.request.budget.energy_max = 6226.3414091183568;
+    setup.request.seed = 1;
+    setup.threads = 1;
+    fin = coverage::makeExplorationRun(setup)->run(sink);
+  }
+  coverage::SensorCoverage::setMarkedCells(true);
+  state.SetLabel(fin.reason);
+  state.counters["explored_m3"] = fin.volumes.explored;
+  state.counters["energy"] = fin.energy;
+  state.counters["scans"] = static_cast<double>(sink.scans);
+}
+BENCHMARK(BM_CovRunE3)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("marked")
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kSecond);
 
 // A whole E1 run of exp_tau_rrt_star to its natural stop (seed 1, defaults, no budget) with
 // every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
