@@ -7,7 +7,9 @@
 #    `tauex run`, with every optimisation off ("dynamics": "simbody", "prune_gain": false: the
 #    reference path) and on (the defaults: fast dynamics, pruned gain search), on 1 and on 2
 #    threads, one after the other in this script: wall and CPU time (user + system), peak
-#    resident memory (GNU time), stop reason, explored volume, energy, iterations.
+#    resident memory (GNU time), stop reason, explored volume, energy, iterations. Motion
+#    certificates are not a run parameter, so both cases have them; BM_ExplorationRunE1 in
+#    bench_exploration compares them off and on.
 # 2. `slice` (SLICE=1, the default): a 24-run slice of the chapter-5 study, every algorithm × E1–E3
 #    for seed 1 (`tauex experiment exploration --seeds 1 --jobs JOBS`, default 2), its wall time
 #    and the projection for the whole 1200-run study (50 seeds) at the same rate.
