@@ -17,4 +17,10 @@ run() {  # algorithm parameter value
 for v in 0.01 0.05 0.25; do run rf w_dist $v; done
 for v in 0.5 1 2; do run set delta $v; done
 for v in 250 1000 4000; do run mer_cspace entropy_samples $v; done
+# the reference: EXP-tau-RRT* on the same seeds, every parameter at its default (its run files
+# are those of the default study, docs/data/study-default)
+d=$here/exp_tau_rrt_star-reference
+mkdir -p "$d/explorable" && cp docs/data/study-default/explorable/E1.csv "$d/explorable/E1.csv"
+"$tauex" experiment exploration --out "$d" --algorithms exp_tau_rrt_star --scenes E1 --seeds 1-10 \
+  --jobs 1
 /usr/bin/python3 $here/table.py
