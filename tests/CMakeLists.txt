@@ -202,16 +202,27 @@ if(NODE_EXECUTABLE)
 endif()
 
 # Fault tests (tests/faults, Node's runner, no npm packages): the real `tauex serve` with a
-# data directory that fills up (a small tmpfs; skipped unless root), kill -9 at seeded random
-# moments, 2000 dripping connections (the descriptor limit is raised for them), oversized
-# requests, DNS rebinding, path spellings and damaged stream files. About a minute.
+# data directory that fills up (a small tmpfs when root, and always through the write-failure
+# shim below), kill -9 at seeded random moments, 2000 dripping connections (the descriptor
+# limit is raised for them), oversized requests, DNS rebinding, path spellings and damaged
+# stream files. About a minute.
 if(NODE_EXECUTABLE)
+  # LD_PRELOAD library that makes a directory full while a trigger file exists
+  # (tests/faults/write_fail_shim.c): the full-disk test without root. Not sanitized (it is
+  # preloaded before the sanitizer runtime).
+  enable_language(C)
+  add_library(tauex_write_fail_shim MODULE faults/write_fail_shim.c)
+  set_target_properties(tauex_write_fail_shim PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS ON)
+  target_compile_options(tauex_write_fail_shim PRIVATE -Wall -Wextra
+                         $<$<BOOL:${TAUEX_WARNINGS_AS_ERRORS}>:-Werror>)
+  target_link_libraries(tauex_write_fail_shim PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
   add_test(NAME faults
            COMMAND bash -c "ulimit -n 65536 2>/dev/null || ulimit -n \$(ulimit -Hn); exec \"$0\" --test --test-concurrency=1 faults.test.mjs"
                    ${NODE_EXECUTABLE}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/faults)
   set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 300
-                       ENVIRONMENT "TAUEX_BIN=$<TARGET_FILE:tauex>;TAUEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       ENVIRONMENT "TAUEX_BIN=$<TARGET_FILE:tauex>;TAUEX_SOURCE_DIR=${PROJECT_SOURCE_DIR};TAUEX_WRITE_FAIL_SHIM=$<TARGET_FILE:tauex_write_fail_shim>")
 endif()
 
 # The Python client (api/python) and its examples against the real `tauex serve`, with

@@ -22,10 +22,13 @@ export function stopAllServers() {
   liveServers.clear();
 }
 
-export function startServer(dataDir, extraArgs = []) {
+/** `env`: variables added to this process's environment for the server. */
+export function startServer(dataDir, extraArgs = [], { env } = {}) {
   const args = ['serve', '--port', '0', '--data-dir', dataDir, '--web-dir',
                 path.join(dataDir, 'no-web'), ...extraArgs];
-  const child = spawn(tauexBin, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(tauexBin, args, {
+    stdio: ['ignore', 'pipe', 'pipe'], env: env ? { ...process.env, ...env } : process.env,
+  });
   liveServers.add(child);
   child.once('exit', () => liveServers.delete(child));
   let output = '';

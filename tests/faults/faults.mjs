@@ -141,4 +141,8 @@ export function sqlite(dataDir, sql) {
                       { encoding: 'utf8' }).trim();
 }
 
+/** The LD_PRELOAD library of write_fail_shim.c (built with the tests; CMake passes its path). */
+export const writeFailShim = process.env.TAUEX_WRITE_FAIL_SHIM ??
+  path.resolve(import.meta.dirname, '../../build/ci/lib/libtauex_write_fail_shim.so');
+
 export const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;

@@ -13,74 +13,118 @@ import { after, describe, test } from 'node:test';
 import {
   getJson, httpGet, integrityCheck, isRoot, kLong, kSmall, kTerminal, makeDataDir, memoryKb,
   poll, postJson, rawRequest, seededRandom, sleep, sqlite, startRun, startServer, stopAllServers,
-  upgradeRequest, waitForRun,
+  upgradeRequest, waitForRun, writeFailShim,
 } from './faults.mjs';
 
 after(stopAllServers);
 
+/**
+ * The full-disk scenario against a data directory `dataDir` that `fill()` makes full and
+ * `free()` gives space again: a run that finished before is kept, a long run that is writing
+ * when the disk fills up ends `failed` with `storage_full`, the server answers, a run after
+ * `free()` succeeds, and the database passes `PRAGMA integrity_check`.
+ */
+async function fullDisk({ name, dataDir, fill, free, env }) {
+  let server = await startServer(dataDir, ['--no-access-log'], { env });
+  try {
+    const { base } = server;
+    const earlier = await startRun(base, kSmall, 1);
+    const done = await waitForRun(base, earlier.id, (r) => kTerminal.includes(r.status), 'the end');
+    assert.equal(done.status, 'succeeded', JSON.stringify(done));
+    const earlierTrace = (await getJson(`${base}/runs/${earlier.id}/trace`)).body;
+
+    const victim = await startRun(base, kLong, 2);
+    await waitForRun(base, victim.id, (r) => r.status === 'running', 'running');
+    fill();  // while the run writes its trace and trajectory
+    const failed = await waitForRun(base, victim.id, (r) => kTerminal.includes(r.status), 'the end');
+    assert.equal(failed.status, 'failed', JSON.stringify(failed));
+    assert.equal(failed.stop_reason, 'storage_full');
+    assert.match(failed.error, /^storage_full: /);
+
+    assert.equal((await fetch(`${base}/health`)).status, 200, 'the server lives');
+    const after = await getJson(`${base}/runs/${earlier.id}`);
+    assert.equal(after.body.status, 'succeeded');
+    assert.deepEqual(after.body.metrics, done.metrics);
+    assert.deepEqual((await getJson(`${base}/runs/${earlier.id}/trace`)).body, earlierTrace);
+
+    // While full, a new run is refused with the same code, or queued and failed with it.
+    const refused = await postJson(`${base}/runs`, { scene: 'E1', params: kSmall, seed: 3 });
+    const refusedBody = await refused.json();
+    if (refused.status === 507) {
+      assert.equal(refusedBody.code, 'storage_full');
+    } else {
+      assert.equal(refused.status, 202, JSON.stringify(refusedBody));
+      await waitForRun(base, refusedBody.id, (r) => kTerminal.includes(r.status), 'the end');
+    }
+
+    free();
+    const later = await startRun(base, kSmall, 4);
+    const laterDone = await waitForRun(base, later.id, (r) => kTerminal.includes(r.status), 'the end');
+    assert.equal(laterDone.status, 'succeeded', JSON.stringify(laterDone));
+    assert.equal(await server.stop(), 0);
+    server = null;
+    assert.equal(integrityCheck(dataDir), 'ok');
+    const rows = JSON.parse(sqlite(dataDir, 'SELECT id, status, stop_reason FROM runs'));
+    assert.deepEqual(rows.find((r) => r.id === victim.id),
+                     { id: victim.id, status: 'failed', stop_reason: 'storage_full' });
+    console.log(`full disk (${name}): the run failed at progress ${failed.progress} ` +
+                `with ${failed.error.slice(0, 160)}; POST /runs while full: ${refused.status}; ` +
+                'the run after space came back succeeded; integrity_check ok');
+  } finally {
+    if (server) await server.stop('SIGKILL');
+  }
+}
+
 describe('a full disk', () => {
-  test('fails the run that hits it with storage_full; the server, earlier runs and the database survive',
-       { skip: isRoot ? false : 'needs root to mount a small tmpfs as the data directory' }, async () => {
+  test('on a small tmpfs: fails the run that hits it with storage_full; the server, earlier runs and the database survive',
+       { skip: isRoot ? false : 'needs root to mount a small tmpfs (the write-failure shim below runs without)' }, async () => {
     const mount = fs.mkdtempSync(path.join(os.tmpdir(), 'tauex-faults-full-'));
     execFileSync('mount', ['-t', 'tmpfs', '-o', 'size=12m', 'tmpfs', mount]);
-    const dataDir = path.join(mount, 'data');
     const filler = path.join(mount, 'filler');
-    let server;
     try {
-      server = await startServer(dataDir, ['--no-access-log']);
-      const { base } = server;
-      const earlier = await startRun(base, kSmall, 1);
-      const done = await waitForRun(base, earlier.id, (r) => kTerminal.includes(r.status), 'the end');
-      assert.equal(done.status, 'succeeded', JSON.stringify(done));
-      const earlierTrace = (await getJson(`${base}/runs/${earlier.id}/trace`)).body;
-
-      const victim = await startRun(base, kLong, 2);
-      await waitForRun(base, victim.id, (r) => r.status === 'running', 'running');
-      // Fill the file system while the run writes its trace and trajectory.
-      const fd = fs.openSync(filler, 'w');
-      const chunk = Buffer.alloc(256 * 1024, 1);
-      try {
-        for (;;) fs.writeSync(fd, chunk);
-      } catch (e) {
-        assert.equal(e.code, 'ENOSPC');
-      } finally {
-        fs.closeSync(fd);
-      }
-      const failed = await waitForRun(base, victim.id, (r) => kTerminal.includes(r.status), 'the end');
-      assert.equal(failed.status, 'failed', JSON.stringify(failed));
-      assert.equal(failed.stop_reason, 'storage_full');
-      assert.match(failed.error, /^storage_full: /);
-
-      assert.equal((await fetch(`${base}/health`)).status, 200, 'the server lives');
-      const after = await getJson(`${base}/runs/${earlier.id}`);
-      assert.equal(after.body.status, 'succeeded');
-      assert.deepEqual(after.body.metrics, done.metrics);
-      assert.deepEqual((await getJson(`${base}/runs/${earlier.id}/trace`)).body, earlierTrace);
-
-      // While full, a new run is refused with the same code, or queued and failed with it.
-      const refused = await postJson(`${base}/runs`, { scene: 'E1', params: kSmall, seed: 3 });
-      const refusedBody = await refused.json();
-      if (refused.status === 507) {
-        assert.equal(refusedBody.code, 'storage_full');
-      } else {
-        assert.equal(refused.status, 202, JSON.stringify(refusedBody));
-        await waitForRun(base, refusedBody.id, (r) => kTerminal.includes(r.status), 'the end');
-      }
-
-      fs.rmSync(filler);
-      const later = await startRun(base, kSmall, 4);
-      const laterDone = await waitForRun(base, later.id, (r) => kTerminal.includes(r.status), 'the end');
-      assert.equal(laterDone.status, 'succeeded', JSON.stringify(laterDone));
-      assert.equal(await server.stop(), 0);
-      server = null;
-      assert.equal(integrityCheck(dataDir), 'ok');
-      const rows = JSON.parse(sqlite(dataDir, 'SELECT id, status, stop_reason FROM runs'));
-      assert.deepEqual(rows.find((r) => r.id === victim.id),
-                       { id: victim.id, status: 'failed', stop_reason: 'storage_full' });
+      await fullDisk({
+        name: 'tmpfs of 12 MiB',
+        dataDir: path.join(mount, 'data'),
+        fill: () => {
+          const fd = fs.openSync(filler, 'w');
+          const chunk = Buffer.alloc(256 * 1024, 1);
+          try {
+            for (;;) fs.writeSync(fd, chunk);
+          } catch (e) {
+            assert.equal(e.code, 'ENOSPC');
+          } finally {
+            fs.closeSync(fd);
+          }
+        },
+        free: () => fs.rmSync(filler),
+      });
     } finally {
-      if (server) await server.stop('SIGKILL');
       execFileSync('umount', ['-l', mount]);
       fs.rmSync(mount, { recursive: true, force: true });
+    }
+  });
+
+  // Without root (and as root too, so that it is exercised): the server runs with
+  // write_fail_shim.c preloaded, which makes the data directory full while a trigger file exists.
+  test('through the write-failure shim: the same', {
+    skip: fs.existsSync(writeFailShim) ? false : `no write-failure shim at ${writeFailShim}`,
+  }, async () => {
+    const dataDir = makeDataDir();
+    const trigger = `${dataDir}.full`;
+    try {
+      await fullDisk({
+        name: 'write-failure shim',
+        dataDir,
+        env: {
+          LD_PRELOAD: writeFailShim, TAUEX_FULL_DIR: dataDir, TAUEX_FULL_TRIGGER: trigger,
+          // A sanitizer build's runtime would refuse to start after another preloaded library.
+          ASAN_OPTIONS: `${process.env.ASAN_OPTIONS ?? ''}:verify_asan_link_order=0`,
+        },
+        fill: () => fs.writeFileSync(trigger, ''),
+        free: () => fs.rmSync(trigger),
+      });
+    } finally {
+      fs.rmSync(trigger, { force: true });
     }
   });
 });
@@ -176,6 +220,7 @@ describe('connections', () => {
     const sockets = [];
     const closed = [];
     let refused = 0;
+    const memoryBefore = memoryKb(server.child.pid);
     const started = Date.now();
     for (let i = 0; i < count; ++i) {
       await new Promise((resolve) => {
@@ -211,8 +256,10 @@ describe('connections', () => {
       const allClosedAfter = (Math.max(...closed) - started) / 1000;
       assert.equal(refused, count, 'each got its 413');
       assert.equal((await fetch(`${server.base}/health`)).status, 200);
+      const memory = memoryKb(server.child.pid);
       console.log(`dripping: ${count} connections refused (413) and closed ${allClosedAfter.toFixed(1)} s ` +
-                  `after the first was opened (--drain-timeout 2); /health answered ${answered} times meanwhile`);
+                  `after the first was opened (--drain-timeout 2); /health answered ${answered} times meanwhile; ` +
+                  `server RSS ${memoryBefore.rss} kB before, peak ${memory.peak} kB`);
     } finally {
       clearInterval(drip);
       for (const s of sockets) s.destroy();
@@ -368,5 +415,89 @@ describe('bad requests', () => {
       assert.equal(await server.stop(), 0);
       fs.writeFileSync(path.join(runDir, file), original);
     }
+  });
+});
+
+describe('operation', () => {
+  test('--token-file and TAUEX_TOKEN keep the token out of argv; mutating calls need it', async () => {
+    const dataDir = makeDataDir();
+    const tokenFile = path.join(dataDir, 'token');
+    fs.writeFileSync(tokenFile, 'file-s3cret\n', { mode: 0o600 });
+    for (const [args, env, token] of [[['--token-file', tokenFile], undefined, 'file-s3cret'],
+                                      [[], { TAUEX_TOKEN: 'env-s3cret' }, 'env-s3cret']]) {
+      const server = await startServer(dataDir, ['--no-access-log', ...args], { env });
+      try {
+        const argv = fs.readFileSync(`/proc/${server.child.pid}/cmdline`, 'latin1');
+        assert.ok(!argv.includes(token), `the token is not in argv: ${argv.split('\0').join(' ')}`);
+        assert.equal((await (await fetch(`${server.base}/health`)).json()).auth, 'token');
+        const run = { scene: 'E1', params: kSmall, seed: 1 };
+        assert.equal((await postJson(`${server.base}/runs`, run)).status, 401);
+        const ok = await fetch(`${server.base}/runs`, {
+          method: 'POST', body: JSON.stringify(run),
+          headers: { 'content-type': 'application/json', authorization: `Bearer ${token}` },
+        });
+        assert.equal(ok.status, 202, JSON.stringify(await ok.json()));
+      } finally {
+        await server.stop('SIGKILL');
+      }
+    }
+  });
+
+  test('body limits per route are applied to Content-Length before the body is read, on every spelling', async () => {
+    const server = await startServer(makeDataDir(), ['--no-access-log', '--max-body', '1000',
+                                                     '--max-scene-body', '100000']);
+    const { port } = server;
+    const head = (target, length) => `POST ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\n` +
+      `Content-Type: application/json\r\nContent-Length: ${length}\r\n\r\n`;
+    // Over the route's limit: 413 at once, though no byte of the body was sent.
+    for (const [target, length, limit] of [['/api/v1/runs', 5000, '--max-body'],
+                                           ['/api/v1/experiments', 1001, '--max-body'],
+                                           ['/api/v1/scenes', 100001, '--max-scene-body'],
+                                           ['//api/v1/%73cenes/', 100001, '--max-scene-body'],
+                                           ['/api/v1/robots', 200000, '--max-scene-body']]) {
+      const r = await rawRequest(port, head(target, length));
+      assert.equal(r.status, 413, `${target} with Content-Length ${length}`);
+      assert.equal(JSON.parse(r.body).code, 'payload_too_large');
+      assert.match(JSON.parse(r.body).detail, new RegExp(limit), target);
+    }
+    // A scene upload over --max-body but within --max-scene-body is read and judged on its content.
+    const body = `{"id": "big"${' '.repeat(4980)}}`;
+    for (const target of ['/api/v1/scenes', '//api/v1/%73cenes/']) {
+      const r = await rawRequest(port, head(target, Buffer.byteLength(body)) + body);
+      assert.ok(r.status >= 400 && r.status < 500 && r.status !== 413, `${target}: ${r.status} ${r.body}`);
+    }
+    await server.stop('SIGKILL');
+  });
+
+  test('out of descriptors the accept loop backs off instead of spinning, and accepts again once some close', async () => {
+    const server = await startServer(makeDataDir(), ['--no-access-log', '--idle-timeout', '60']);
+    const { pid } = server.child;
+    const open = fs.readdirSync(`/proc/${pid}/fd`).length;
+    const limit = open + 16;
+    execFileSync('prlimit', ['--pid', String(pid), `--nofile=${limit}:${limit}`]);
+    // More idle connections than the server has descriptors left: the rest wait in the backlog.
+    const sockets = await Promise.all(Array.from({ length: 40 }, () => new Promise((resolve) => {
+      const s = net.connect(server.port, '127.0.0.1', () => resolve(s));
+      s.on('error', () => {});
+    })));
+    await sleep(300);
+    assert.ok(fs.readdirSync(`/proc/${pid}/fd`).length >= limit - 1, 'the server is out of descriptors');
+    const cpuTicks = () => {
+      const fields = fs.readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+      return Number(fields[11]) + Number(fields[12]);  // utime + stime
+    };
+    const ticksPerSecond = 100;
+    const before = cpuTicks();
+    await sleep(2000);
+    const used = (cpuTicks() - before) / ticksPerSecond;
+    // A loop that retried accept at once would take a whole CPU for the 2 s.
+    assert.ok(used < 0.5, `the server used ${used} s of CPU in 2 s while out of descriptors`);
+    const health = fetch(`${server.base}/health`);
+    await sleep(200);
+    for (const s of sockets) s.destroy();
+    assert.equal((await health).status, 200, '/health is answered once descriptors are free');
+    console.log(`EMFILE: ${sockets.length} connections against ${limit - open} free descriptors; ` +
+                `${used.toFixed(2)} s CPU in 2 s while out of them; /health answered after`);
+    await server.stop('SIGKILL');
   });
 });

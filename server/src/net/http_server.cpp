@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <csignal>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include <boost/asio/dispatch.hpp>
@@ -197,8 +198,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void readHeader() {
     parser_.emplace();
     parser_->header_limit(static_cast<std::uint32_t>(config_.max_header));
-    // The route's own limit is applied once the header (and so the path) is known.
-    parser_->body_limit(std::max(config_.max_body, config_.max_scene_body));
+    // The route's own limit is applied once the header (and so the path) is known: none
+    // while the header is read, or Beast would refuse a large Content-Length itself, before
+    // the route's limit (and its flag, in the answer) is known. (Not boost::none: Beast 1.74
+    // compares a Content-Length with it as an optional, and every length is greater.)
+    parser_->body_limit(std::numeric_limits<std::uint64_t>::max());
     method_.clear();
     target_.clear();
     stream_.expires_after(config_.idle_timeout);
