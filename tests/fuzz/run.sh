@@ -4,6 +4,8 @@
 # build/fuzz/corpus/<target>/ and are reused by the next run.
 #
 #   tests/fuzz/run.sh [SECONDS] [TARGET ...]     default: 300 s each, fuzz_scenario fuzz_http
+#   RUNS=1000000 tests/fuzz/run.sh 0 fuzz_http   a number of executions instead (0 s: no time limit)
+#   TIMEOUT=S: seconds one input may take before it counts as a hang (default 60)
 #
 # Reproduce a crash: build/fuzz/bin/fuzz_http build/fuzz/artifacts/fuzz_http/crash-<sha1>
 set -euo pipefail
@@ -19,7 +21,7 @@ build=$root/build/fuzz
 cd "$root"
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
   cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz
+  cmake --build --preset fuzz --target "${targets[@]}"
 fi
 
 # Seeds: every robot, scene and example document, a few run requests; for the HTTP target
@@ -98,9 +100,11 @@ for target in "${targets[@]}"; do
     *) echo "run.sh: unknown target $target" >&2; exit 2 ;;
   esac
   mkdir -p "$build/artifacts/$target"
-  echo "run.sh: $target for ${seconds}s" >&2
-  "$build/bin/$target" "$build/corpus/$target" -dict="$dict" -max_total_time="$seconds" \
-    -timeout=60 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+  echo "run.sh: $target for ${seconds}s${RUNS:+ or $RUNS executions}" >&2
+  limits=(-max_total_time="$seconds")
+  [ -z "${RUNS:-}" ] || limits+=(-runs="$RUNS")
+  "$build/bin/$target" "$build/corpus/$target" -dict="$dict" "${limits[@]}" \
+    -timeout="${TIMEOUT:-60}" -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$target/" || status=1
 done
 exit $status
