@@ -270,8 +270,10 @@ describe('connections', () => {
   test('connections over --max-connections get 503 too_many_connections; viewers over --max-viewers get 429', async () => {
     const dataDir = makeDataDir();
     const server = await startServer(dataDir, ['--no-access-log', '--max-connections', '8', '--max-viewers', '1']);
-    const run = await startRun(server.base, kSmall, 1);
-    await waitForRun(server.base, run.id, (r) => kTerminal.includes(r.status), 'the end');
+    // A run that goes on while the viewers come (the stream of an ended run may be closed by
+    // the time the second viewer asks, which would free the first one's place).
+    const run = await startRun(server.base, kLong, 1);
+    await waitForRun(server.base, run.id, (r) => r.status === 'running', 'running');
     const target = `/api/v1/runs/${run.id}/stream`;
     const host = `127.0.0.1:${server.port}`;
     // One viewer holds its stream open; a second is refused.
@@ -282,8 +284,9 @@ describe('connections', () => {
     const second = await rawRequest(server.port, upgradeRequest(target, host));
     assert.equal(second.status, 429);
     assert.equal(JSON.parse(second.body).code, 'too_many_viewers');
-    // Idle connections up to the cap (the viewer of an ended run may be closed by then, so it
-    // is not counted on: it is closed first); the next one is answered 503 and closed.
+    assert.equal((await postJson(`${server.base}/runs/${run.id}/cancel`, {})).status, 202);
+    // Idle connections up to the cap (the viewer is closed first); the next one is answered 503
+    // and closed.
     viewer.destroy();
     await sleep(500);
     const idle = [];
