@@ -304,25 +304,35 @@ std::vector<StudyRunKey> studyRuns(const ExplorationStudyDefinition& d) {
   return runs;
 }
 
-std::int64_t studyRunCost(const std::string& algorithm) {
-  // CPU milliseconds of one run to 5 units (seed 1, all defaults), mean over E1-E3: the wall
-  // times of the 24-run slice of docs/cluster.md ("Balanced shards") scaled by its CPU / wall.
-  // cov (K = K' = 3000, its whole path whatever the budget) and mer_cspace: their CPU time over
-  // mer's, measured side by side (docs/cluster.md), times mer's 4240.
-  static const std::map<std::string, std::int64_t> kMeasured = {{"cov", 153000},
-                                                                {"mer_cspace", 6700},
-                                                                {"exp_d_rrt_star", 11529},
-                                                                {"exp_tau_rrt_star", 9392},
-                                                                {"exp_tau_rrt", 7696},
-                                                                {"exp_tau_rrt_star_v", 5238},
-                                                                {"mer", 4240},
-                                                                {"rf", 3496},
-                                                                {"set", 1824}};
+std::int64_t studyRunCost(const std::string& algorithm, const std::string& scene) {
+  // Milliseconds of one run to 30 units under the study's protocol, per algorithm and scene: the
+  // mean `# wall_time_s` of seeds 1-3 of the default study (docs/data/study-default, one run at a
+  // time on the shared 2-core machine; only the ratios matter). mer (the workspace variant, not
+  // in the study) is mer_cspace's times their CPU ratio measured side by side (4240 / 6700).
+  static const std::map<std::string, std::map<std::string, std::int64_t>> kMeasured = {
+      {"cov", {{"E1", 655218}, {"E2", 309470}, {"E3", 38084}}},
+      {"exp_tau_rrt_star", {{"E1", 45023}, {"E2", 34868}, {"E3", 26475}}},
+      {"mer_cspace", {{"E1", 38788}, {"E2", 41008}, {"E3", 9694}}},
+      {"mer", {{"E1", 24546}, {"E2", 25951}, {"E3", 6135}}},
+      {"exp_d_rrt_star", {{"E1", 17114}, {"E2", 20238}, {"E3", 14398}}},
+      {"exp_tau_rrt_star_v", {{"E1", 17031}, {"E2", 21940}, {"E3", 16718}}},
+      {"exp_tau_rrt", {{"E1", 18080}, {"E2", 14885}, {"E3", 9317}}},
+      {"set", {{"E1", 8315}, {"E2", 7746}, {"E3", 8549}}},
+      {"rf", {{"E1", 4822}, {"E2", 6676}, {"E3", 6977}}}};
+  auto mean = [](const std::map<std::string, std::int64_t>& by_scene) {
+    std::int64_t sum = 0;
+    for (const auto& [name, cost] : by_scene) sum += cost;
+    return sum / static_cast<std::int64_t>(by_scene.size());
+  };
   const auto it = kMeasured.find(algorithm);
-  if (it != kMeasured.end()) return it->second;
-  std::int64_t sum = 0;
-  for (const auto& [name, cost] : kMeasured) sum += cost;
-  return sum / static_cast<std::int64_t>(kMeasured.size());
+  if (it == kMeasured.end()) {
+    // an algorithm without a measurement: the mean of the others' means
+    std::int64_t sum = 0;
+    for (const auto& [name, by_scene] : kMeasured) sum += mean(by_scene);
+    return sum / static_cast<std::int64_t>(kMeasured.size());
+  }
+  const auto at = it->second.find(scene);
+  return at != it->second.end() ? at->second : mean(it->second);
 }
 
 std::vector<int> shardAssignment(const ExplorationStudyDefinition& d, int count) {
@@ -340,7 +350,7 @@ std::vector<int> shardAssignment(const ExplorationStudyDefinition& d, int count)
     std::uint64_t z = static_cast<std::uint64_t>(i) + 0x9E3779B97F4A7C15ULL;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    items.push_back({studyRunCost(all[i].algorithm), z ^ (z >> 31), i});
+    items.push_back({studyRunCost(all[i].algorithm, all[i].scene), z ^ (z >> 31), i});
   }
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     if (a.cost != b.cost) return a.cost > b.cost;

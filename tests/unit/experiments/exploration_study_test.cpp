@@ -267,7 +267,7 @@ TEST(StudyParsing, ShardsOfTheFullStudyAreBalancedAndMixed) {
     std::int64_t max_cost = 0;
     for (std::size_t i = 0; i < all.size(); ++i) {
       const auto s = static_cast<std::size_t>(owner[i]);
-      const std::int64_t cost = studyRunCost(all[i].algorithm);
+      const std::int64_t cost = studyRunCost(all[i].algorithm, all[i].scene);
       EXPECT_GT(cost, 0);
       max_cost = std::max(max_cost, cost);
       load[s] += static_cast<double>(cost);
@@ -289,6 +289,21 @@ TEST(StudyParsing, ShardsOfTheFullStudyAreBalancedAndMixed) {
       EXPECT_GE(seeds[s].size(), std::min<std::size_t>(40, runs_here / 2)) << n << "/" << s;
     }
   }
+}
+
+// A run's estimate depends on its scene where one was measured (COV covers E1's larger region
+// far longer than E3's); another scene gets the algorithm's mean, another algorithm the mean of
+// the measured ones.
+TEST(StudyParsing, RunCostsArePerAlgorithmAndScene) {
+  EXPECT_GT(studyRunCost("cov", "E1"), 10 * studyRunCost("cov", "E3"));
+  EXPECT_GT(studyRunCost("cov", "E3"), studyRunCost("rf", "E3"));
+  const std::int64_t mean =
+      (studyRunCost("cov", "E1") + studyRunCost("cov", "E2") + studyRunCost("cov", "E3")) / 3;
+  EXPECT_EQ(studyRunCost("cov", "a_scene_of_my_own"), mean);
+  const std::int64_t unknown = studyRunCost("my_algorithm", "E1");
+  EXPECT_GT(unknown, studyRunCost("rf", "E1"));
+  EXPECT_LT(unknown, studyRunCost("cov", "E1"));
+  EXPECT_EQ(studyRunCost("my_algorithm", "E2"), unknown);
 }
 
 TEST(StudyStatistics, MeanStdAndStudentInterval) {

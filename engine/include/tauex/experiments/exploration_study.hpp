@@ -88,12 +88,13 @@ struct StudyShard {
   int count = 1;
 };
 
-/// The estimated cost of one study run of `algorithm` in cost units (CPU milliseconds of one run
-/// to 5 energy units, mean over E1-E3, measured on the reference machine; see docs/cluster.md).
-/// Only the ratios matter. An algorithm without a measured estimate costs the mean of the
+/// The estimated cost of one study run of `algorithm` in `scene`, in cost units (milliseconds of
+/// one run to 30 energy units under the study's protocol, measured per algorithm and scene on
+/// E1-E3 on the reference machine; see docs/cluster.md). Only the ratios matter. Another scene
+/// costs the algorithm's mean over E1-E3; an algorithm without a measurement the mean of the
 /// measured ones. Integer, so that the shard assignment is the same on every machine and
 /// compiler.
-std::int64_t studyRunCost(const std::string& algorithm);
+std::int64_t studyRunCost(const std::string& algorithm, const std::string& scene);
 
 /// The shard of every run of studyRuns(definition) for `count` shards, a pure function of the
 /// definition and `count` (the same on every machine, so shards started separately partition
