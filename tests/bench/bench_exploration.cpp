@@ -310,10 +310,11 @@ const IterationStart& midRun() {
 // and score the nodes (predicted gain + ISTA path cost) — the same ViewPlanner::choose the
 // Explorer calls. Arguments: threads, prune_gain (0: every node ray cast, 1: the exact
 // pruned search) and motion certificates (0: every state of a motion checked, 1: runs of states
-// proved free at once; the map snapshot is then made outside the timed choice). Counters: the wall-clock split in ms (map snapshot for collision checking,
-// tree growth, gain search, best path) and the process CPU time of tree growth and gain search,
-// averaged over the iterations; the tree size, the nodes whose coarse bound was marched and the
-// nodes ray cast (the pruning rate is ray_cast / (tree_size − 1)).
+// proved free at once; the map snapshot is then made outside the timed choice). Counters: the
+// wall-clock split in ms (map snapshot for collision checking, tree growth, gain search, best path)
+// and the process CPU time of tree growth and gain search, averaged over the iterations; the tree
+// size, the nodes whose coarse bound was marched and the nodes ray cast (the pruning rate is
+// ray_cast / (tree_size − 1)).
 void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*start)()) {
   World& w = world();
   const IterationStart& at = start();

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 
 #include "tauex/core/error.hpp"
 #include "tauex/robot/kinematics.hpp"

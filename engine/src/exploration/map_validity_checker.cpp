@@ -366,8 +366,7 @@ bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
       for (std::size_t j = 0; j < nj; ++j) {
         const int k = model_->planningIndex(static_cast<int>(j));
         if (k < 0) continue;  // held fixed
-        travel[j] =
-            std::max(std::abs(q_lo[k] - q_m[k]), std::abs(q_hi[k] - q_m[k])) * (1.0 + 1e-9);
+        travel[j] = std::max(std::abs(q_lo[k] - q_m[k]), std::abs(q_hi[k] - q_m[k])) * (1.0 + 1e-9);
       }
       inflate.assign(caps.size(), kMargin);
       for (std::size_t c = 0; c < caps.size(); ++c) {

@@ -177,8 +177,8 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
                     {"admissible_fraction", row.admissible_fraction},
                     {"paths", row.paths}});
     csv << csvNumber(row.speed) << ',' << csvNumber(row.rho_ista) << ',' << csvNumber(row.rho_ed)
-        << ',' << csvNumber(row.rho_ista_static) << ',' << csvNumber(row.admissible_fraction)
-        << ',' << row.paths << '\n';
+        << ',' << csvNumber(row.rho_ista_static) << ',' << csvNumber(row.admissible_fraction) << ','
+        << row.paths << '\n';
     s_ista.x.push_back(row.speed);
     s_ista.y.push_back(row.rho_ista);
     s_ed.x.push_back(row.speed);
@@ -498,8 +498,7 @@ int runExperiment(const std::vector<std::string>& argv) {
   if (!argv.empty() && argv.front() == "shards") return runStudyShardsCommand(argv);
   const Args args(argv,
                   {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
-                   "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt",
-                   "dynamics"},
+                   "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt", "dynamics"},
                   {"quiet", "help"});
   if (args.flag("help")) {
     std::cout << kUsage;

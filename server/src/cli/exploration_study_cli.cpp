@@ -353,7 +353,8 @@ int runStudyShardsCommand(const std::vector<std::string>& argv) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     Shard& s = shards[static_cast<std::size_t>(owner[i])];
     ++s.runs;
-    s.estimate += static_cast<double>(experiments::studyRunCost(runs[i].algorithm, runs[i].scene)) / 1000.0;
+    s.estimate +=
+        static_cast<double>(experiments::studyRunCost(runs[i].algorithm, runs[i].scene)) / 1000.0;
     if (measured_dir) {
       const auto& m = measured.at({runs[i].algorithm, runs[i].scene});
       s.measured += m.first / m.second;

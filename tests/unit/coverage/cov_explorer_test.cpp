@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "tauex/coverage/algorithms.hpp"
-#include "tauex/exploration/algorithms.hpp"
 #include "tauex/coverage/goal_region.hpp"
+#include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
 #include "testing/exploration_fixtures.hpp"

@@ -220,8 +220,8 @@ TEST_F(ViewPlannerTest, CertifiedMotionRunsAreEventForEventEqualOnTheThreeScenes
     for (const std::string scene_id : {"E1", "E2", "E3"}) {
       std::vector<std::string> reference;
       for (const bool certify : {false, true}) {
-        ExplorationSetup st = testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene,
-                                                        algorithm, 2);
+        ExplorationSetup st =
+            testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene, algorithm, 2);
         st.request.params.setNumber(algorithm == "set" ? "plan_iterations" : "K", 300);
         st.request.params.setNumber("max_iterations", algorithm == "set" ? 3 : 5);
         st.threads = 2;

@@ -261,13 +261,15 @@ TEST_F(ServerFixture, BodyAndHeaderLimits) {
 // A Content-Length over every limit is refused from the header, by the route's own limit,
 // whose flag the answer names (before, Beast refused it itself with no flag named).
 TEST_F(ServerFixture, ContentLengthOverEveryLimitIsRefusedByTheRoutesLimit) {
-  for (const auto& [target, flag] : {std::pair<std::string, std::string>{"/api/v1/runs", "--max-body"},
-                                     {"/api/v1/scenes", "--max-scene-body"},
-                                     {"//api/v1/%73cenes/", "--max-scene-body"}}) {
+  for (const auto& [target, flag] :
+       {std::pair<std::string, std::string>{"/api/v1/runs", "--max-body"},
+        {"/api/v1/scenes", "--max-scene-body"},
+        {"//api/v1/%73cenes/", "--max-scene-body"}}) {
     tcp::socket socket = connect();
-    const std::string head = "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" +
-                             "Content-Type: application/json\r\nContent-Length: " +
-                             std::to_string(1u << 30) + "\r\n\r\n";
+    const std::string head =
+        "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n" +
+        "Content-Type: application/json\r\nContent-Length: " + std::to_string(1u << 30) +
+        "\r\n\r\n";
     net::write(socket, net::buffer(head));
     beast::flat_buffer buffer;
     http::response<http::string_body> res;

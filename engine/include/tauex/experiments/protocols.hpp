@@ -46,7 +46,7 @@ struct IstaQualityRow {
   double speed = 0;                ///< average joint speed [rad/s]
   double rho_ista = 0;             ///< Spearman ρ of ISTA against the true energy (admissible)
   double rho_ed = 0;               ///< Spearman ρ of ED against the true energy (admissible)
-  double rho_ista_static = 0;  ///< Spearman ρ of ISTA's static part against the true energy
+  double rho_ista_static = 0;      ///< Spearman ρ of ISTA's static part against the true energy
   double admissible_fraction = 0;  ///< fraction of the paths executed within the torque limits
   long paths = 0;                  ///< admissible paths the ρ are computed over
 };

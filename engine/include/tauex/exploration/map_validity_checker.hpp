@@ -121,7 +121,7 @@ class MapValidityChecker : public planning::ValidityChecker {
   std::vector<std::int32_t> prefix_;  ///< summed-volume table, (nx+1)(ny+1)(nz+1)
   int self_filtered_ = 0;
   bool certify_ = true;
-  std::vector<double> reach_;  ///< capsules × joints, [m] (0: the joint does not move it)
+  std::vector<double> reach_;           ///< capsules × joints, [m] (0: the joint does not move it)
   std::vector<std::uint8_t> ancestor_;  ///< joints × joints: 1 iff k is j or above it
   int num_capsules_ = 0;
 };
