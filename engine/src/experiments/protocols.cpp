@@ -45,6 +45,38 @@ void checkSpeeds(const std::vector<double>& speeds, const char* where) {
   }
 }
 
+// The three scores of a path: ED, ISTA with m samples of Δt, and that ISTA's static part.
+struct PathScorer {
+  PathScorer(const std::shared_ptr<const robot::RobotModel>& model, int samples, double dt)
+      : ed(cost::makeCost("ed", model)),
+        ista(makeIsta(model, samples, dt)),
+        ista_static(model, cost::IstaOptions{samples, dt, 0.0}) {}
+
+  PathScores score(const std::vector<VecX>& path) const {
+    PathScores s;
+    s.ed = cost::pathCost(*ed, path);
+    s.ista = cost::pathCost(*ista, path);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      s.ista_static += ista_static.staticEdgeCost(path[k - 1], path[k]);
+    }
+    s.vertices = path.size();
+    return s;
+  }
+
+  std::shared_ptr<const cost::EdgeCost> ed, ista;
+  cost::IstaCost ista_static;  // the same m and Δt as `ista`
+
+ private:
+  // Through the factory, so that bad values are reported as the parameters ista_samples/ista_dt.
+  static std::shared_ptr<const cost::EdgeCost> makeIsta(
+      const std::shared_ptr<const robot::RobotModel>& model, int samples, double dt) {
+    ParamSet params(cost::costParams("ista"));
+    params.setNumber("m", samples, "ista_samples");
+    params.setNumber("dt", dt, "ista_dt");
+    return cost::makeCost("ista", model, params);
+  }
+};
+
 }  // namespace
 
 void parallelFor(long count, int threads, const std::function<void(long)>& body,
@@ -84,11 +116,8 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
   TAUEX_CHECK(options.speeds.size() > 0 || options.max_speed >= 0.2, ErrorCode::kInvalidArgument,
               "max_speed", "must be at least 0.2 rad/s");
   auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
-  const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", model);
-  ParamSet ista_params(cost::costParams("ista"));
-  ista_params.setNumber("m", options.ista_samples, "ista_samples");
-  ista_params.setNumber("dt", options.ista_dt, "ista_dt");
-  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model, ista_params);
+  const PathScorer scorer(model, options.ista_samples, options.ista_dt);
+  const std::shared_ptr<const cost::EdgeCost>& ed = scorer.ed;
   planning::PlannerSettings settings;
   settings.step = options.step;
   settings.iterations = options.rrt_iterations;
@@ -128,19 +157,13 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
 
   IstaQualityResult result;
   result.paths.resize(static_cast<std::size_t>(n));
-  cost::IstaOptions static_options;
-  static_options.samples = options.ista_samples;
-  static_options.dt = options.ista_dt;
-  const cost::IstaCost ista_static(model, static_options);  // the same m and Δt as `ista`
   for (long i = 0; i < n; ++i) {
     auto& p = result.paths[static_cast<std::size_t>(i)];
-    p.ed = cost::pathCost(*ed, paths[static_cast<std::size_t>(i)]);
-    p.ista = cost::pathCost(*ista, paths[static_cast<std::size_t>(i)]);
-    for (std::size_t k = 1; k < paths[static_cast<std::size_t>(i)].size(); ++k) {
-      p.ista_static += ista_static.staticEdgeCost(paths[static_cast<std::size_t>(i)][k - 1],
-                                                  paths[static_cast<std::size_t>(i)][k]);
-    }
-    p.vertices = paths[static_cast<std::size_t>(i)].size();
+    const PathScores scores = scorer.score(paths[static_cast<std::size_t>(i)]);
+    p.ed = scores.ed;
+    p.ista = scores.ista;
+    p.ista_static = scores.ista_static;
+    p.vertices = scores.vertices;
     result.attempts += attempts[static_cast<std::size_t>(i)];
   }
 
@@ -199,28 +222,12 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
   checkpoints.erase(std::unique(checkpoints.begin(), checkpoints.end()), checkpoints.end());
 
   auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
-  const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", model);
-  ParamSet ista_params(cost::costParams("ista"));
-  ista_params.setNumber("m", options.ista_samples, "ista_samples");
-  ista_params.setNumber("dt", options.ista_dt, "ista_dt");
-  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", model, ista_params);
-  cost::IstaOptions static_options;
-  static_options.samples = options.ista_samples;
-  static_options.dt = options.ista_dt;
-  const cost::IstaCost ista_static(model, static_options);  // the same m and Δt as `ista`
+  const PathScorer scorer(model, options.ista_samples, options.ista_dt);
+  const std::shared_ptr<const cost::EdgeCost>& ed = scorer.ed;
+  const std::shared_ptr<const cost::EdgeCost>& ista = scorer.ista;
   planning::PlannerSettings settings;
   settings.step = options.step;
   settings.iterations = options.iterations;
-  auto score = [&](const std::vector<VecX>& path) {
-    PathScores s;
-    s.ed = cost::pathCost(*ed, path);
-    s.ista = cost::pathCost(*ista, path);
-    for (std::size_t k = 1; k < path.size(); ++k) {
-      s.ista_static += ista_static.staticEdgeCost(path[k - 1], path[k]);
-    }
-    s.vertices = path.size();
-    return s;
-  };
 
   const long n = options.instances;
   EnergyTableResult result;
@@ -256,7 +263,7 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
           found = res.found() && res.path.size() >= 2;
           energies.assign(options.speeds.size(), kNaN);
           if (!found) return;
-          scores = score(res.path);
+          scores = scorer.score(res.path);
           for (std::size_t k = 0; k < options.speeds.size(); ++k) {
             energies[k] = trueEnergy(*model, res.path, options.speeds[k], options.dynamics);
           }
