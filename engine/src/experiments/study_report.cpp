@@ -36,7 +36,8 @@ std::string pText(double p) {
 // The study as the claims see it: per-seed volumes of each algorithm and scene.
 class StudyView {
  public:
-  explicit StudyView(const StudyResults& r) : r_(r) {}
+  StudyView(const StudyResults& r, const std::map<std::string, std::string>& scene_as)
+      : r_(r), scene_as_(scene_as) {}
 
   const ExplorationStudyDefinition& definition() const { return r_.definition; }
   double maxBudget() const { return r_.definition.budgets.back(); }
@@ -50,6 +51,19 @@ class StudyView {
   bool hasScene(const std::string& scene) const {
     const auto& s = r_.definition.scenes;
     return std::find(s.begin(), s.end(), scene) != s.end();
+  }
+  // The id of the study's scene that stands for the dissertation's scene `name` (E1, E2, E3),
+  // or "" when none does.
+  std::string sceneFor(const std::string& name) const {
+    std::string found;
+    for (const auto& s : r_.definition.scenes) {
+      const auto as = scene_as_.find(s);
+      if ((as == scene_as_.end() ? s : as->second) != name) continue;
+      TAUEX_CHECK(found.empty(), ErrorCode::kInvalidArgument, "scene_as",
+                  "scenes '" + found + "' and '" + s + "' of one study both stand for " + name);
+      found = s;
+    }
+    return found;
   }
 
   // Explored volume [m³] of every seed's run at a budget [energy units].
@@ -97,6 +111,7 @@ class StudyView {
   }
 
   const StudyResults& r_;
+  const std::map<std::string, std::string>& scene_as_;
 };
 
 // "A explores more than B in a scene" comparisons of one claim, Holm-corrected together.
@@ -206,16 +221,17 @@ ClaimOutcome consistentRanking(const StudyView& v) {
 // C2: every algorithm explores less in E3 than in E1 and E2 at the largest budget.
 ClaimOutcome smallestInE3(const StudyView& v, double alpha) {
   ClaimOutcome o;
-  if (!v.hasScene("E1") || !v.hasScene("E2") || !v.hasScene("E3")) return o;
+  const std::string e1 = v.sceneFor("E1"), e2 = v.sceneFor("E2"), e3 = v.sceneFor("E3");
+  if (e1.empty() || e2.empty() || e3.empty()) return o;
   std::vector<Comparison> family;
   for (const auto& a : v.definition().algorithms) {
-    for (const char* other : {"E1", "E2"}) {
+    for (const std::string& other : {e1, e2}) {
       Comparison c;
       c.scene = other;
       c.better = a + " in " + other;
-      c.worse = a + " in E3";
+      c.worse = a + " in " + e3;
       const std::vector<double> x = v.volumesAt(a, other, v.maxBudget());
-      const std::vector<double> y = v.volumesAt(a, "E3", v.maxBudget());
+      const std::vector<double> y = v.volumesAt(a, e3, v.maxBudget());
       c.mean_better = mean(x);
       c.mean_worse = mean(y);
       c.test = mannWhitneyU(x, y);
@@ -233,9 +249,9 @@ ClaimOutcome smallestInE3(const StudyView& v, double alpha) {
               : held > 0                              ? Verdict::kPartly
                                                       : Verdict::kNotReproduced;
   o.evidence = std::to_string(held) + "/" + std::to_string(family.size()) +
-               " comparisons (each algorithm, E3 against E1 and E2, at " + fixed(v.maxBudget(), 1) +
-               " units) smaller and significant; largest E3/E1-or-E2 " + "ratio of means " +
-               fixed(worst_ratio, 2);
+               " comparisons (each algorithm, " + e3 + " against " + e1 + " and " + e2 + ", at " +
+               fixed(v.maxBudget(), 1) + " units) smaller and significant; largest " + e3 + "/" +
+               e1 + "-or-" + e2 + " ratio of means " + fixed(worst_ratio, 2);
   return o;
 }
 
@@ -309,14 +325,15 @@ ClaimOutcome convergence(const StudyView& v) {
 // C9: E1's reference (explorable) volume against 0.5 m³.
 ClaimOutcome explorableE1(const StudyView& v, const StudyResults& r) {
   ClaimOutcome o;
-  if (!v.hasScene("E1")) return o;
-  const double volume = r.reference_volume.at("E1");
+  const std::string e1 = v.sceneFor("E1");
+  if (e1.empty()) return o;
+  const double volume = r.reference_volume.at(e1);
   const double ratio = volume / 0.5;
-  const auto basis = r.reference_basis.find("E1");
+  const auto basis = r.reference_basis.find(e1);
   const bool explorable = basis != r.reference_basis.end() && basis->second == "explorable";
   o.verdict = ratio >= 0.5 && ratio <= 2.0 ? Verdict::kReproduced : Verdict::kNotReproduced;
-  o.evidence = std::string(explorable ? "explorable volume of E1 " : "largest mean volume in E1 ") +
-               fixed(volume, 3) + " m³ (" + fixed(ratio, 1) + "× 0.5 m³)";
+  o.evidence = std::string(explorable ? "explorable volume of " : "largest mean volume in ") + e1 +
+               " " + fixed(volume, 3) + " m³ (" + fixed(ratio, 1) + "× 0.5 m³)";
   return o;
 }
 
@@ -483,7 +500,7 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
   }
 
   for (const auto& study : studies) {
-    const StudyView v(study.results);
+    const StudyView v(study.results, options.scene_as);
     report.labels.push_back(study.label);
     std::vector<BudgetTest> tests = budgetTests(v, ref);
     std::vector<SignificanceOnset> on = onsets(v, tests, ref, alpha);

@@ -88,17 +88,22 @@ CSpaceEntropy::CSpaceEntropy(std::shared_ptr<const robot::RobotModel> model, con
   update(grid);
 }
 
-void CSpaceEntropy::update(const map::DenseGrid& grid) {
+void CSpaceEntropy::update(const map::DenseGrid& grid, const MapValidityChecker* checker) {
   unknown_.assign(samples_.size(), -1);
   watchers_.assign(static_cast<std::size_t>(grid.numCells()), {});
+  const auto obstacle = [&](int c) {
+    if (grid.state(c) != VoxelState::kOccupied) return false;
+    if (checker == nullptr) return true;
+    const map::CellIndex i = grid.unravel(c);
+    return checker->blocked(i.x, i.y, i.z);
+  };
   for (std::size_t k = 0; k < samples_.size(); ++k) {
     if (always_blocked_[k]) continue;
     int unknown = 0;
     bool occupied = false;
     for (const int c : cells_[k]) {
-      const VoxelState st = grid.state(c);
-      occupied = occupied || st == VoxelState::kOccupied;
-      unknown += st == VoxelState::kUnknown ? 1 : 0;
+      occupied = occupied || obstacle(c);
+      unknown += grid.state(c) == VoxelState::kUnknown ? 1 : 0;
     }
     if (occupied) continue;
     unknown_[k] = unknown;

@@ -136,8 +136,10 @@ struct Roadmap {
   std::vector<std::vector<int>> adj;
 };
 
-// The ER of each candidate configuration in the current map, in order.
-using ErScores = std::function<std::vector<double>(const std::vector<VecX>& candidates)>;
+// The ER of each candidate configuration in the current map, in order; `checker` is the
+// iteration's (self-filtered where the robot stands).
+using ErScores = std::function<std::vector<double>(const MapValidityChecker& checker,
+                                                   const std::vector<VecX>& candidates)>;
 
 // The roadmap loop both variants share (see the file comment): the run stops when no reachable
 // milestone's ER exceeds min_entropy.
@@ -213,7 +215,7 @@ Finished runRoadmapExploration(RunSession& s, double min_entropy, const ErScores
     std::vector<VecX> candidates;
     candidates.reserve(reachable.size());
     for (const int i : reachable) candidates.push_back(rm.q[static_cast<std::size_t>(i)]);
-    const std::vector<double> er = scores(candidates);
+    const std::vector<double> er = scores(*checker, candidates);
     // Milestones by decreasing ER; the first whose roadmap path is still valid.
     std::vector<VecX> path;
     double best_er = 0.0;
@@ -249,14 +251,15 @@ Finished runRoadmapExploration(RunSession& s, double min_entropy, const ErScores
 }  // namespace
 
 Finished runMaxEntropyReduction(RunSession& s) {
-  return runRoadmapExploration(s, s.p().getDouble("min_entropy"), [&](const std::vector<VecX>& qs) {
-    const std::vector<float> w = cellEntropies(s.map);
-    std::vector<double> er(qs.size(), 0.0);
-    s.parallelFor(qs.size(), [&](std::size_t i) {
-      er[i] = expectedEntropyReduction(s, w, qs[i]);
-    });
-    return er;
-  });
+  return runRoadmapExploration(s, s.p().getDouble("min_entropy"),
+                               [&](const MapValidityChecker&, const std::vector<VecX>& qs) {
+                                 const std::vector<float> w = cellEntropies(s.map);
+                                 std::vector<double> er(qs.size(), 0.0);
+                                 s.parallelFor(qs.size(), [&](std::size_t i) {
+                                   er[i] = expectedEntropyReduction(s, w, qs[i]);
+                                 });
+                                 return er;
+                               });
 }
 
 Finished runCSpaceEntropyReduction(RunSession& s) {
@@ -274,8 +277,8 @@ Finished runCSpaceEntropyReduction(RunSession& s) {
   CSpaceEntropy h(s.setup.robot, s.setup.scene->X_WB, s.map.grid(), std::move(samples),
                   p.getDouble("occupancy_prior"));
   return runRoadmapExploration(s, p.getDouble("min_entropy_reduction"),
-                               [&](const std::vector<VecX>& qs) {
-                                 h.update(s.map.grid());
+                               [&](const MapValidityChecker& checker, const std::vector<VecX>& qs) {
+                                 h.update(s.map.grid(), &checker);
                                  std::vector<double> er(qs.size(), 0.0);
                                  s.parallelFor(qs.size(), [&](std::size_t i) {
                                    er[i] = cspaceEntropyReduction(s, h, qs[i]);

@@ -1,8 +1,10 @@
 #include "cli/study_report_cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "cli/args.hpp"
 
@@ -15,6 +17,7 @@ namespace {
 
 constexpr const char* kUsage =
     R"(usage: tauex experiment report DIR[=LABEL]... [--out FILE] [--csv FILE] [--alpha A]
+                               [--scene-as SCENE=E1,...]
 
 Tests the claims of the dissertation's chapter 5 (section 5.6.2, Figs. 5.5-5.8) on finished
 study directories of `tauex experiment exploration` (one column per directory, labelled by
@@ -27,7 +30,30 @@ budget from which exp_tau_rrt_star stays significantly ahead of every other algo
   --out FILE    write the Markdown there instead of standard output
   --csv FILE    also write every per-budget test (means, U, effect size, p, Holm p) as CSV
   --alpha A     family-wise significance level (default 0.05)
+  --scene-as L  which of the dissertation's scenes a study's scene stands for, for the claims
+                that name one (C2: E3 against E1 and E2; C9: E1), e.g.
+                ur5e_E1=E1,ur5e_E2=E2,ur5e_E3=E3. Scenes not listed stand for their own id.
 )";
+
+// "ur5e_E1=E1,ur5e_E2=E2" → {ur5e_E1: E1, ur5e_E2: E2}.
+std::map<std::string, std::string> parseSceneAs(const std::string& list) {
+  std::map<std::string, std::string> as;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string item = list.substr(start, comma - start);
+    const std::size_t eq = item.find('=');
+    TAUEX_CHECK(eq != std::string::npos && eq > 0, ErrorCode::kInvalidArgument, "--scene-as",
+                "expected SCENE=E1|E2|E3, got '" + item + "'");
+    const std::string scene = item.substr(0, eq), role = item.substr(eq + 1);
+    TAUEX_CHECK(role == "E1" || role == "E2" || role == "E3", ErrorCode::kInvalidArgument,
+                "--scene-as", "'" + scene + "' must stand for E1, E2 or E3, not '" + role + "'");
+    TAUEX_CHECK(as.emplace(scene, role).second, ErrorCode::kInvalidArgument, "--scene-as",
+                "scene '" + scene + "' is listed twice");
+    start = comma + 1;
+  }
+  return as;
+}
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -39,7 +65,7 @@ void writeText(const std::string& path, const std::string& text) {
 }  // namespace
 
 int runStudyReportCommand(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "csv", "alpha"}, {"help"});
+  const Args args(argv, {"out", "csv", "alpha", "scene-as"}, {"help"});
   if (args.flag("help")) {
     std::cout << kUsage;
     return 0;
@@ -51,6 +77,7 @@ int runStudyReportCommand(const std::vector<std::string>& argv) {
   options.alpha = args.number("alpha").value_or(options.alpha);
   TAUEX_CHECK(options.alpha > 0 && options.alpha < 1, ErrorCode::kInvalidArgument, "--alpha",
               "must lie strictly between 0 and 1");
+  if (const auto as = args.option("scene-as")) options.scene_as = parseSceneAs(*as);
   std::vector<experiments::ReportStudy> studies;
   for (std::size_t i = 1; i < pos.size(); ++i) {
     const std::size_t eq = pos[i].find('=');

@@ -28,14 +28,15 @@ struct Shape {
 };
 
 // A study of synthetic traces: volume(J) = final·(1 − exp(−J/τ))·(1 + noise), sensed every
-// 0.5 units up to the largest budget.
+// 0.5 units up to the largest budget. `scenes` are the ids of E1, E2 and E3 (the third scaled).
 StudyResults syntheticStudy(const std::map<std::string, Shape>& shapes, double e3_factor,
-                            double e1_scale, int seeds) {
+                            double e1_scale, int seeds,
+                            const std::vector<std::string>& scenes = {"E1", "E2", "E3"}) {
   ExplorationStudyDefinition d;
   for (const auto& a : kAll) {
     if (shapes.count(a)) d.algorithms.push_back(a);
   }
-  d.scenes = {"E1", "E2", "E3"};
+  d.scenes = scenes;
   for (int s = 1; s <= seeds; ++s) d.seeds.push_back(static_cast<std::uint64_t>(s));
   for (int b = 0; b <= 60; ++b) d.budgets.push_back(0.5 * b);
   d.energy_unit = 1.0;
@@ -43,7 +44,7 @@ StudyResults syntheticStudy(const std::map<std::string, Shape>& shapes, double e
   Rng rng(7);
   for (const auto& key : studyRuns(d)) {
     const Shape& shape = shapes.at(key.algorithm);
-    const double scale = (key.scene == "E3" ? e3_factor : 1.0) * e1_scale;
+    const double scale = (key.scene == scenes[2] ? e3_factor : 1.0) * e1_scale;
     const double noise = 1.0 + 0.02 * rng.uniform(-1.0, 1.0);
     StudyRunTrace t;
     t.key = key;
@@ -147,6 +148,33 @@ TEST(StudyReport, ClaimsWithoutTheirAlgorithmsAreNotApplicableAndVerdictsCombine
   const std::string csv = budgetTestsCsv(report);
   EXPECT_EQ(csv.rfind("study,scene,algorithm,budget,", 0), 0u);
   TAUEX_EXPECT_ERROR(buildStudyReport({}), ErrorCode::kInvalidArgument, "studies");
+}
+
+TEST(StudyReport, ScenesStandForTheDissertationsThroughSceneAs) {
+  const std::vector<std::string> ids = {"arm_E1", "arm_E2", "arm_E3"};
+  const StudyResults r = syntheticStudy(dissertationShapes(), 0.5, 0.55, 12, ids);
+  const StudyReport bare = buildStudyReport({{"arm", r}});
+  EXPECT_EQ(claim(bare, "C2").verdict, Verdict::kNotApplicable);
+  EXPECT_EQ(claim(bare, "C9").verdict, Verdict::kNotApplicable);
+  EXPECT_EQ(claim(bare, "C4").verdict, Verdict::kReproduced);  // claims over every scene
+
+  ReportOptions options;
+  options.scene_as = {{"arm_E1", "E1"}, {"arm_E2", "E2"}, {"arm_E3", "E3"}};
+  const StudyReport mapped = buildStudyReport({{"arm", r}}, options);
+  const ClaimResult& c2 = claim(mapped, "C2");
+  EXPECT_EQ(c2.verdict, Verdict::kReproduced) << c2.outcomes[0].evidence;
+  EXPECT_NE(c2.outcomes[0].evidence.find("arm_E3 against arm_E1 and arm_E2"), std::string::npos);
+  const ClaimResult& c9 = claim(mapped, "C9");
+  EXPECT_EQ(c9.verdict, Verdict::kReproduced) << c9.outcomes[0].evidence;
+  EXPECT_NE(c9.outcomes[0].evidence.find("arm_E1"), std::string::npos);
+  // the same numbers as the study with the dissertation's own scene ids
+  const StudyReport plain =
+      buildStudyReport({{"arm", syntheticStudy(dissertationShapes(), 0.5, 0.55, 12)}});
+  EXPECT_EQ(claim(plain, "C2").verdict, c2.verdict);
+
+  options.scene_as["arm_E2"] = "E1";
+  TAUEX_EXPECT_ERROR(buildStudyReport({{"arm", r}}, options), ErrorCode::kInvalidArgument,
+                     "scene_as");
 }
 
 }  // namespace

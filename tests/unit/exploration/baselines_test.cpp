@@ -232,5 +232,28 @@ TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
   }
 }
 
+// The UR5e stands on a pedestal whose top its base link's capsule reaches into: once the first
+// scan sees those cells occupied, they lie in the body of every sampled configuration. They are
+// the robot's own volume (the planner's checker self-filters them), so they must not block the
+// samples: MER keeps exploring instead of finding no informative milestone after one step.
+TEST(MerCSpace, TheRobotsOwnCellsBlockNoSampleOnAPedestal) {
+  const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
+  ExplorationSetup st = testing::explorationSetup(
+      catalog, std::make_shared<const geometry::Scene>(*catalog.scene("ur5e_E1").scene),
+      "mer_cspace", 1);
+  st.robot = catalog.robot("ur5e");
+  st.request.params.setNumber("sense_step", 0.2);  // the study's protocol
+  st.request.params.setNumber("max_iterations", 3);
+  st.request.params.setNumber("samples_per_iteration", 100);
+  st.request.params.setNumber("max_nodes", 300);
+  st.request.params.setNumber("entropy_samples", 400);
+  st.request.params.setNumber("plan_iterations", 600);
+  Explorer explorer(st);
+  Recorder rec;
+  const Finished fin = explorer.run(rec);
+  EXPECT_EQ(fin.reason, "max_iterations") << fin.message;
+  EXPECT_EQ(fin.steps, 3);
+}
+
 }  // namespace
 }  // namespace tauex::exploration

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
@@ -155,6 +156,42 @@ TEST_F(CSpaceEntropyTest, EntropyAndExpectedReductionOfASmallCaseByHand) {
   EXPECT_NEAR(e2.entropy(), h(std::pow(0.8, 3)), 1e-15);
   EXPECT_NEAR(e2.expectedReduction({unknown[1]}), h(std::pow(0.8, 3)) - 0.8 * h(std::pow(0.8, 2)),
               1e-15);
+}
+
+TEST_F(CSpaceEntropyTest, CellsTheBodyCoversWhereItStandsAreNoObstacle) {
+  CSpaceEntropy h(robot_, X_WB_, grid_, samples(), 0.5);
+  // A cell that every configuration's body meets (the base link's), seen occupied: the map's
+  // view of the robot itself.
+  std::vector<int> common;
+  std::set_intersection(h.bodyCells(0).begin(), h.bodyCells(0).end(), h.bodyCells(1).begin(),
+                        h.bodyCells(1).end(), std::back_inserter(common));
+  ASSERT_FALSE(common.empty());
+  grid_.set(common.front(), VoxelState::kOccupied);
+  // One unknown cell that only the forward arm's body meets.
+  const auto forward_only = std::find_if(h.bodyCells(1).begin(), h.bodyCells(1).end(), [&](int c) {
+    return !std::binary_search(h.bodyCells(0).begin(), h.bodyCells(0).end(), c);
+  });
+  ASSERT_NE(forward_only, h.bodyCells(1).end());
+  grid_.set(*forward_only, VoxelState::kUnknown);
+
+  // Without the planner's view, the robot's own cell blocks every sample.
+  h.update(grid_);
+  EXPECT_EQ(h.unknownCells(0), -1);
+  EXPECT_EQ(h.unknownCells(1), -1);
+  EXPECT_EQ(h.entropy(), 0.0);
+  // With the checker of the robot standing hanging down, that cell is free, as for the planner.
+  const MapValidityChecker standing(robot_, X_WB_, grid_, samples()[0]);
+  ASSERT_GT(standing.selfFilteredCells(), 0);
+  h.update(grid_, &standing);
+  EXPECT_EQ(h.unknownCells(0), 0);
+  EXPECT_EQ(h.unknownCells(1), 1);
+  EXPECT_DOUBLE_EQ(h.entropy(), 1.0);  // the forward arm free with probability 1/2
+  EXPECT_DOUBLE_EQ(h.expectedReduction({*forward_only}), 1.0);
+  // A checker without self-filtering blocks it again.
+  const MapValidityChecker plain(robot_, X_WB_, grid_);
+  h.update(grid_, &plain);
+  EXPECT_EQ(h.unknownCells(0), -1);
+  EXPECT_EQ(h.entropy(), 0.0);
 }
 
 TEST_F(CSpaceEntropyTest, ConfigurationsLeavingTheGridAreBlocked) {

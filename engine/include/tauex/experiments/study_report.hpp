@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ struct ClaimResult {
 struct ReportOptions {
   double alpha = 0.05;                         ///< family-wise significance level
   std::string reference = "exp_tau_rrt_star";  ///< the algorithm the claims are about
+  /// The dissertation scene (E1, E2 or E3) a study's scene stands for, by scene id, for the
+  /// claims that name a scene (C2, C9): e.g. {"ur5e_E1", "E1"}. A scene not listed stands for
+  /// the scene of its own id. A study where two scenes stand for the same one is an error.
+  std::map<std::string, std::string> scene_as;
 };
 
 /// The claims of chapter 5 tested on one or more studies.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tauex/core/types.hpp"
+#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/map/dense_grid.hpp"
 #include "tauex/robot/robot_model.hpp"
 
@@ -25,12 +26,16 @@ double configurationEntropyReduction(int unknown, int seen, double occupancy_pri
 /// Wang & Gupta's (2007) configuration-space entropy over a fixed set of sampled
 /// configurations, after Yu & Gupta (2004): each sample q_k is free or blocked; in a map whose
 /// unknown cells are each occupied with probability p₀, P(q_k free) = 0 if its body (the
-/// robot's capsules at q_k) meets an occupied cell, leaves the grid or collides with itself,
+/// robot's capsules at q_k) meets an obstacle cell, leaves the grid or collides with itself,
 /// else (1 − p₀)^u_k with u_k the unknown cells the body meets (closed cell boxes, as
 /// MapValidityChecker). The C-space entropy is Σ_k H(P(q_k free)) [bit]; the expected entropy
 /// reduction of a scan that observes a set of cells is Σ_k configurationEntropyReduction(u_k,
 /// s_k, p₀), s_k the observed cells among q_k's unknown ones. The cells each sample's body
 /// meets are found once (the grid's geometry never changes); update() reads the cell states.
+/// An obstacle cell is an occupied cell that the planner's checker also blocks: the occupied
+/// cells the robot's own body covers where it stands (MapValidityChecker's self-filtering) are
+/// free for every sample, as for the planner; otherwise the cells the base link covers in every
+/// configuration would block every sample once seen occupied.
 /// Not thread-safe to update; const queries are thread-safe between updates.
 class CSpaceEntropy {
  public:
@@ -44,7 +49,8 @@ class CSpaceEntropy {
                 const map::DenseGrid& grid, std::vector<VecX> samples, double occupancy_prior);
 
   /// Reads the states of the sample's cells from `grid` (the same geometry as at construction).
-  void update(const map::DenseGrid& grid);
+  /// With `checker` (made on the same grid), an occupied cell it does not block is free.
+  void update(const map::DenseGrid& grid, const MapValidityChecker* checker = nullptr);
 
   /// Number of samples.
   std::size_t size() const { return samples_.size(); }
