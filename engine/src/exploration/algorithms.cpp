@@ -3,6 +3,7 @@
 #include <initializer_list>
 
 #include "tauex/cost/energy.hpp"
+#include "tauex/sensor/gain_predictor.hpp"
 
 namespace tauex::exploration {
 namespace {
@@ -14,7 +15,7 @@ std::vector<ParamSpec> executionParams() {
       ParamSpec::real("speed", 0.5, 0.05, 3.0,
                       "average joint speed at which chosen paths are executed", "rad/s"),
       ParamSpec::real("resolution", 0.04, 0.02, 0.2, "octree cell size", "m"),
-      ParamSpec::integer("gain_stride", 3, 1, 25,
+      ParamSpec::integer("gain_stride", sensor::kDefaultGainStride, 1, 25,
                          "gain prediction casts every gain_stride-th sensor ray in each "
                          "direction of the image"),
       ParamSpec::real("min_gain", 0.01, 0.0, 1.0,

@@ -15,13 +15,10 @@ namespace tauex::exploration {
 namespace {
 
 sensor::GainOptions gainOptions(const ExplorationSetup& s) {
-  const auto& spec = s.robot->sensor();
   const ParamSet& p = s.request.params;
-  const int stride = p.has("gain_stride") ? static_cast<int>(p.getInt("gain_stride")) : 3;
-  sensor::GainOptions o;
-  o.pattern_rows = std::max(1, spec.rows / stride);
-  o.pattern_cols = std::max(1, spec.cols / stride);
-  return o;
+  return sensor::stridedGainOptions(s.robot->sensor(),
+                                    p.has("gain_stride") ? static_cast<int>(p.getInt("gain_stride"))
+                                                         : sensor::kDefaultGainStride);
 }
 
 }  // namespace

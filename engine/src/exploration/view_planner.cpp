@@ -34,15 +34,6 @@ Variant variantOf(const std::string& algorithm) {
               "'" + algorithm + "' is not a variant of Algorithm 5");
 }
 
-sensor::GainOptions gainOptions(const robot::RobotModel& robot, const ParamSet& params) {
-  const auto& spec = robot.sensor();
-  const int stride = static_cast<int>(params.getInt("gain_stride"));
-  sensor::GainOptions o;
-  o.pattern_rows = std::max(1, spec.rows / stride);
-  o.pattern_cols = std::max(1, spec.cols / stride);
-  return o;
-}
-
 std::shared_ptr<const cost::EdgeCost> makeEdgeCost(
     const std::shared_ptr<const robot::RobotModel>& robot, const std::string& name,
     const ParamSet& params) {
@@ -74,7 +65,9 @@ ViewPlanner::ViewPlanner(std::shared_ptr<const robot::RobotModel> robot, const P
                          const std::string& algorithm, const ParamSet& params, int threads)
     : robot_(std::move(robot)),
       X_WB_(X_WB),
-      predictor_(robot_, X_WB, gainOptions(checked(robot_), params)) {
+      predictor_(robot_, X_WB,
+                 sensor::stridedGainOptions(checked(robot_).sensor(),
+                                            static_cast<int>(params.getInt("gain_stride")))) {
   const Variant v = variantOf(algorithm);
   planner_ = v.planner;
   utility_ = v.utility;

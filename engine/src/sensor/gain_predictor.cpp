@@ -1,5 +1,6 @@
 #include "tauex/sensor/gain_predictor.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -23,6 +24,15 @@ double GainPredictor::maxGain() const {
 double GainPredictor::patternBound() const {
   const double r = model_->sensor().max_range;
   return static_cast<double>(pattern_.directions.size()) * pattern_.pixel_area * r * r * r / 3.0;
+}
+
+GainOptions stridedGainOptions(const robot::SensorSpec& sensor, int stride) {
+  TAUEX_CHECK(stride >= 1, ErrorCode::kInvalidArgument, "gain_stride",
+              "must be at least 1, got " + std::to_string(stride));
+  GainOptions o;
+  o.pattern_rows = std::max(1, sensor.rows / stride);
+  o.pattern_cols = std::max(1, sensor.cols / stride);
+  return o;
 }
 
 double GainPredictor::upperBound(const UnknownBlocks& blocks, const Pose& X_WS,

@@ -41,6 +41,22 @@ class GainPredictorTest : public ::testing::Test {
   }
 };
 
+TEST(StridedGainOptions, EveryStrideThRayAtLeastOneEachWay) {
+  robot::SensorSpec spec;
+  spec.rows = 48;
+  spec.cols = 64;
+  const GainOptions three = stridedGainOptions(spec, kDefaultGainStride);
+  EXPECT_EQ(three.pattern_rows, 16);
+  EXPECT_EQ(three.pattern_cols, 21);  // 64 / 3, rounded down
+  const GainOptions one = stridedGainOptions(spec, 1);
+  EXPECT_EQ(one.pattern_rows, 48);
+  EXPECT_EQ(one.pattern_cols, 64);
+  const GainOptions coarse = stridedGainOptions(spec, 50);
+  EXPECT_EQ(coarse.pattern_rows, 1);
+  EXPECT_EQ(coarse.pattern_cols, 1);
+  TAUEX_EXPECT_ERROR(stridedGainOptions(spec, 0), ErrorCode::kInvalidArgument, "gain_stride");
+}
+
 TEST_F(GainPredictorTest, UnobstructedUnknownViewIsTheFrustumVolume) {
   const map::OccupancyMap m(bigUnknown());
   const double frustum = frustumVolume(model_->sensor(), 0, 1.5);

@@ -71,8 +71,8 @@ struct PlanChosen {
 
 /// The run ended.
 struct Finished {
-  std::string reason;  ///< no_informative_configuration, energy_budget, time_budget, canceled,
-                       ///< no_valid_start, completed, failed
+  std::string reason;  ///< no_informative_configuration, energy_budget, time_budget,
+                       ///< max_iterations, canceled, no_valid_start, completed, failed
   int steps = 0;
   double t = 0.0;
   double energy = 0.0;

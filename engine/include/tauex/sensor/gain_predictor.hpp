@@ -18,6 +18,14 @@ struct GainOptions {
   int pattern_cols = 16;  ///< and horizontally (the sensor's own grid is rows × cols)
 };
 
+/// The `gain_stride` of a run that does not declare one: every third ray.
+constexpr int kDefaultGainStride = 3;
+
+/// The prediction pattern that casts every stride-th ray of the sensor's rows × cols image in
+/// each direction (at least one each way): what a run's `gain_stride` means.
+/// \throws tauex::Error (invalid_argument) if stride < 1.
+GainOptions stridedGainOptions(const robot::SensorSpec& sensor, int stride);
+
 /// Predicted gain v_k of a configuration (the dissertation's Fig. 5.1, region IV): the unknown
 /// volume [m³] in the sensor's field of view (depths 0 to max_range) that is hidden neither by
 /// the robot's own links nor by known occupied cells.
