@@ -78,11 +78,13 @@ constexpr std::string_view kBusyResponse =
 /// (and ignores) what the client sends so that pings, pongs and close are handled.
 class StreamSession : public std::enable_shared_from_this<StreamSession> {
  public:
-  StreamSession(tcp::socket&& socket, std::shared_ptr<RunHub> hub, HttpServer& server)
+  StreamSession(tcp::socket&& socket, std::shared_ptr<RunHub> hub,
+                std::unique_ptr<RunHub::ViewerSeat> seat, HttpServer& server)
       : slot_(server.connectionCount()),
         ws_(std::move(socket)),
         write_timer_(ws_.get_executor()),
         hub_(std::move(hub)),
+        seat_(std::move(seat)),
         config_(server.config()) {}
 
   ~StreamSession() {
@@ -167,6 +169,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   websocket::stream<beast::tcp_stream> ws_;
   net::steady_timer write_timer_;
   std::shared_ptr<RunHub> hub_;
+  std::unique_ptr<RunHub::ViewerSeat> seat_;  ///< after hub_: given back before the hub goes
   const ServerConfig& config_;
   std::shared_ptr<ClientQueue> queue_;
   beast::flat_buffer buffer_;
@@ -335,7 +338,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     } catch (const HttpError& e) {
       return write(Api::problemResponse(e.problem(), req));
     }
-    if (hub->clientCount() >= config_.max_viewers) {
+    std::unique_ptr<RunHub::ViewerSeat> seat = hub->takeSeat(config_.max_viewers);
+    if (seat == nullptr) {
       HttpResponse res = Api::problemResponse(
           HttpError(429, "too_many_viewers",
                     "run '" + id + "' has " + std::to_string(config_.max_viewers) +
@@ -347,7 +351,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     server_.accessLog().write(peer_, method_, target_, 101, 0,
                               std::chrono::steady_clock::now() - started_);
-    std::make_shared<StreamSession>(stream_.release_socket(), std::move(hub), server_)
+    std::make_shared<StreamSession>(stream_.release_socket(), std::move(hub), std::move(seat),
+                                    server_)
         ->start(std::move(req), echo);
   }
 

@@ -228,6 +228,23 @@ std::size_t RunHub::clientCount() const {
   return clients_.size();
 }
 
+RunHub::ViewerSeat::~ViewerSeat() {
+  std::lock_guard<std::mutex> lock(hub_.mutex_);
+  --hub_.seats_;
+}
+
+std::unique_ptr<RunHub::ViewerSeat> RunHub::takeSeat(std::size_t max) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (seats_ >= max) return nullptr;
+  ++seats_;
+  return std::make_unique<ViewerSeat>(*this);
+}
+
+std::size_t RunHub::seatsTaken() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return seats_;
+}
+
 std::pair<nlohmann::json, std::string> RunHub::finalPicture() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<VoxelChange> all;

@@ -84,6 +84,26 @@ class RunHub : public EventSink {
   std::size_t clientCount() const;
   const StreamInfo& info() const { return info_; }
 
+  /// A place among the run's viewers, taken before the WebSocket handshake and given back when
+  /// it is destroyed (the viewer left, or its handshake failed). Counting places rather than
+  /// subscribed clients keeps a cap exact when viewers join at once: a client subscribes only
+  /// after its handshake, so two handshakes under way would both see room for one. The hub
+  /// must outlive its seats.
+  class ViewerSeat {
+   public:
+    explicit ViewerSeat(RunHub& hub) : hub_(hub) {}
+    ~ViewerSeat();
+    ViewerSeat(const ViewerSeat&) = delete;
+    ViewerSeat& operator=(const ViewerSeat&) = delete;
+
+   private:
+    RunHub& hub_;
+  };
+  /// A seat if fewer than `max` are taken, else null.
+  std::unique_ptr<ViewerSeat> takeSeat(std::size_t max);
+  /// Seats taken now.
+  std::size_t seatsTaken() const;
+
   /// What a finished run's stream shows besides its status, to keep with the run: the last
   /// robot sample, the metrics, the `finished` message and, as a binary voxel set (kind 2),
   /// every known voxel. {"robot", "metrics", "finished"} + the voxel frame bytes.
@@ -110,6 +130,7 @@ class RunHub : public EventSink {
   std::string status_ = "queued";
   double progress_ = 0.0;
   std::vector<std::weak_ptr<ClientQueue>> clients_;
+  std::size_t seats_ = 0;  ///< ViewerSeats alive
 };
 
 }  // namespace tauex::server

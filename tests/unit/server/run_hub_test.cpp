@@ -163,6 +163,26 @@ TEST(RunHub, DroppedClientsAreForgotten) {
   EXPECT_EQ(hub.clientCount(), 0u);
 }
 
+// Seats are counted from before the handshake, so viewers joining at once cannot pass the cap.
+TEST(RunHub, ViewerSeatsAreCappedAndGivenBack) {
+  RunHub hub(info());
+  auto first = hub.takeSeat(2);
+  auto second = hub.takeSeat(2);
+  ASSERT_NE(first, nullptr);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(hub.takeSeat(2), nullptr);  // no client has subscribed yet: the seats count
+  EXPECT_EQ(hub.seatsTaken(), 2u);
+  EXPECT_EQ(hub.clientCount(), 0u);
+  first.reset();
+  EXPECT_EQ(hub.seatsTaken(), 1u);
+  auto third = hub.takeSeat(2);
+  EXPECT_NE(third, nullptr);
+  EXPECT_EQ(hub.takeSeat(2), nullptr);
+  second.reset();
+  third.reset();
+  EXPECT_EQ(hub.seatsTaken(), 0u);
+}
+
 TEST(RunHub, AFinishedRunsPictureSurvivesInANewHub) {
   RunHub hub(info());
   hub.onEvent(scanOf(1, 1, VoxelState::kFree));
