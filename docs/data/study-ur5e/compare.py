@@ -13,16 +13,8 @@ import json
 import pathlib
 import sys
 
-NAMES = {
-    "exp_tau_rrt_star": "EXP-τ-RRT\\*",
-    "exp_tau_rrt": "EXP-τ-RRT",
-    "exp_d_rrt_star": "EXP-d-RRT\\*",
-    "exp_tau_rrt_star_v": "EXP-τ-RRT\\*-v",
-    "rf": "RF",
-    "mer_cspace": "MER",
-    "set": "SET",
-    "cov": "COV",
-}
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from study_tables import NAMES  # noqa: E402  (docs/data/study_tables.py)
 
 
 def load(d):

@@ -208,16 +208,22 @@ TEST_P(BaselineTest, CancelStopsTheRun) {
 // MER with the C-space entropy on E1, a few iterations with a small roadmap: it moves where its
 // roadmap leads, explores, and its utility (the expected entropy reduction of the chosen
 // milestone [bit]) is positive and at most the C-space entropy of its samples (each ≤ 1 bit).
-TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
-  const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
+// mer_cspace in a scene of the catalog, seed 1, for three iterations with a small roadmap.
+ExplorationSetup smallMerCSpace(const io::Catalog& catalog, const std::string& scene) {
   ExplorationSetup st = testing::explorationSetup(
-      catalog, std::make_shared<const geometry::Scene>(*catalog.scene("E1").scene), "mer_cspace",
+      catalog, std::make_shared<const geometry::Scene>(*catalog.scene(scene).scene), "mer_cspace",
       1);
   st.request.params.setNumber("max_iterations", 3);
   st.request.params.setNumber("samples_per_iteration", 100);
   st.request.params.setNumber("max_nodes", 300);
   st.request.params.setNumber("entropy_samples", 400);
   st.request.params.setNumber("plan_iterations", 600);
+  return st;
+}
+
+TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
+  const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
+  const ExplorationSetup st = smallMerCSpace(catalog, "E1");
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
@@ -238,16 +244,9 @@ TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
 // samples: MER keeps exploring instead of finding no informative milestone after one step.
 TEST(MerCSpace, TheRobotsOwnCellsBlockNoSampleOnAPedestal) {
   const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
-  ExplorationSetup st = testing::explorationSetup(
-      catalog, std::make_shared<const geometry::Scene>(*catalog.scene("ur5e_E1").scene),
-      "mer_cspace", 1);
+  ExplorationSetup st = smallMerCSpace(catalog, "ur5e_E1");
   st.robot = catalog.robot("ur5e");
   st.request.params.setNumber("sense_step", 0.2);  // the study's protocol
-  st.request.params.setNumber("max_iterations", 3);
-  st.request.params.setNumber("samples_per_iteration", 100);
-  st.request.params.setNumber("max_nodes", 300);
-  st.request.params.setNumber("entropy_samples", 400);
-  st.request.params.setNumber("plan_iterations", 600);
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
