@@ -16,7 +16,7 @@ configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/tauex/core/v
 
 tauex_add_module(core
   SOURCES src/core/types.cpp src/core/error.cpp src/core/random.cpp src/core/params.cpp
-          src/core/algorithm_info.cpp src/core/parallel.cpp
+          src/core/algorithm_info.cpp src/core/parallel.cpp src/core/events.cpp
   DEPENDS Eigen3::Eigen Threads::Threads)
 target_include_directories(tauex_core PUBLIC ${PROJECT_BINARY_DIR}/generated)
 
@@ -89,6 +89,10 @@ tauex_add_module(exploration
           src/exploration/cspace_entropy.cpp
           src/exploration/set.cpp
   DEPENDS tauex::map tauex::sensor tauex::planning tauex::cost)
+
+tauex_add_module(runs
+  SOURCES src/runs/run.cpp
+  DEPENDS tauex::coverage tauex::exploration)
 
 tauex_add_module(experiments
   SOURCES src/experiments/statistics.cpp src/experiments/svg_plot.cpp

@@ -21,12 +21,13 @@ endfunction()
 
 tauex_add_unit_test(core_test
   SOURCES unit/core/random_test.cpp unit/core/params_test.cpp unit/core/types_test.cpp
-          unit/core/parallel_test.cpp
+          unit/core/parallel_test.cpp unit/core/events_test.cpp
   LIBS tauex::core)
 
 tauex_add_unit_test(robot_model_test
   SOURCES unit/robot/robot_model_test.cpp unit/robot/kinematics_test.cpp
           unit/robot/capsule_fit_test.cpp unit/robot/arm_pose_test.cpp
+          unit/robot/kinematics_fixture_test.cpp
   LIBS tauex::io)
 
 tauex_add_unit_test(dynamics_test
@@ -116,7 +117,7 @@ tauex_add_unit_test(experiments_test
 
 tauex_add_unit_test(exploration_study_test
   SOURCES unit/experiments/exploration_study_test.cpp unit/experiments/study_report_test.cpp
-  LIBS tauex::experiments tauex::coverage tauex::io)
+  LIBS tauex::experiments tauex::runs tauex::io)
 
 tauex_add_unit_test(coverage_planner_test
   SOURCES unit/coverage/goal_region_test.cpp unit/coverage/coverage_planner_test.cpp
@@ -125,7 +126,7 @@ tauex_add_unit_test(coverage_planner_test
 
 tauex_add_unit_test(cov_explorer_test
   SOURCES unit/coverage/cov_explorer_test.cpp
-  LIBS tauex::coverage tauex::io)
+  LIBS tauex::runs tauex::io)
 
 tauex_add_unit_test(server_test
   SOURCES unit/server/router_test.cpp unit/server/problem_test.cpp
@@ -167,6 +168,15 @@ if(CLANG_FORMAT)
   add_test(NAME format_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_check.sh
                                      ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
   set_tests_properties(format_check PROPERTIES LABELS lint)
+endif()
+
+# Layering: an engine module includes only the headers of the modules it links.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME module_layers COMMAND ${Python3_EXECUTABLE}
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/lint/module_layers.py
+                                      ${PROJECT_SOURCE_DIR})
+  set_tests_properties(module_layers PROPERTIES LABELS lint)
 endif()
 
 # Browser client unit tests (web/test, Node's built-in runner; they read api/openapi.yaml with

@@ -12,7 +12,7 @@ tauex_add_benchmark(bench_core SOURCES bench_core.cpp LIBS tauex::io)
 tauex_add_benchmark(bench_dynamics SOURCES bench_dynamics.cpp LIBS tauex::cost tauex::io)
 set_source_files_properties(bench_dynamics.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 tauex_add_benchmark(bench_exploration SOURCES bench_exploration.cpp
-  LIBS tauex::exploration tauex::coverage tauex::io)
+  LIBS tauex::runs tauex::io)
 tauex_add_benchmark(bench_coverage SOURCES bench_coverage.cpp LIBS tauex::coverage)
 if(TAUEX_HAVE_OMPL)
   # libompl.so carries its own Boost dependencies, so link it alone: Debian's omplConfig also

@@ -22,6 +22,7 @@
 #include "tauex/io/catalog.hpp"
 #include "tauex/map/occupancy_map.hpp"
 #include "tauex/robot/kinematics.hpp"
+#include "tauex/runs/run.hpp"
 #include "tauex/sensor/gain_predictor.hpp"
 #include "tauex/sensor/range_sensor.hpp"
 
@@ -413,10 +414,10 @@ void BM_CovRunE3(benchmark::State& state) {
     setup.request.budget.energy_max = 6226.3414091183568;
     setup.request.seed = 1;
     setup.threads = 1;
-    fin = coverage::makeExplorationRun(setup)->run(sink);
+    fin = runs::makeExplorationRun(setup)->run(sink);
   }
   coverage::SensorCoverage::setMarkedCells(true);
-  state.SetLabel(fin.reason);
+  state.SetLabel(stopReasonName(fin.reason));
   state.counters["explored_m3"] = fin.volumes.explored;
   state.counters["energy"] = fin.energy;
   state.counters["scans"] = static_cast<double>(sink.scans);
@@ -452,7 +453,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
     exploration::Explorer explorer(setup);
     fin = explorer.run(sink);
   }
-  state.SetLabel(fin.reason);
+  state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);
   state.counters["explored_m3"] = fin.volumes.explored;

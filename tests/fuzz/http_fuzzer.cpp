@@ -22,10 +22,10 @@
 #include <nlohmann/json.hpp>
 
 #include "api/api.hpp"
-#include "api/scene_library.hpp"
 #include "http/problem.hpp"
 #include "http/router.hpp"
 #include "jobs/run_manager.hpp"
+#include "library/scene_library.hpp"
 #include "net/http_server.hpp"
 #include "storage/store.hpp"
 

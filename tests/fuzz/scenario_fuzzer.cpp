@@ -96,7 +96,7 @@ std::string differs(const json& a, const json& b, const std::string& path, const
 }
 
 void runRequest(const Fixture& f, const json& j) {
-  tauex::exploration::RunRequest request;
+  tauex::RunRequest request;
   try {
     request = tauex::io::runRequestFromJson(j, f.catalog, f.algorithms);
   } catch (const Error&) {

@@ -95,7 +95,7 @@ inline RecordingSink expectBudgetStop(exploration::ExplorationSetup st, Budget b
   (energy ? st.request.budget.energy_max : st.request.budget.time_max) = limit;
   RecordingSink rec;
   const Finished fin = exploration::Explorer(st).run(rec);
-  EXPECT_EQ(fin.reason, energy ? "energy_budget" : "time_budget");
+  EXPECT_EQ(fin.reason, energy ? StopReason::kEnergyBudget : StopReason::kTimeBudget);
   const double reached = energy ? fin.energy : fin.t;
   EXPECT_GE(reached, limit);
   // One control step of arm6 costs |τ|²·h: far below 0.1 for any motion it can make.

@@ -86,3 +86,25 @@ test('wrong configuration size and unknown parent are errors', () => {
   assert.throws(() => new Kinematics({ joints: [{ name: 'j', parent: 'nowhere', axis: [0, 0, 1], link: { name: 'l' } }] }),
                 /unknown parent link "nowhere"/);
 });
+
+// The engine's poses of every built-in robot (tests/data/kinematics/poses.json, written and
+// checked by the engine's KinematicsFixture test): the robot as GET /robots/{id} sends it, and
+// its sensor and tool poses and capsules at five configurations.
+const enginePoses = load('tests/data/kinematics/poses.json');
+
+for (const [id, entry] of Object.entries(enginePoses)) {
+  test(`${id}: sensor, tool and capsules match the engine at ${entry.configurations.length} configurations`, () => {
+    const k = new Kinematics(entry.robot);
+    for (const c of entry.configurations) {
+      near(k.sensorPose(c.q), c.sensor, 1e-9);
+      near(k.toolPose(c.q), c.tool, 1e-9);
+      const capsules = k.capsules(c.q);
+      assert.equal(capsules.length, c.capsules.length, `${id}: capsule count`);
+      capsules.forEach((got, i) => {
+        near(got.from, c.capsules[i].from, 1e-9);
+        near(got.to, c.capsules[i].to, 1e-9);
+        assert.ok(Math.abs(got.radius - c.capsules[i].radius) <= 1e-12);
+      });
+    }
+  });
+}

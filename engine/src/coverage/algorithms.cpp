@@ -56,20 +56,37 @@ std::vector<ParamSpec> coverageParams(bool optimal) {
   return p;
 }
 
+// The coverage algorithms with their planners, in the order users see them.
+struct CoverageAlgorithm {
+  AlgorithmInfo info;
+  CoveragePlan plan;
+};
+
+const std::vector<CoverageAlgorithm>& coverageAlgorithmEntries() {
+  static const std::vector<CoverageAlgorithm> all = {
+      {{"cover_rrt", "coverage", "Cover-RRT",
+        "Algorithm 1: grow an RRT from q_init; if its nodes cover the goal region, walk the tree "
+        "in preorder",
+        coverageParams(false)},
+       &coverRrt},
+      {{"cover_optimal", "coverage", "Cover-optimal",
+        "Algorithm 2: the RRT, greedy set cover of its nodes, RRT* paths between the chosen "
+        "configurations and a TSP tour over them",
+        coverageParams(true)},
+       &coverOptimal},
+  };
+  return all;
+}
+
 }  // namespace
 
 const std::vector<AlgorithmInfo>& coverageAlgorithms() {
-  static const std::vector<AlgorithmInfo> all = {
-      {"cover_rrt", "coverage", "Cover-RRT",
-       "Algorithm 1: grow an RRT from q_init; if its nodes cover the goal region, walk the tree "
-       "in preorder",
-       coverageParams(false)},
-      {"cover_optimal", "coverage", "Cover-optimal",
-       "Algorithm 2: the RRT, greedy set cover of its nodes, RRT* paths between the chosen "
-       "configurations and a TSP tour over them",
-       coverageParams(true)},
-  };
+  static const std::vector<AlgorithmInfo> all = infosOf(coverageAlgorithmEntries());
   return all;
+}
+
+CoveragePlan coveragePlan(const std::string& name) {
+  return findEntry(coverageAlgorithmEntries(), coverageAlgorithms(), name, "coverage").plan;
 }
 
 const AlgorithmInfo& covAlgorithm() {

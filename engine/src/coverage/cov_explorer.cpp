@@ -17,7 +17,7 @@ struct CovExplorer::Impl {
 
   explicit Impl(exploration::ExplorationSetup s) : session(std::move(s)) {
     // The dissertation's COV runs its whole path; the budgets only mark points on its trace.
-    if (session.p().getBool("whole_path")) session.setup.request.budget = exploration::Budget{};
+    if (session.p().getBool("whole_path")) session.setup.request.budget = Budget{};
   }
 
   Finished run() {
@@ -25,12 +25,13 @@ struct CovExplorer::Impl {
     s.step = 0;
     s.sense(0.0);
     s.step = 1;
-    if (s.canceled()) return s.finish("canceled");
+    if (s.canceled()) return s.finish(StopReason::kCanceled);
     const ParamSet& params = s.p();
     const CoverageProblem problem =
         sceneProblem(s.setup.robot, s.setup.scene, params, true, s.setup.request.seed, s.world);
     if (!problem.checker->isValid(s.q)) {
-      return s.finish("no_valid_start", "the start configuration is in collision with the scene");
+      return s.finish(StopReason::kNoValidStart,
+                      "the start configuration is in collision with the scene");
     }
     Rng rng(s.setup.request.seed);
     CoverageSettings settings = coverageSettings(params);
@@ -43,8 +44,8 @@ struct CovExplorer::Impl {
                  {"fallback_legs", static_cast<double>(result.fallback_paths)},
                  {"tree_size", static_cast<double>(result.tree_size)}};
     if (!result.success) {
-      if (result.message == "canceled") return s.finish("canceled");
-      return s.finish("failed", result.message);
+      if (result.message == "canceled") return s.finish(StopReason::kCanceled);
+      return s.finish(StopReason::kFailed, result.message);
     }
     PlanChosen plan;
     plan.step = s.step;
@@ -54,9 +55,9 @@ struct CovExplorer::Impl {
     plan.predicted_cost = result.path_cost;
     plan.tree_size = static_cast<int>(result.tree_size);
     s.emit(plan);
-    const std::string stop = s.executeAndSense(plan.path, plan.predicted_gain);
+    const std::optional<StopReason> stop = s.executeAndSense(plan.path, plan.predicted_gain);
     s.completed_steps = 1;
-    return s.finish(stop.empty() ? "completed" : stop);
+    return s.finish(stop.value_or(StopReason::kCompleted));
   }
 };
 
@@ -86,36 +87,6 @@ const map::OccupancyMap& CovExplorer::map() const {
 
 const CoverageResult& CovExplorer::coverage() const {
   return impl_->result;
-}
-
-namespace {
-
-template <class Run>
-class RunAdapter final : public ExplorationRun {
- public:
-  explicit RunAdapter(exploration::ExplorationSetup setup) : run_(std::move(setup)) {}
-  Finished run(EventSink& sink, const CancelToken* cancel) override {
-    return run_.run(sink, cancel);
-  }
-  const map::OccupancyMap& map() const override { return run_.map(); }
-
- private:
-  Run run_;
-};
-
-}  // namespace
-
-std::vector<AlgorithmInfo> explorationRunAlgorithms() {
-  std::vector<AlgorithmInfo> all = exploration::explorationAlgorithms();
-  all.push_back(covAlgorithm());
-  return all;
-}
-
-std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup) {
-  if (setup.request.algorithm == covAlgorithm().name) {
-    return std::make_unique<RunAdapter<CovExplorer>>(std::move(setup));
-  }
-  return std::make_unique<RunAdapter<exploration::Explorer>>(std::move(setup));
 }
 
 }  // namespace tauex::coverage

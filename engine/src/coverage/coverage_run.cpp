@@ -51,13 +51,13 @@ CoverageProblem sceneProblem(const std::shared_ptr<const robot::RobotModel>& rob
 
 CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
                                std::shared_ptr<const geometry::Scene> scene,
-                               const exploration::RunRequest& request, EventSink& sink,
+                               const RunRequest& request, EventSink& sink,
                                const CancelToken* cancel) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
   TAUEX_CHECK(robot != nullptr && scene != nullptr, ErrorCode::kInvalidArgument, "setup",
               "robot and scene are required");
-  findAlgorithm(coverageAlgorithms(), request.algorithm, "coverage");
+  const CoveragePlan planner = coveragePlan(request.algorithm);
   const ParamSet& params = request.params;
   const bool explorable = params.has("goal") && params.getString("goal") == "explorable";
   TAUEX_CHECK(explorable || scene->coverage_goal.volume() > 0, ErrorCode::kInvalidScenario,
@@ -69,8 +69,7 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
 
   Rng rng(request.seed);
   CoverageRunSummary out;
-  out.result = request.algorithm == "cover_rrt" ? coverRrt(p, settings, rng, cancel)
-                                                : coverOptimal(p, settings, rng, cancel);
+  out.result = planner(p, settings, rng, cancel);
   const CoverageResult& r = out.result;
   const double cell = std::pow(goal->resolution(), 3);
   // The explorable region is the goal: fractions and volumes count its cells, not the box's.
@@ -83,7 +82,7 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
   Finished fin;
   fin.steps = 1;
   if (!r.success) {
-    fin.reason = r.message == "canceled" ? "canceled" : "failed";
+    fin.reason = r.message == "canceled" ? StopReason::kCanceled : StopReason::kFailed;
     fin.message = r.message;
     fin.volumes.unknown = out.goal_volume;
     sink.onEvent(fin);
@@ -201,7 +200,7 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
     reported = now;
   }
   out.covered_volume = static_cast<double>(r.covered_cells) * cell;
-  fin.reason = ex.stopped ? "canceled" : "completed";
+  fin.reason = ex.stopped ? StopReason::kCanceled : StopReason::kCompleted;
   fin.t = ex.end_time;
   fin.energy = ex.energy;
   fin.volumes = volumesFor(reported);

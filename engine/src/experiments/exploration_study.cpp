@@ -395,10 +395,10 @@ double studyEnergyUnit(const std::vector<std::shared_ptr<const robot::RobotModel
   return robot::holdingEnergyUnit(*robots.front());
 }
 
-exploration::RunRequest studyRequest(const ExplorationStudyDefinition& d,
-                                     const std::vector<AlgorithmInfo>& available,
-                                     const StudyRunKey& key, const std::string& robot) {
-  exploration::RunRequest r;
+RunRequest studyRequest(const ExplorationStudyDefinition& d,
+                        const std::vector<AlgorithmInfo>& available, const StudyRunKey& key,
+                        const std::string& robot) {
+  RunRequest r;
   r.kind = "exploration";
   r.robot = robot;
   r.scene = key.scene;
@@ -420,7 +420,7 @@ exploration::RunRequest studyRequest(const ExplorationStudyDefinition& d,
   return r;
 }
 
-std::string requestFingerprint(const exploration::RunRequest& r) {
+std::string requestFingerprint(const RunRequest& r) {
   std::ostringstream os;
   os << "robot=" << r.robot << ";scene=" << r.scene << ";algorithm=" << r.algorithm
      << ";seed=" << r.seed << ";energy_max=" << exact(r.budget.energy_max)
@@ -589,7 +589,7 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
   // The scenes' explorable volumes, the reference of the thresholds, at the study's resolution.
   for (const auto& name : d.scenes) {
     const auto& scene = env.scenes.at(name);
-    const exploration::RunRequest first =
+    const RunRequest first =
         studyRequest(d, env.algorithms, {d.algorithms.front(), name, 0}, scene->robot);
     StudyExplorable e;
     e.scene = name;
@@ -613,10 +613,10 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
   StudyRunSummary summary;
   summary.runs = static_cast<long>(runs.size());
   std::vector<StudyRunKey> todo;
-  std::vector<exploration::RunRequest> requests;
+  std::vector<RunRequest> requests;
   for (const auto& key : runs) {
     const auto& scene = env.scenes.at(key.scene);
-    exploration::RunRequest request = studyRequest(d, env.algorithms, key, scene->robot);
+    RunRequest request = studyRequest(d, env.algorithms, key, scene->robot);
     const std::string path = runFilePath(dir, key);
     if (fs::exists(path)) {
       const StudyRunTrace done = readRunTrace(path);
@@ -651,8 +651,8 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
     trace.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // A canceled run is not a result: it is not written, so a resumed study runs it again.
-    if (fin.reason == "canceled") return;
-    trace.stop_reason = fin.reason;
+    if (fin.reason == StopReason::kCanceled) return;
+    trace.stop_reason = stopReasonName(fin.reason);
     trace.steps = fin.steps;
     trace.energy = fin.energy;
     trace.time_s = fin.t;

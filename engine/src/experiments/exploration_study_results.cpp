@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "tauex/core/error.hpp"
-#include "tauex/experiments/exploration_study.hpp"
+#include "tauex/experiments/study_results.hpp"
 #include "tauex/experiments/svg_plot.hpp"
 
 namespace tauex::experiments {
@@ -123,37 +123,6 @@ std::string figureSvg(const StudyResults& r, const StudyFigure& f) {
 }
 
 }  // namespace
-
-double studentT975(int dof) {
-  TAUEX_CHECK(dof >= 1, ErrorCode::kInvalidArgument, "dof", "must be at least 1");
-  static const double table[30] = {12.7062047, 4.30265273, 3.18244631, 2.77644511, 2.57058184,
-                                   2.44691185, 2.36462425, 2.30600414, 2.26215716, 2.22813885,
-                                   2.20098516, 2.17881283, 2.16036866, 2.14478669, 2.13144955,
-                                   2.11990530, 2.10981558, 2.10092204, 2.09302405, 2.08596345,
-                                   2.07961384, 2.07387307, 2.06865761, 2.06389856, 2.05953855,
-                                   2.05552944, 2.05183052, 2.04840714, 2.04522964, 2.04227246};
-  if (dof <= 30) return table[dof - 1];
-  // Cornish–Fisher expansion of the t quantile around the normal one.
-  const double z = 1.959963984540054, v = dof;
-  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
-  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
-         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
-}
-
-SampleStats sampleStats(const std::vector<double>& values) {
-  TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, "values", "needs at least one value");
-  SampleStats s;
-  s.n = static_cast<int>(values.size());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / s.n;
-  if (s.n < 2) return s;
-  double ss = 0.0;
-  for (double v : values) ss += (v - s.mean) * (v - s.mean);
-  s.std = std::sqrt(ss / (s.n - 1));
-  s.ci95 = studentT975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
-  return s;
-}
 
 StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
                             const std::vector<StudyRunTrace>& traces,

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include <boost/math/distributions/students_t.hpp>
+
 #include "tauex/core/error.hpp"
 
 namespace tauex::experiments {
@@ -175,6 +177,30 @@ std::vector<double> holmAdjust(const std::vector<double>& p_values) {
 double mean(const std::vector<double>& values) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+}  // namespace tauex::experiments
+
+namespace tauex::experiments {
+
+double studentT975(int dof) {
+  TAUEX_CHECK(dof >= 1, ErrorCode::kInvalidArgument, "dof", "must be at least 1");
+  return boost::math::quantile(boost::math::students_t(static_cast<double>(dof)), 0.975);
+}
+
+SampleStats sampleStats(const std::vector<double>& values) {
+  TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, "values", "needs at least one value");
+  SampleStats s;
+  s.n = static_cast<int>(values.size());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / s.n;
+  if (s.n < 2) return s;
+  double ss = 0.0;
+  for (double v : values) ss += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(ss / (s.n - 1));
+  s.ci95 = studentT975(s.n - 1) * s.std / std::sqrt(static_cast<double>(s.n));
+  return s;
 }
 
 }  // namespace tauex::experiments

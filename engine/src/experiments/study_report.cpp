@@ -289,31 +289,38 @@ ClaimOutcome marginOverGreedy(const StudyView& v, double alpha) {
   return o;
 }
 
-// C8: some algorithm's mean volume is flat over the last sixth of the axis in every scene.
+// C8: |W_T^u| converges. The hypothesis is about the volume the best exploration reaches, so
+// the algorithm with the largest mean volume at the end of the axis must grow by at most 1 %
+// over its last sixth in every scene. The flattest curve is named too: an algorithm that stops
+// early (no informative configuration left) is flat at any volume and says nothing of |W_T^u|.
 ClaimOutcome convergence(const StudyView& v) {
   ClaimOutcome o;
   const auto& d = v.definition();
   const double end = v.maxBudget(), start = end * 5.0 / 6.0;
-  if (end <= 0) return o;
+  if (end <= 0 || d.algorithms.empty()) return o;
   int converged = 0;
   std::ostringstream e;
   for (std::size_t s = 0; s < d.scenes.size(); ++s) {
-    double best_growth = std::numeric_limits<double>::infinity();
-    std::string best;
+    struct Curve {
+      std::string algorithm;
+      double last = 0, growth = std::numeric_limits<double>::infinity();
+    };
+    Curve leader, flattest;
     for (const auto& a : d.algorithms) {
-      const double last = mean(v.volumesAt(a, d.scenes[s], end));
+      Curve c{a, mean(v.volumesAt(a, d.scenes[s], end))};
       const double before = mean(v.volumesAt(a, d.scenes[s], start));
-      const double growth =
-          last > 0 ? (last - before) / last : std::numeric_limits<double>::infinity();
-      if (growth < best_growth) {
-        best_growth = growth;
-        best = a;
-      }
+      if (c.last > 0) c.growth = (c.last - before) / c.last;
+      if (leader.algorithm.empty() || c.last > leader.last) leader = c;
+      if (flattest.algorithm.empty() || c.growth < flattest.growth) flattest = c;
     }
-    converged += best_growth <= 0.01;
+    converged += leader.growth <= 0.01;
     if (s) e << "; ";
-    e << d.scenes[s] << " " << best << " +" << fixed(100 * best_growth, 2) << " % from "
-      << fixed(start, 1) << " to " << fixed(end, 1) << " units";
+    e << d.scenes[s] << " " << leader.algorithm << " +" << fixed(100 * leader.growth, 2)
+      << " % from " << fixed(start, 1) << " to " << fixed(end, 1) << " units";
+    if (flattest.algorithm != leader.algorithm) {
+      e << " (flattest: " << flattest.algorithm << " +" << fixed(100 * flattest.growth, 2)
+        << " % at " << fixed(flattest.last, 3) << " m³)";
+    }
   }
   o.verdict = converged == static_cast<int>(d.scenes.size()) ? Verdict::kReproduced
               : converged > 0                                ? Verdict::kPartly
@@ -486,7 +493,9 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
        "5.6.2: \"an improvement of over 20% in all environments\""},
       {"C7", "EXP-τ-RRT* explores more than RF, MER and SET from the first half of the axis on",
        "5.6.2, Fig. 5.8 (E1, 0–30 units; \"similar results for E2 and E3\")"},
-      {"C8", "the explored volume converges (≤ 1 % growth over the last sixth of the axis)",
+      {"C8",
+       "the explored volume converges (the largest mean volume grows ≤ 1 % over the last sixth of "
+       "the axis)",
        "5.6.2, Fig. 5.8: \"|W_T^u| converges to a single value for a large J_max\""},
       {"C9", "E1's explorable volume is about 0.5 m³ (within a factor 2)",
        "5.6.2: \"approximately equal 0.5 cubic meter\""},

@@ -50,7 +50,7 @@ void RunSession::sense(double predicted_gain) {
   emit(e);
 }
 
-Finished RunSession::finish(const std::string& reason, const std::string& message) {
+Finished RunSession::finish(StopReason reason, const std::string& message) {
   Finished f;
   f.reason = reason;
   f.steps = completed_steps;
@@ -65,7 +65,8 @@ Finished RunSession::finish(const std::string& reason, const std::string& messag
   return f;
 }
 
-std::string RunSession::executeAndSense(const std::vector<VecX>& path, double predicted_gain) {
+std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& path,
+                                                      double predicted_gain) {
   const Budget& budget = setup.request.budget;
   const double t0 = t, e0 = energy;
   struct Sample {
@@ -77,7 +78,7 @@ std::string RunSession::executeAndSense(const std::vector<VecX>& path, double pr
   const VecX& limits = setup.robot->torqueLimits();
   double torque_ratio = 0.0;
   std::vector<Sample> samples;
-  std::string stop;
+  std::optional<StopReason> stop;
   cost::ExecutionOptions opt;
   opt.speed = p().getDouble("speed");
   opt.dynamics = cost::dynamicsByName(p().has("dynamics") ? p().getString("dynamics") : "fast");
@@ -88,15 +89,15 @@ std::string RunSession::executeAndSense(const std::vector<VecX>& path, double pr
   opt.on_step = [&](double ts, const VecX& qs, double es) {
     samples.push_back({ts, qs, es, torque_ratio});
     if (e0 + es >= budget.energy_max) {
-      stop = "energy_budget";
+      stop = StopReason::kEnergyBudget;
       return false;
     }
     if (t0 + ts >= budget.time_max) {
-      stop = "time_budget";
+      stop = StopReason::kTimeBudget;
       return false;
     }
     if (cancel != nullptr && cancel->canceled()) {
-      stop = "canceled";
+      stop = StopReason::kCanceled;
       return false;
     }
     return true;
@@ -144,7 +145,7 @@ std::string RunSession::executeAndSense(const std::vector<VecX>& path, double pr
       ++next;
     }
     // An interrupted motion senses where it stopped.
-    if (last && !stop.empty()) due = true;
+    if (last && stop) due = true;
     if (!due) continue;
     if (moved.t.empty() || moved.t.back() != t) {
       moved.t.push_back(t);
@@ -187,30 +188,22 @@ std::vector<double> RunSession::predictGains(const std::vector<VecX>& qs) const 
   return gains;
 }
 
-BaselineRun baselineRun(const std::string& algorithm) {
-  if (algorithm == "rf") return &runRatingFunctions;
-  if (algorithm == "mer") return &runMaxEntropyReduction;
-  if (algorithm == "mer_cspace") return &runCSpaceEntropyReduction;
-  if (algorithm == "set") return &runSensorExplorationTree;
-  return nullptr;
-}
-
 namespace baseline {
 
 Finished runIterations(RunSession& s, const Iteration& iteration) {
   const long long max_iterations = s.p().getInt("max_iterations");
   s.sense(0.0);
   for (s.step = 1; s.step <= max_iterations; ++s.step) {
-    if (s.canceled()) return s.finish("canceled");
+    if (s.canceled()) return s.finish(StopReason::kCanceled);
     const std::shared_ptr<const MapValidityChecker> checker = s.checker();
     VecX q0;
     if (!planningRoot(s, *checker, q0)) {
-      return s.finish(s.step == 1 ? "no_valid_start" : "failed",
+      return s.finish(s.step == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
                       "the current configuration is in collision with the map");
     }
     if (std::optional<Finished> finished = iteration(checker, q0)) return *std::move(finished);
   }
-  return s.finish("max_iterations");
+  return s.finish(StopReason::kMaxIterations);
 }
 
 std::vector<std::size_t> byDecreasing(const std::vector<double>& score) {
@@ -283,8 +276,8 @@ double pathLength(const std::vector<VecX>& path) {
   return len;
 }
 
-std::string move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
-                 double predicted_cost, double utility, int tree_size) {
+std::optional<StopReason> move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
+                               double predicted_cost, double utility, int tree_size) {
   // Vertices less than 1 mrad apart make the cubic-spline reference accelerate without bound
   // (its timing follows the chord lengths): merge them.
   std::vector<VecX> merged = {path.front()};
@@ -305,7 +298,7 @@ std::string move(RunSession& s, const std::vector<VecX>& path, double predicted_
   plan.utility = utility;
   plan.tree_size = tree_size;
   s.emit(plan);
-  const std::string stop = s.executeAndSense(merged, predicted_gain);
+  const std::optional<StopReason> stop = s.executeAndSense(merged, predicted_gain);
   ++s.completed_steps;
   s.target = merged.back();
   return stop;

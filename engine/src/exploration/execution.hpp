@@ -7,27 +7,11 @@
 #include <vector>
 
 #include "tauex/cost/cost.hpp"
+#include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/baselines.hpp"
 #include "tauex/exploration/run_session.hpp"
 
 namespace tauex::exploration {
-
-/// A baseline exploration algorithm running on a session: plan-move-sense until it stops;
-/// returns the Finished event (also emitted).
-using BaselineRun = Finished (*)(RunSession& session);
-
-/// The baseline called `algorithm` ("rf", "mer", "mer_cspace", "set"), or nullptr for Algorithm 5's
-/// variants.
-BaselineRun baselineRun(const std::string& algorithm);
-
-/// rf: rating functions (Kruse et al. 1996), see rf.cpp.
-Finished runRatingFunctions(RunSession& session);
-/// mer: maximal expected entropy reduction (after Wang & Gupta 2007) with the entropy of the
-/// workspace cells in view, see mer.cpp.
-Finished runMaxEntropyReduction(RunSession& session);
-/// mer_cspace: MER with Wang & Gupta's configuration-space entropy, see mer.cpp.
-Finished runCSpaceEntropyReduction(RunSession& session);
-/// set: sensor-based exploration tree with local growth (Freda et al. 2008), see set.cpp.
-Finished runSensorExplorationTree(RunSession& session);
 
 /// Shared pieces of the baselines.
 namespace baseline {
@@ -40,8 +24,8 @@ using Iteration = std::function<std::optional<Finished>(
 
 /// The loop every baseline runs: the first sensing where the robot stands, then iterations
 /// s.step = 1 .. "max_iterations", each after a cancellation check ("canceled") and from the
-/// planning root (none: "no_valid_start" in the first iteration, "failed" later); when they are
-/// used up, "max_iterations". Returns the Finished event (also emitted).
+/// planning root (none: kNoValidStart in the first iteration, kFailed later); when they are
+/// used up, kMaxIterations. Returns the Finished event (also emitted).
 Finished runIterations(RunSession& s, const Iteration& iteration);
 
 /// Indices of `score` from the largest score to the smallest, ties in index order.
@@ -74,9 +58,9 @@ bool planningRoot(const RunSession& s, const MapValidityChecker& checker, VecX& 
 double pathLength(const std::vector<VecX>& path);
 
 /// Emits PlanChosen for `path`, executes and senses it, records its end as `target`; returns
-/// the stop reason or "".
-std::string move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
-                 double predicted_cost, double utility, int tree_size);
+/// the stop reason, or std::nullopt when the path was executed to its end.
+std::optional<StopReason> move(RunSession& s, const std::vector<VecX>& path, double predicted_gain,
+                               double predicted_cost, double utility, int tree_size);
 
 }  // namespace baseline
 

@@ -14,8 +14,12 @@ struct Explorer::Impl : RunSession {
   // their own).
   std::unique_ptr<const ViewPlanner> planner;
 
-  explicit Impl(ExplorationSetup s) : RunSession(std::move(s)) {
-    if (baselineRun(setup.request.algorithm) == nullptr) {
+  // How the requested algorithm runs (the registry's entry).
+  const ExplorationAlgorithm& algorithm;
+
+  explicit Impl(ExplorationSetup s)
+      : RunSession(std::move(s)), algorithm(explorationAlgorithm(setup.request.algorithm)) {
+    if (algorithm.variant) {
       planner = std::make_unique<const ViewPlanner>(setup.robot, setup.scene->X_WB,
                                                     setup.request.algorithm, setup.request.params,
                                                     setup.threads);
@@ -26,20 +30,20 @@ struct Explorer::Impl : RunSession {
     sense(0.0);
     const long long max_iterations = p().getInt("max_iterations");
     for (step = 1; step <= max_iterations; ++step) {
-      if (canceled()) return finish("canceled");
+      if (canceled()) return finish(StopReason::kCanceled);
       const std::shared_ptr<const MapValidityChecker> root_checker = checker();
       VecX root;
       if (!baseline::planningRoot(*this, *root_checker, root)) {
-        return finish(step == 1 ? "no_valid_start" : "failed",
+        return finish(step == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
                       "the current configuration is in collision with the map");
       }
       ViewChoice choice = planner->choose(map.grid(), root, rng, cancel, root_checker);
       switch (choice.status) {
         case ViewStatus::kInvalidStart:
-          return finish(step == 1 ? "no_valid_start" : "failed",
+          return finish(step == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
                         "the current configuration is in collision with the map");
-        case ViewStatus::kCanceled: return finish("canceled");
-        case ViewStatus::kNotInformative: return finish("no_informative_configuration");
+        case ViewStatus::kCanceled: return finish(StopReason::kCanceled);
+        case ViewStatus::kNotInformative: return finish(StopReason::kNoInformativeConfiguration);
         case ViewStatus::kChosen: break;
       }
       PlanChosen plan;
@@ -50,11 +54,11 @@ struct Explorer::Impl : RunSession {
       plan.utility = choice.utility;
       plan.tree_size = choice.tree_size;
       emit(plan);
-      const std::string stop = executeAndSense(plan.path, plan.predicted_gain);
+      const std::optional<StopReason> stop = executeAndSense(plan.path, plan.predicted_gain);
       ++completed_steps;
-      if (!stop.empty()) return finish(stop);
+      if (stop) return finish(*stop);
     }
-    return finish("max_iterations");
+    return finish(StopReason::kMaxIterations);
   }
 };
 
@@ -73,9 +77,7 @@ Explorer::~Explorer() = default;
 Finished Explorer::run(EventSink& sink, const CancelToken* cancel) {
   impl_->sink = &sink;
   impl_->cancel = cancel;
-  if (const BaselineRun baseline = baselineRun(impl_->setup.request.algorithm)) {
-    return baseline(*impl_);
-  }
+  if (impl_->algorithm.baseline != nullptr) return impl_->algorithm.baseline(*impl_);
   return impl_->run();
 }
 

@@ -1,34 +1,4 @@
-// mer and mer_cspace: maximal expected entropy reduction (Wang & Gupta 2007, after Yu & Gupta
-// 2004; dissertation sec. 5.4.2). mer_cspace uses Wang & Gupta's configuration-space entropy, as
-// the dissertation cites it; mer the entropy of the workspace cells in view (ours).
-//
-// mer: a sensor-based incremental PRM over C_free of the current map (unknown blocks): each
-// iteration adds the current configuration and up to samples_per_iteration valid samples (until
-// the roadmap holds max_nodes), each joined to its `neighbors` nearest valid milestones by valid
-// straight motions; milestones no longer valid in the map are dropped. The expected entropy
-// reduction ER(s) of a milestone's sensor pose is approximated by the sum of the marginal
-// entropies of the cells the sensor would observe, each weighted by the volume of the view that
-// lies in it (the rays of the gain prediction pattern, stopped at the first occupied cell, by the
-// robot's own links and at max range; the occupied cell that stops a ray is observed). A cell's
-// occupancy probability p comes from the octree (unknown cells: p = 0.5); its entropy counts above
-// the floor the map can reach: OctoMap clamps the log-odds, so a cell at its clamping bound cannot
-// become more certain and contributes nothing — H(p) − H(bound of p's side), bits, and for
-// p = 0.5 the lower floor of the two sides (our choice: the plain marginal entropy never reaches
-// zero and MER would never stop). ER is in bit·m³. The robot moves along the roadmap's shortest
-// path (ED edge weights, Dijkstra) to the reachable milestone of largest ER, at least 0.05 rad
-// away (our choice: a noise-free sensor at the same pose sees nothing new, whatever the log-odds
-// say); the run stops when none exceeds min_entropy.
-//
-// mer_cspace: the same roadmap and motion, with the expected entropy reduction of Wang & Gupta
-// (2007) as the dissertation describes it: "a summation of marginal entropies over a large
-// enough number of samples in C" — the configuration-space entropy of Yu & Gupta (2004) over
-// entropy_samples configurations drawn once, uniformly in the joint limits, from the run's RNG
-// (CSpaceEntropy: each unknown cell occupied with probability occupancy_prior; a configuration
-// is blocked when its body meets an occupied cell). A milestone's view observes the cells the
-// rays of the gain prediction pattern cross (stopped as above; unknown cells do not stop a
-// ray, as in the gain prediction); its ER is the expected fall of the samples' entropy [bit]
-// when those cells become known. The run stops when no milestone's ER exceeds
-// min_entropy_reduction.
+// mer and mer_cspace: see tauex/exploration/baselines.hpp.
 
 #include <algorithm>
 #include <cmath>
@@ -238,11 +208,11 @@ Finished runRoadmapExploration(RunSession& s, double min_entropy, const ErScores
         break;
       }
     }
-    if (path.empty()) return s.finish("no_informative_configuration");
+    if (path.empty()) return s.finish(StopReason::kNoInformativeConfiguration);
     const double gain = s.predictor.predict(s.map.grid(), path.back());
-    const std::string stop =
+    const std::optional<StopReason> stop =
         baseline::move(s, path, gain, baseline::pathLength(path), best_er, static_cast<int>(n));
-    if (!stop.empty()) return s.finish(stop);
+    if (stop) return s.finish(*stop);
     return std::nullopt;
   };
   return baseline::runIterations(s, iteration);

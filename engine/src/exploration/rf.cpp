@@ -1,16 +1,4 @@
-// rf: exploration with rating functions (Kruse, Gutsche & Wahl 1996; dissertation sec. 5.4.1).
-//
-// The rating of a configuration q seen from the current configuration q0 is the weighted sum
-//   r(q) = w_gain · v(q) − w_dist · |q − q0|
-// of the predicted new information v(q) [m³] (the same gain prediction as Algorithm 5) and the
-// joint-space Euclidean distance [rad]. Each iteration climbs the rating from q0: the gradient
-// by central finite differences in joint space, then the configurations along it, each reached
-// from the previous one by a valid straight motion, the best of them taken, until no step
-// along the gradient improves the rating. The robot follows the climb (a chain of valid
-// segments) when it ends at an informative configuration with positive rating. At a local
-// maximum it jumps instead: of `samples` random valid configurations, the best-rated one with
-// positive rating and gain above min_gain, reached by a straight segment if valid, else by RRT
-// under ED. No such sample (or none reachable): the run stops.
+// rf: see tauex/exploration/baselines.hpp.
 
 #include <algorithm>
 
@@ -87,9 +75,9 @@ Finished runRatingFunctions(RunSession& s) {
     }
     if (climb.size() > 1 && rx > 0.0 && vx > min_gain) {
       const double len = baseline::pathLength(climb);
-      const std::string stop =
+      const std::optional<StopReason> stop =
           baseline::move(s, climb, vx, len, rx, static_cast<int>(climb.size()));
-      if (!stop.empty()) return s.finish(stop);
+      if (stop) return s.finish(*stop);
       return std::nullopt;
     }
 
@@ -103,15 +91,15 @@ Finished runRatingFunctions(RunSession& s) {
       if (!(rc[i] > 0.0) || !(gc[i] > min_gain) || tries >= 5) break;
       ++tries;
       const std::vector<VecX> path = baseline::connect(s, checker, q0, cands[i]);
-      if (s.canceled()) return s.finish("canceled");
+      if (s.canceled()) return s.finish(StopReason::kCanceled);
       if (path.empty()) continue;
-      const std::string stop = baseline::move(s, path, gc[i], baseline::pathLength(path), rc[i],
-                                              static_cast<int>(cands.size()));
-      if (!stop.empty()) return s.finish(stop);
+      const std::optional<StopReason> stop = baseline::move(
+          s, path, gc[i], baseline::pathLength(path), rc[i], static_cast<int>(cands.size()));
+      if (stop) return s.finish(*stop);
       moved = true;
       break;
     }
-    if (!moved) return s.finish("no_informative_configuration");
+    if (!moved) return s.finish(StopReason::kNoInformativeConfiguration);
     return std::nullopt;
   };
   return baseline::runIterations(s, iteration);

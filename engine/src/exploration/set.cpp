@@ -1,21 +1,4 @@
-// set: sensor-based exploration tree with local growth (Freda, Oriolo & Vecchioli 2008;
-// dissertation sec. 5.4.3).
-//
-// The exploration tree (EST) holds the configurations the robot sensed from, each under the one
-// it came from. At the current node q0:
-//  1. Local free boundary (LFB): free map cells next to unknown space that a sensor at an
-//     admissible configuration could see — approximated by the frontier cells within
-//     rho + max_range of the sensor position s(q0). Empty LFB: backtrack.
-//  2. An RRT rooted at q0 grown inside the n-ball D of radius delta around q0 (uniform samples
-//     in D within the joint limits, extension step local_step, valid motions in the map). A
-//     configuration q is admissible when |s(q) − s(q0)| ≤ rho and the segment s(q0)–s(q)
-//     crosses no known occupied cell. The robot moves along the tree to the admissible node of
-//     largest predicted gain (above min_gain).
-//  3. Otherwise a lazy tree in D without collision checks, holding admissible configurations
-//     only; the robot goes to its valid node of largest gain (above min_gain) along a path
-//     from the planner (a straight segment or RRT under ED).
-//  4. Both fail: the node is exhausted and the robot backtracks to its parent in the EST. The
-//     run stops when the root is exhausted.
+// set: see tauex/exploration/baselines.hpp.
 
 #include <algorithm>
 #include <cmath>
@@ -182,7 +165,7 @@ Finished runSensorExplorationTree(RunSession& s) {
           if (!(vl[i] > min_gain) || tries >= 3) break;
           ++tries;
           path = baseline::connect(s, checker, q0, cand[i]);
-          if (s.canceled()) return s.finish("canceled");
+          if (s.canceled()) return s.finish(StopReason::kCanceled);
           if (!path.empty()) {
             gain = utility = vl[i];
             break;
@@ -192,17 +175,17 @@ Finished runSensorExplorationTree(RunSession& s) {
     }
 
     if (!path.empty()) {
-      const std::string stop =
+      const std::optional<StopReason> stop =
           baseline::move(s, path, gain, baseline::pathLength(path), utility, tree_size);
       est.push_back({path.back(), cur, path});
       cur = static_cast<int>(est.size()) - 1;
-      if (!stop.empty()) return s.finish(stop);
+      if (stop) return s.finish(*stop);
       return std::nullopt;
     }
 
     // Nothing informative here: backtrack to the parent in the exploration tree.
     const int parent = est[static_cast<std::size_t>(cur)].parent;
-    if (parent < 0) return s.finish("no_informative_configuration");
+    if (parent < 0) return s.finish(StopReason::kNoInformativeConfiguration);
     const VecX target = est[static_cast<std::size_t>(parent)].q;
     std::vector<VecX> back;
     // The way it came, reversed (it ran through free cells), from where the robot stands.
@@ -218,14 +201,15 @@ Finished runSensorExplorationTree(RunSession& s) {
       if (ok) back = reversed;
     }
     if (back.empty()) back = baseline::connect(s, checker, q0, target);
-    if (s.canceled()) return s.finish("canceled");
+    if (s.canceled()) return s.finish(StopReason::kCanceled);
     if (back.empty()) {
-      return s.finish("no_informative_configuration",
+      return s.finish(StopReason::kNoInformativeConfiguration,
                       "cannot backtrack to the previous node of the exploration tree");
     }
-    const std::string stop = baseline::move(s, back, 0.0, baseline::pathLength(back), 0.0, 0);
+    const std::optional<StopReason> stop =
+        baseline::move(s, back, 0.0, baseline::pathLength(back), 0.0, 0);
     cur = parent;
-    if (!stop.empty()) return s.finish(stop);
+    if (stop) return s.finish(*stop);
     return std::nullopt;
   };
   return baseline::runIterations(s, iteration);

@@ -10,6 +10,7 @@
 #include "tauex/core/error.hpp"
 #include "tauex/core/parallel.hpp"
 #include "tauex/cost/factory.hpp"
+#include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/planning/rrt.hpp"
 #include "tauex/robot/arm_pose.hpp"
@@ -18,20 +19,14 @@
 namespace tauex::exploration {
 namespace {
 
-// Which of Table 5.1's components a variant keeps.
-struct Variant {
-  std::string planner;  // "rrt_star" or "rrt"
-  std::string cost;     // "ista" or "ed"
-  bool utility;         // U = v^α c^(α−1), else v alone
-};
-
-Variant variantOf(const std::string& algorithm) {
-  if (algorithm == "exp_tau_rrt_star") return {"rrt_star", "ista", true};
-  if (algorithm == "exp_tau_rrt") return {"rrt", "ista", true};
-  if (algorithm == "exp_d_rrt_star") return {"rrt_star", "ed", true};
-  if (algorithm == "exp_tau_rrt_star_v") return {"rrt_star", "ista", false};
-  throw Error(ErrorCode::kUnknownAlgorithm, "algorithm",
-              "'" + algorithm + "' is not a variant of Algorithm 5");
+// The registry's variant of `algorithm`, which must be one of Algorithm 5's.
+const Algorithm5Variant& variantOf(const std::string& algorithm) {
+  const ExplorationAlgorithm& entry = explorationAlgorithm(algorithm);
+  if (!entry.variant) {
+    throw Error(ErrorCode::kUnknownAlgorithm, "algorithm",
+                "'" + algorithm + "' is not a variant of Algorithm 5");
+  }
+  return *entry.variant;
 }
 
 std::shared_ptr<const cost::EdgeCost> makeEdgeCost(
@@ -68,7 +63,7 @@ ViewPlanner::ViewPlanner(std::shared_ptr<const robot::RobotModel> robot, const P
       predictor_(robot_, X_WB,
                  sensor::stridedGainOptions(checked(robot_).sensor(),
                                             static_cast<int>(params.getInt("gain_stride")))) {
-  const Variant v = variantOf(algorithm);
+  const Algorithm5Variant& v = variantOf(algorithm);
   planner_ = v.planner;
   utility_ = v.utility;
   alpha_ = utility_ ? params.getDouble("alpha") : 1.0;

@@ -61,7 +61,7 @@ struct Encoder {
   }
   json operator()(const Finished& e) const {
     json j = {{"type", "finished"},
-              {"reason", e.reason},
+              {"reason", stopReasonName(e.reason)},
               {"steps", e.steps},
               {"t", e.t},
               {"energy", e.energy},

@@ -45,13 +45,13 @@ void paramsFromJson(const json& j, ParamSet& params, const std::string& where) {
   }
 }
 
-exploration::RunRequest runRequestFromJson(const json& j, const Catalog& catalog,
-                                           const std::vector<AlgorithmInfo>& algorithms) {
+RunRequest runRequestFromJson(const json& j, const Catalog& catalog,
+                              const std::vector<AlgorithmInfo>& algorithms) {
   // The document's shape first (types, unknown keys, ranges of plain values), then the names it
   // refers to: a misspelt key is reported as such even next to an unknown algorithm.
   JsonReader r(j, "", kBad);
   r.string("$schema", "");
-  exploration::RunRequest req;
+  RunRequest req;
   req.kind = r.string("kind", "exploration");
   TAUEX_CHECK(req.kind == "exploration" || req.kind == "coverage", kBad, "kind",
               "must be \"exploration\" or \"coverage\"");
@@ -98,7 +98,7 @@ json paramsToJson(const ParamSet& params) {
   return out;
 }
 
-json runRequestToJson(const exploration::RunRequest& req) {
+json runRequestToJson(const RunRequest& req) {
   json budget = json::object();
   if (std::isfinite(req.budget.energy_max)) budget["energy_max"] = req.budget.energy_max;
   if (std::isfinite(req.budget.time_max)) budget["time_max"] = req.budget.time_max;

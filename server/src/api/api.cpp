@@ -2,27 +2,21 @@
 
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <boost/version.hpp>
 #include <sqlite3.h>
 
 #include "api/experiment_routes.hpp"
-#include "api/page_query.hpp"
 #include "api/plan_request.hpp"
-#include "http/multipart.hpp"
+#include "api/responses.hpp"
 #include "http/problem.hpp"
 #include "http/static_files.hpp"
 #include "plan/motion_plan.hpp"
 #include "storage/durable_file.hpp"
-#include "storage/run_csv.hpp"
 #include "tauex/core/version.hpp"
 #include "tauex/io/install_paths.hpp"
 #include "tauex/io/json_reader.hpp"
-#include "tauex/io/robot_io.hpp"
-#include "tauex/io/scene_io.hpp"
 
 namespace tauex::server {
 
@@ -36,108 +30,6 @@ constexpr std::size_t kMaxRenderedRuns = 4096;  ///< rendered run bodies kept; e
 bool isPlanRequest(const HttpRequest& request) {
   if (request.method() != http::verb::post) return false;
   return routePath(toStd(request.target())) == kPlansPath;
-}
-
-HttpResponse jsonResponse(http::status status, const nlohmann::json& body,
-                          const char* type = "application/json") {
-  HttpResponse res{status, 11};
-  res.set(http::field::content_type, type);
-  res.body() = body.dump();
-  return res;
-}
-
-HttpResponse textResponse(http::status status, std::string body, const std::string& type) {
-  HttpResponse res{status, 11};
-  res.set(http::field::content_type, type);
-  res.body() = std::move(body);
-  return res;
-}
-
-/// Marks a response as a download saved under `filename`.
-HttpResponse attachment(HttpResponse res, const std::string& filename) {
-  res.set(http::field::content_disposition, "attachment; filename=\"" + filename + "\"");
-  return res;
-}
-
-/// Parses a JSON request body (Content-Type must be JSON).
-nlohmann::json jsonBody(const RequestContext& ctx) {
-  const std::string type = ctx.header(http::field::content_type);
-  if (type.rfind("application/json", 0) != 0) {
-    throw HttpError(415, "unsupported_media_type",
-                    "send the body as application/json (got '" + type + "')");
-  }
-  return io::parseJson(ctx.request.body(), "body");
-}
-
-/// Mesh files one multipart scene upload may carry (besides its `scene` part).
-constexpr std::size_t kMaxUploadMeshes = 32;
-
-/// A multipart/form-data POST /scenes as the JSON upload SceneLibrary stores: the `scene` part
-/// (the scene document) and one part per mesh file, named by the obstacle's `file`, its bytes
-/// under files_base64.
-nlohmann::json sceneUploadFromForm(const std::string& type, const std::string& body) {
-  nlohmann::json upload = {{"files_base64", nlohmann::json::object()}};
-  for (FormPart& part : parseMultipart(type, body, kMaxUploadMeshes + 1)) {
-    if (part.name == "scene") {
-      if (upload.contains("scene")) {
-        throw HttpError(400, "invalid_request", "the form has two 'scene' parts",
-                        {{"scene", "given twice"}});
-      }
-      upload["scene"] = io::parseJson(part.body, "scene");
-      continue;
-    }
-    if (upload["files_base64"].contains(part.name)) {
-      throw HttpError(400, "invalid_request", "the form has two parts named '" + part.name + "'",
-                      {{part.name, "given twice"}});
-    }
-    upload["files_base64"][part.name] = base64Encode(part.body);
-  }
-  if (!upload.contains("scene")) {
-    throw HttpError(400, "invalid_request",
-                    "a multipart scene upload needs a 'scene' part (the scene JSON)",
-                    {{"scene", "is required"}});
-  }
-  return upload;
-}
-
-bool wantsCsv(const RequestContext& ctx) {
-  const std::string accept = ctx.header(http::field::accept);
-  return accept.find("text/csv") != std::string::npos || ctx.queryOr("format", "") == "csv";
-}
-
-std::string readWholeFile(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-nlohmann::json robotSummary(const robot::RobotModel& m) {
-  return {{"id", m.id()},
-          {"name", m.name()},
-          {"description", m.description()},
-          {"dof", m.dof()},
-          {"joints", m.numJoints()},
-          {"links", {{"self", "/api/v1/robots/" + m.id()}}}};
-}
-
-nlohmann::json sceneSummary(const io::SceneEntry& e) {
-  const auto& s = *e.scene;
-  return {{"id", s.id},
-          {"name", s.name},
-          {"description", s.description},
-          {"robot", s.robot},
-          {"obstacles", s.obstacles.size()},
-          {"builtin", e.builtin},
-          {"links", {{"self", "/api/v1/scenes/" + s.id}}}};
-}
-
-nlohmann::json sceneVolumesJson(const geometry::SceneVolumes& v) {
-  return {{"workspace_m3", v.workspace},
-          {"free_m3", v.free},
-          {"occupied_m3", v.occupied},
-          {"resolution_m", v.resolution}};
 }
 
 }  // namespace
@@ -180,8 +72,10 @@ Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentMa
       runs_(runs),
       experiments_(experiments),
       started_(std::chrono::steady_clock::now()),
-      plan_pool_(std::max<std::size_t>(1, config_.plan_workers), config_.plan_cpus) {
+      plans_(config_.plan_workers, config_.plan_cpus, config_.max_plans) {
   addRoutes();
+  addLibraryRoutes();
+  addRunRoutes();
   if (experiments_ != nullptr) addExperimentRoutes(router_, *experiments_);
 }
 
@@ -320,41 +214,34 @@ HttpResponse Api::runResponse(const std::shared_ptr<const RunRecord>& run) {
 void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> done) {
   if (!isPlanRequest(request)) return done(handle(request));
   auto shared = std::make_shared<const HttpRequest>(std::move(request));
-  std::shared_ptr<MotionPlanQuery> query;
+  auto finish = std::make_shared<std::function<void(HttpResponse)>>(std::move(done));
+  bool queued = false;
   HttpResponse refused = respond(*shared, [&] {
     requireToken(*shared);
     const RequestContext ctx{*shared, kPlansPath, {}, {}};
-    auto parsed = std::make_shared<MotionPlanQuery>(
+    auto query = std::make_shared<const MotionPlanQuery>(
         planQueryFromJson(jsonBody(ctx), library_, config_.max_plan_iterations));
-    if (plans_stopping_) throw HttpError(503, "shutting_down", "the server is shutting down");
-    if (plans_in_flight_.fetch_add(1) >= config_.max_plans) {
-      plans_in_flight_.fetch_sub(1);
-      throw HttpError(429, "too_many_plans",
-                      "at most " + std::to_string(config_.max_plans) +
-                          " plans are computed at once; retry in a moment")
-          .withHeader("Retry-After", "1");
-    }
-    query = std::move(parsed);
+    plans_.submit(
+        [this, shared, query](const CancelToken& cancel) {
+          return respond(*shared, [&] {
+            const MotionPlan plan = planMotion(*query, &cancel);
+            if (cancel.canceled()) {
+              throw HttpError(503, "shutting_down", "the server is shutting down");
+            }
+            return jsonResponse(http::status::ok, motionPlanJson(*query, plan));
+          });
+        },
+        [finish](HttpResponse res) {
+          (*finish)(std::move(res));
+        });
+    queued = true;
     return HttpResponse{};
   });
-  if (!query) return done(std::move(refused));
-  plan_pool_.submit([this, shared, query, done = std::move(done)] {
-    HttpResponse res = respond(*shared, [&] {
-      nlohmann::json result = planMotion(*query, &plans_cancel_);
-      if (plans_cancel_.canceled()) {
-        throw HttpError(503, "shutting_down", "the server is shutting down");
-      }
-      return jsonResponse(http::status::ok, result);
-    });
-    plans_in_flight_.fetch_sub(1);
-    done(std::move(res));
-  });
+  if (!queued) (*finish)(std::move(refused));
 }
 
 void Api::stopPlans() {
-  if (plans_stopping_.exchange(true)) return;
-  plans_cancel_.cancel();
-  plan_pool_.stop();
+  plans_.stop();
 }
 
 void Api::requireToken(const HttpRequest& request) const {
@@ -439,202 +326,13 @@ void Api::addRoutes() {
     return textResponse(http::status::ok, std::move(text), "application/yaml");
   });
 
-  router_.add(V::get, base + "/robots", [this](const RequestContext&) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& m : library_.robots()) list.push_back(robotSummary(*m));
-    return jsonResponse(http::status::ok, {{"robots", list}});
-  });
-
-  router_.add(V::get, base + "/robots/{id}", [this](const RequestContext& ctx) {
-    return jsonResponse(http::status::ok, io::robotToJson(*library_.robot(ctx.param("id"))));
-  });
-
-  router_.add(V::post, base + "/robots", [this](const RequestContext& ctx) {
-    const std::string id = library_.addRobotUpload(jsonBody(ctx));
-    HttpResponse res = jsonResponse(http::status::created, io::robotToJson(*library_.robot(id)));
-    res.set(http::field::location, "/api/v1/robots/" + id);
-    return res;
-  });
-
-  router_.add(V::get, base + "/scenes", [this](const RequestContext&) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& e : library_.scenes()) list.push_back(sceneSummary(e));
-    return jsonResponse(http::status::ok, {{"scenes", list}});
-  });
-
-  router_.add(V::get, base + "/scenes/{id}", [this](const RequestContext& ctx) {
-    const io::SceneEntry e = library_.scene(ctx.param("id"));
-    nlohmann::json j = io::sceneToJson(*e.scene, true);
-    j["builtin"] = e.builtin;
-    // An upload's volumes come from the library's worker; until then: null.
-    const std::optional<geometry::SceneVolumes> volumes = library_.volumes(e.scene->id);
-    j["volumes"] = volumes ? sceneVolumesJson(*volumes) : nlohmann::json(nullptr);
-    return jsonResponse(http::status::ok, j);
-  });
-
-  router_.add(V::post, base + "/scenes", [this](const RequestContext& ctx) {
-    const std::string type = ctx.header(http::field::content_type);
-    const std::string id = library_.addUpload(type.rfind("multipart/form-data", 0) == 0
-                                                  ? sceneUploadFromForm(type, ctx.request.body())
-                                                  : jsonBody(ctx));
-    const io::SceneEntry e = library_.scene(id);
-    nlohmann::json j = io::sceneToJson(*e.scene, true);
-    j["builtin"] = false;
-    HttpResponse res = jsonResponse(http::status::created, j);
-    res.set(http::field::location, "/api/v1/scenes/" + id);
-    return res;
-  });
-
-  router_.add(V::get, base + "/algorithms", [this](const RequestContext&) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& a : runs_.algorithms().entries()) {
-      nlohmann::json params = nlohmann::json::array();
-      for (const auto& p : a.params) params.push_back(paramSpecJson(p));
-      list.push_back(
-          {{"name", a.name}, {"kind", a.kind}, {"summary", a.summary}, {"params", params}});
-    }
-    return jsonResponse(http::status::ok, {{"algorithms", list}});
-  });
-
   // POST /plans is answered by handleAsync on the plan workers; this synchronous form serves
   // handle() (the same query, computed on the calling thread).
   router_.add(V::post, base + "/plans", [this](const RequestContext& ctx) {
     const MotionPlanQuery query =
         planQueryFromJson(jsonBody(ctx), library_, config_.max_plan_iterations);
-    return jsonResponse(http::status::ok, planMotion(query));
+    return jsonResponse(http::status::ok, motionPlanJson(query, planMotion(query)));
   });
-
-  router_.add(V::post, base + "/runs", [this](const RequestContext& ctx) {
-    const RunRecord run = runs_.create(jsonBody(ctx));
-    HttpResponse res = jsonResponse(http::status::accepted, runJson(run));
-    res.set(http::field::location, "/api/v1/runs/" + run.id);
-    res.set(http::field::retry_after, "1");
-    return res;
-  });
-
-  router_.add(V::get, base + "/runs", [this](const RequestContext& ctx) {
-    const PageQuery q = pageQuery(ctx);
-    const std::size_t limit = q.limit;
-    const std::vector<RunRecord> page = runs_.store().runs(
-        limit + 1, q.before, q.status, ctx.queryOr("scene", ""), ctx.queryOr("algorithm", ""));
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t i = 0; i < page.size() && i < limit; ++i) list.push_back(runJson(page[i]));
-    nlohmann::json next = nullptr;
-    if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
-    return jsonResponse(http::status::ok, {{"runs", list}, {"next_cursor", next}});
-  });
-
-  router_.add(V::get, base + "/runs/{id}", [this](const RequestContext& ctx) {
-    const std::string& id = ctx.param("id");
-    std::shared_ptr<const RunRecord> run = runs_.store().cachedRun(id);
-    if (!run) run = std::make_shared<const RunRecord>(runs_.get(id));
-    return runResponse(run);
-  });
-
-  router_.add(V::post, base + "/runs/{id}/cancel", [this](const RequestContext& ctx) {
-    return jsonResponse(http::status::accepted, runJson(runs_.cancel(ctx.param("id"))));
-  });
-
-  router_.add(V::delete_, base + "/runs/{id}", [this](const RequestContext& ctx) {
-    runs_.remove(ctx.param("id"));
-    HttpResponse res{http::status::no_content, 11};
-    return res;
-  });
-
-  router_.add(V::get, base + "/runs/{id}/trace", [this](const RequestContext& ctx) {
-    const RunRecord run = runs_.get(ctx.param("id"));
-    if (wantsCsv(ctx)) {
-      bool ok = false;
-      std::string csv = readWholeFile(runs_.store().runDir(run.id) + "/" + kTraceCsvFile, ok);
-      if (!ok) {
-        // A run recorded before trace.csv was written: its stored scan rows, same columns.
-        std::ostringstream out;
-        out.precision(10);
-        out << kTraceCsvHeader << '\n';
-        for (const auto& r : runs_.store().trace(run.id)) {
-          out << "scan," << r.step << ',' << r.t << ',' << r.energy << ',' << r.explored << ','
-              << r.unknown << ",,,,,\n";
-        }
-        csv = out.str();
-      }
-      return attachment(textResponse(http::status::ok, std::move(csv), "text/csv; charset=utf-8"),
-                        run.id + "-trace.csv");
-    }
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& r : runs_.store().trace(run.id)) {
-      list.push_back({{"step", r.step},
-                      {"t", r.t},
-                      {"energy", r.energy},
-                      {"explored_m3", r.explored},
-                      {"unknown_m3", r.unknown},
-                      {"torque_ratio", r.torque_ratio}});
-    }
-    return jsonResponse(http::status::ok, {{"run_id", run.id}, {"samples", list}});
-  });
-
-  router_.add(V::get, base + "/runs/{id}/trajectory", [this](const RequestContext& ctx) {
-    const RunRecord run = runs_.get(ctx.param("id"));
-    const auto samples = runs_.store().trajectory(run.id);
-    if (wantsCsv(ctx)) {
-      const auto robot = library_.robot(run.robot);
-      std::vector<std::string> names;
-      for (int i = 0; i < robot->dof(); ++i) {
-        names.push_back(robot->joints()[static_cast<std::size_t>(robot->planningJoint(i))].name);
-      }
-      return attachment(
-          textResponse(http::status::ok, trajectoryCsv(names, samples), "text/csv; charset=utf-8"),
-          run.id + "-trajectory.csv");
-    }
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& [t, q] : samples) list.push_back({{"t", t}, {"q", q}});
-    return jsonResponse(http::status::ok, {{"run_id", run.id}, {"samples", list}});
-  });
-
-  router_.add(V::get, base + "/runs/{id}/summary", [this](const RequestContext& ctx) {
-    const RunRecord run = runs_.get(ctx.param("id"));
-    return attachment(jsonResponse(http::status::ok, runJson(run)), run.id + "-summary.json");
-  });
-
-  router_.add(V::get, base + "/runs/{id}/map", [this](const RequestContext& ctx) {
-    const RunRecord run = runs_.get(ctx.param("id"));
-    const std::string format = ctx.queryOr("format", "bt");
-    if (format == "voxels") {
-      const auto hub = runs_.hub(run.id);
-      nlohmann::json voxels = nlohmann::json::array();
-      for (const auto& v : hub->voxels()) {
-        voxels.push_back({v.key[0], v.key[1], v.key[2], static_cast<int>(v.state)});
-      }
-      const StreamInfo& info = hub->info();
-      return jsonResponse(http::status::ok,
-                          {{"run_id", run.id},
-                           {"resolution_m", info.map_resolution},
-                           {"min", {info.map_min[0], info.map_min[1], info.map_min[2]}},
-                           {"max", {info.map_max[0], info.map_max[1], info.map_max[2]}},
-                           {"voxels", voxels}});
-    }
-    if (format != "bt" && format != "ot") {
-      throw HttpError(400, "invalid_request", "format must be bt, ot or voxels",
-                      {{"format", "unknown format '" + format + "'"}});
-    }
-    bool ok = false;
-    std::string bytes = readWholeFile(runs_.store().runDir(run.id) + "/map." + format, ok);
-    if (!ok) {
-      throw HttpError(404, "map_not_available",
-                      "run '" + run.id + "' has no ." + format + " map (yet)");
-    }
-    HttpResponse res = textResponse(http::status::ok, std::move(bytes), "application/octet-stream");
-    res.set(http::field::content_disposition,
-            "attachment; filename=\"" + run.id + "." + format + "\"");
-    return res;
-  });
-
-  router_.add(V::get, base + "/runs/{id}/stream",
-              [this](const RequestContext& ctx) -> HttpResponse {
-                runs_.get(ctx.param("id"));
-                throw HttpError(426, "upgrade_required",
-                                "the stream is a WebSocket; send an Upgrade request")
-                    .withHeader("Upgrade", "websocket");
-              });
 }
 
 }  // namespace tauex::server

@@ -10,11 +10,12 @@
 #include <unordered_map>
 #include <vector>
 
-#include "api/scene_library.hpp"
 #include "http/problem.hpp"
 #include "http/router.hpp"
-#include "jobs/job_pool.hpp"
+#include "jobs/plan_manager.hpp"
 #include "jobs/run_manager.hpp"
+#include "library/scene_library.hpp"
+#include "pool/job_pool.hpp"
 #include "tauex/core/cancel.hpp"
 
 namespace tauex::server {
@@ -81,7 +82,12 @@ class Api {
   HttpResponse respond(const HttpRequest& request, const std::function<HttpResponse()>& produce);
   /// \throws HttpError 401 unauthorized for a mutating call without the token.
   void requireToken(const HttpRequest& request) const;
+  /// Routes of the server itself (/health, /openapi.yaml) and of motion plans (/plans).
   void addRoutes();
+  /// Routes of /robots, /scenes and /algorithms (library_routes.cpp).
+  void addLibraryRoutes();
+  /// Routes of /runs (run_routes.cpp).
+  void addRunRoutes();
   /// GET /runs/{id}'s response for a record, its JSON body rendered once per record version.
   HttpResponse runResponse(const std::shared_ptr<const RunRecord>& run);
 
@@ -91,10 +97,7 @@ class Api {
   ExperimentManager* experiments_ = nullptr;
   Router router_;
   std::chrono::steady_clock::time_point started_;
-  std::atomic<std::size_t> plans_in_flight_{0};
-  std::atomic<bool> plans_stopping_{false};
-  CancelToken plans_cancel_;
-  JobPool plan_pool_;
+  PlanManager plans_;
   /// Rendered GET /runs/{id} bodies by run id, with the record version each was rendered from.
   struct RenderedRun {
     std::shared_ptr<const RunRecord> record;

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "api/page_query.hpp"
+#include "api/responses.hpp"
 #include "http/problem.hpp"
 #include "jobs/experiment_study.hpp"
 #include "tauex/io/json_reader.hpp"
@@ -12,26 +13,6 @@ namespace tauex::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-HttpResponse reply(http::status status, std::string body, const std::string& type) {
-  HttpResponse res{status, 11};
-  res.set(http::field::content_type, type);
-  res.body() = std::move(body);
-  return res;
-}
-
-HttpResponse jsonReply(http::status status, const nlohmann::json& body) {
-  return reply(status, body.dump(), "application/json");
-}
-
-nlohmann::json jsonBody(const RequestContext& ctx) {
-  const std::string type = ctx.header(http::field::content_type);
-  if (type.rfind("application/json", 0) != 0) {
-    throw HttpError(415, "unsupported_media_type",
-                    "send the body as application/json (got '" + type + "')");
-  }
-  return io::parseJson(ctx.request.body(), "body");
-}
 
 std::string readFile(const std::string& path, const std::string& missing) {
   std::error_code ec;
@@ -52,7 +33,7 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
 
   router.add(V::post, base, [&experiments](const RequestContext& ctx) {
     const ExperimentRecord e = experiments.create(jsonBody(ctx));
-    HttpResponse res = jsonReply(http::status::accepted, experimentJson(e));
+    HttpResponse res = jsonResponse(http::status::accepted, experimentJson(e));
     res.set(http::field::location, "/api/v1/experiments/" + e.id);
     res.set(http::field::retry_after, "1");
     return res;
@@ -69,11 +50,11 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
     }
     nlohmann::json next = nullptr;
     if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
-    return jsonReply(http::status::ok, {{"experiments", list}, {"next_cursor", next}});
+    return jsonResponse(http::status::ok, {{"experiments", list}, {"next_cursor", next}});
   });
 
   router.add(V::get, base + "/{id}", [&experiments](const RequestContext& ctx) {
-    return jsonReply(http::status::ok, experimentJson(experiments.get(ctx.param("id"))));
+    return jsonResponse(http::status::ok, experimentJson(experiments.get(ctx.param("id"))));
   });
 
   router.add(V::delete_, base + "/{id}", [&experiments](const RequestContext& ctx) {
@@ -82,7 +63,8 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
   });
 
   router.add(V::post, base + "/{id}/cancel", [&experiments](const RequestContext& ctx) {
-    return jsonReply(http::status::accepted, experimentJson(experiments.cancel(ctx.param("id"))));
+    return jsonResponse(http::status::accepted,
+                        experimentJson(experiments.cancel(ctx.param("id"))));
   });
 
   router.add(V::get, base + "/{id}/results", [&experiments](const RequestContext& ctx) {
@@ -96,33 +78,34 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
     const bool csv =
         format == "csv" || (format.empty() && accept.find("text/csv") != std::string::npos);
     if (csv) {
-      return reply(http::status::ok,
-                   readFile(dir + "/curves.csv", "the experiment's curves.csv is missing"),
-                   "text/csv; charset=utf-8");
+      return textResponse(http::status::ok,
+                          readFile(dir + "/curves.csv", "the experiment's curves.csv is missing"),
+                          "text/csv; charset=utf-8");
     }
-    return reply(http::status::ok,
-                 readFile(dir + "/results.json", "the experiment's results.json is missing"),
-                 "application/json");
+    return textResponse(http::status::ok,
+                        readFile(dir + "/results.json", "the experiment's results.json is missing"),
+                        "application/json");
   });
 
-  router.add(
-      V::get, base + "/{id}/results/figures/{file}", [&experiments](const RequestContext& ctx) {
-        const std::string id = ctx.param("id");
-        const std::string file = ctx.param("file");
-        const ExperimentRecord e = experiments.get(id);
-        // Only the figures the study has: a name, never a path.
-        const auto d = studyDefinitionFromJson(e.definition, "definition");
-        bool known = false;
-        for (const auto& f : experiments::studyFigures(d)) known |= file == f.name + ".svg";
-        if (!known) {
-          throw HttpError(404, "experiment_file_not_found",
-                          "experiment '" + id + "' has no figure '" + file +
-                              "' (results.json lists its figures)");
-        }
-        const std::string dir = experiments.resultsDir(id);
-        return reply(http::status::ok, readFile(dir + "/" + file, "the figure's file is missing"),
-                     "image/svg+xml");
-      });
+  router.add(V::get, base + "/{id}/results/figures/{file}",
+             [&experiments](const RequestContext& ctx) {
+               const std::string id = ctx.param("id");
+               const std::string file = ctx.param("file");
+               const ExperimentRecord e = experiments.get(id);
+               // Only the figures the study has: a name, never a path.
+               const auto d = studyDefinitionFromJson(e.definition, "definition");
+               bool known = false;
+               for (const auto& f : experiments::studyFigures(d)) known |= file == f.name + ".svg";
+               if (!known) {
+                 throw HttpError(404, "experiment_file_not_found",
+                                 "experiment '" + id + "' has no figure '" + file +
+                                     "' (results.json lists its figures)");
+               }
+               const std::string dir = experiments.resultsDir(id);
+               return textResponse(http::status::ok,
+                                   readFile(dir + "/" + file, "the figure's file is missing"),
+                                   "image/svg+xml");
+             });
 }
 
 }  // namespace tauex::server

@@ -1,9 +1,9 @@
 #include "api/page_query.hpp"
 
-#include <set>
 #include <stdexcept>
 
 #include "http/problem.hpp"
+#include "tauex/core/events.hpp"
 
 namespace tauex::server {
 
@@ -39,9 +39,7 @@ PageQuery pageQuery(const RequestContext& ctx) {
     q.before = v;
   }
   q.status = ctx.queryOr("status", "");
-  static const std::set<std::string> kStatuses = {"queued", "running",  "succeeded",
-                                                  "failed", "canceled", "interrupted"};
-  if (!q.status.empty() && kStatuses.count(q.status) == 0) {
+  if (!q.status.empty() && !parseRunStatus(q.status)) {
     throw HttpError(400, "invalid_request",
                     "status must be one of queued, running, succeeded, failed, canceled, "
                     "interrupted",

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/scene_library.hpp"
+#include "library/scene_library.hpp"
 #include "plan/motion_plan.hpp"
 
 namespace tauex::server {

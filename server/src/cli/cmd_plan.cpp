@@ -87,7 +87,7 @@ int run(const std::vector<std::string>& argv) {
   if (auto text = args.option("goal"))
     query.goal = parseConfiguration(*text, model->dof(), "--goal");
 
-  const nlohmann::json out = server::planMotion(query);
+  const nlohmann::json out = server::motionPlanJson(query, server::planMotion(query));
   const bool found = out["found"].get<bool>();
   const auto seed = query.seed;
   if (args.flag("json")) {

@@ -9,15 +9,15 @@
 #include "cli/args.hpp"
 
 #include "api/api.hpp"
-#include "api/scene_library.hpp"
-#include "jobs/cpu_affinity.hpp"
 #include "jobs/experiment_manager.hpp"
 #include "jobs/run_manager.hpp"
+#include "library/scene_library.hpp"
 #include "net/http_server.hpp"
+#include "pool/cpu_affinity.hpp"
 #include "storage/store.hpp"
 #include "tauex/core/error.hpp"
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::cli {
 namespace {
@@ -265,7 +265,7 @@ int run(const std::vector<std::string>& argv) {
   server::SceneLibrary library(scenes_dir, store);
   server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs, run_cpus);
   server::ExperimentManager experiments(
-      store, library, coverage::explorationRunAlgorithms(), {}, experiment_limits, run_cpus,
+      store, library, runs::explorationRunAlgorithms(), {}, experiment_limits, run_cpus,
       executor == "slurm" ? std::make_shared<server::SlurmExecutor>(slurm, store) : nullptr);
   server::Api api(api_config, library, runs, &experiments);
   server::HttpServer http(config, api);

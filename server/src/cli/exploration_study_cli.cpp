@@ -16,10 +16,10 @@
 
 #include "jobs/experiment_study.hpp"
 #include "tauex/core/error.hpp"
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/experiments/exploration_study.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/scene_placement.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::cli {
 
@@ -222,7 +222,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   TAUEX_CHECK(out.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
 
   // Algorithm 5, its variants, the baselines and COV (from the coverage module).
-  const std::vector<AlgorithmInfo> available = coverage::explorationRunAlgorithms();
+  const std::vector<AlgorithmInfo> available = runs::explorationRunAlgorithms();
   const io::Catalog catalog = loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir()));
   const experiments::ExplorationStudyDefinition d = definitionFromArgs(args, available, catalog);
   const experiments::StudyShard shard =
@@ -248,7 +248,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   }
   env.runner = [](const exploration::ExplorationSetup& setup, EventSink& sink,
                   const CancelToken* cancel) {
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::execute(setup, sink, cancel).finished;
   };
 
   const fs::path dir(*out);
@@ -318,7 +318,7 @@ int runStudyShardsCommand(const std::vector<std::string>& argv) {
               ErrorCode::kInvalidArgument, "--shards", "must be an integer in [1, 100000]");
   const int count = static_cast<int>(*n);
   const experiments::ExplorationStudyDefinition d =
-      definitionFromArgs(args, coverage::explorationRunAlgorithms(),
+      definitionFromArgs(args, runs::explorationRunAlgorithms(),
                          loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir())));
   const std::vector<experiments::StudyRunKey> runs = experiments::studyRuns(d);
   const std::vector<int> owner = experiments::shardAssignment(d, count);

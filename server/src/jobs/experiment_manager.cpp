@@ -7,14 +7,14 @@
 #include <sys/resource.h>
 #include <sys/syscall.h>
 
-#include "api/experiment_request.hpp"
 #include "http/problem.hpp"
+#include "jobs/experiment_request.hpp"
 #include "jobs/experiment_study.hpp"
 #include "jobs/run_manager.hpp"
 #include "storage/durable_file.hpp"
 #include "tauex/core/error.hpp"
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/io/scene_placement.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::server {
 
@@ -44,7 +44,7 @@ nlohmann::json experimentJson(const ExperimentRecord& e) {
   return {
       {"id", e.id},
       {"label", e.label},
-      {"status", e.status},
+      {"status", runStatusName(e.status)},
       {"definition", e.definition},
       {"progress", {{"done", e.done}, {"total", e.total}}},
       {"error", optional(e.error)},
@@ -69,7 +69,7 @@ ExperimentManager::ExperimentManager(Store& store, SceneLibrary& library,
   if (!runner_) {
     runner_ = [](const exploration::ExplorationSetup& setup, EventSink& sink,
                  const CancelToken* cancel) {
-      return coverage::makeExplorationRun(setup)->run(sink, cancel);
+      return runs::execute(setup, sink, cancel).finished;
     };
   }
 }
@@ -132,11 +132,11 @@ void ExperimentManager::enqueue(const ExperimentRecord& record) {
 void ExperimentManager::resume(const std::vector<std::string>& ids) {
   for (const auto& id : ids) {
     std::optional<ExperimentRecord> record = store_.experiment(id);
-    if (!record || record->status != "queued") continue;
+    if (!record || record->status != RunStatus::kQueued) continue;
     try {
       environment(studyDefinitionFromJson(record->definition, "definition"));
     } catch (const Error& e) {
-      record->status = "interrupted";
+      record->status = RunStatus::kInterrupted;
       record->error = std::string("cannot resume after restart: ") + e.what();
       record->finished_at = nowRfc3339();
       store_.updateExperiment(*record);
@@ -164,7 +164,7 @@ experiments::StudyEnvironment ExperimentManager::environment(
                                   const CancelToken* cancel) {
     if (cancel != nullptr && cancel->canceled()) {
       Finished f;
-      f.reason = "canceled";
+      f.reason = StopReason::kCanceled;
       return f;
     }
     return runner(setup, sink, cancel);
@@ -192,7 +192,7 @@ void ExperimentManager::execute(ExperimentRecord record,
   }
   lowerThreadPriority();
   try {
-    record.status = "running";
+    record.status = RunStatus::kRunning;
     if (record.started_at.empty()) record.started_at = nowRfc3339();
     store_.updateExperiment(record);
     const experiments::ExplorationStudyDefinition d =
@@ -228,7 +228,7 @@ void ExperimentManager::execute(ExperimentRecord record,
     }
     if (cancel->canceled()) {
       // Shutdown: queued again, to resume on the next start. Cancel: the end.
-      record.status = shutting_down_ ? "queued" : "canceled";
+      record.status = shutting_down_ ? RunStatus::kQueued : RunStatus::kCanceled;
     } else {
       if (slurm_) {
         // The array has ended: every run must be there, else say what the tasks ended as.
@@ -242,21 +242,21 @@ void ExperimentManager::execute(ExperimentRecord record,
                         dir + "/slurm");
       }
       writeStudyResults(dir, experiments::loadStudyResults(d, dir));
-      record.status = "succeeded";
+      record.status = RunStatus::kSucceeded;
     }
   } catch (const std::exception& e) {
     const auto* storage = dynamic_cast<const StorageError*>(&e);
-    record.status = "failed";
+    record.status = RunStatus::kFailed;
     record.error = storage != nullptr && storage->full()
                        ? std::string("storage_full: the data directory is full (") + e.what() + ")"
                        : std::string(e.what());
   }
-  if (isTerminalStatus(record.status)) record.finished_at = nowRfc3339();
+  if (isTerminal(record.status)) record.finished_at = nowRfc3339();
   try {
     store_.updateExperiment(record);
   } catch (const std::exception& e) {
     std::cerr << "tauex serve: experiment " << record.id << ": cannot record its end ("
-              << record.status << "): " << e.what() << "\n";
+              << runStatusName(record.status) << "): " << e.what() << "\n";
   }
 }
 
@@ -268,9 +268,9 @@ ExperimentRecord ExperimentManager::get(const std::string& id) const {
 
 ExperimentRecord ExperimentManager::cancel(const std::string& id) {
   ExperimentRecord e = get(id);
-  if (isTerminalStatus(e.status)) {
+  if (isTerminal(e.status)) {
     throw HttpError(409, "experiment_finished",
-                    "experiment '" + id + "' has ended already (" + e.status + ")");
+                    "experiment '" + id + "' has ended already (" + runStatusName(e.status) + ")");
   }
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = active_.find(id);
@@ -278,7 +278,7 @@ ExperimentRecord ExperimentManager::cancel(const std::string& id) {
   it->second.cancel->cancel();
   if (!it->second.started) {
     // Not started yet: canceled now (the worker drops it when it comes to it).
-    e.status = "canceled";
+    e.status = RunStatus::kCanceled;
     e.finished_at = nowRfc3339();
     store_.updateExperiment(e);
   }
@@ -289,26 +289,27 @@ void ExperimentManager::remove(const std::string& id) {
   // Under the lock, so that no cancel() of a queued experiment writes its record meanwhile.
   std::lock_guard<std::mutex> lock(mutex_);
   const ExperimentRecord e = get(id);
-  if (!isTerminalStatus(e.status)) {
-    throw HttpError(409, "experiment_active",
-                    "experiment '" + id + "' is " + e.status + "; cancel it before deleting it");
+  if (!isTerminal(e.status)) {
+    throw HttpError(
+        409, "experiment_active",
+        "experiment '" + id + "' is " + runStatusName(e.status) + "; cancel it before deleting it");
   }
   store_.deleteExperiment(id);
 }
 
 std::string ExperimentManager::resultsDir(const std::string& id) const {
   const ExperimentRecord e = get(id);
-  if (!isTerminalStatus(e.status)) {
+  if (!isTerminal(e.status)) {
     throw HttpError(409, "experiment_not_finished",
-                    "experiment '" + id + "' is " + e.status + " (" + std::to_string(e.done) +
-                        " of " + std::to_string(e.total) +
+                    "experiment '" + id + "' is " + runStatusName(e.status) + " (" +
+                        std::to_string(e.done) + " of " + std::to_string(e.total) +
                         " runs done); its results come when it " + "has succeeded")
         .withHeader("Retry-After", "5");
   }
-  if (e.status != "succeeded") {
+  if (e.status != RunStatus::kSucceeded) {
     throw HttpError(409, "experiment_has_no_results",
-                    "experiment '" + id + "' ended " + e.status + " and has no results" +
-                        (e.error.empty() ? "" : ": " + e.error));
+                    "experiment '" + id + "' ended " + runStatusName(e.status) +
+                        " and has no results" + (e.error.empty() ? "" : ": " + e.error));
   }
   return store_.experimentDir(id);
 }

@@ -9,13 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/scene_library.hpp"
-#include "jobs/job_pool.hpp"
 #include "jobs/slurm_executor.hpp"
+#include "library/scene_library.hpp"
+#include "pool/job_pool.hpp"
 #include "storage/store.hpp"
 #include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/cancel.hpp"
 #include "tauex/experiments/exploration_study.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::server {
 
@@ -38,7 +39,7 @@ struct ExperimentLimits {
 class ExperimentManager {
  public:
   /// \param algorithms the exploration algorithms a study may use (with their parameters).
-  /// \param runner runs one study run; empty: the engine's (coverage::makeExplorationRun).
+  /// \param runner runs one study run; empty: the engine's (runs::execute).
   /// \param cpus the CPUs of the experiment worker (empty: wherever the OS puts it).
   /// \param slurm when set, every experiment runs as a Slurm job array (SlurmExecutor) instead
   ///        of on the server's CPUs, up to limits.max_active at once; its scenes must be

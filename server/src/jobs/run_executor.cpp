@@ -2,8 +2,7 @@
 
 #include <cassert>
 
-#include "jobs/coverage_executor.hpp"
-#include "jobs/exploration_executor.hpp"
+#include "jobs/engine_executor.hpp"
 #include "tauex/io/run_request_io.hpp"
 
 namespace tauex::server {
@@ -35,10 +34,9 @@ std::vector<AlgorithmInfo> AlgorithmRegistry::infos() const {
 
 AlgorithmRegistry defaultAlgorithms() {
   AlgorithmRegistry registry;
-  // Each exploration or coverage algorithm of the engine is registered here with one add() of
-  // its AlgorithmEntry, built from the module's own parameter declarations.
-  addExplorationAlgorithms(registry);
-  addCoverageAlgorithms(registry);
+  // Every exploration and coverage algorithm of the engine, with the declarations of its
+  // module; other executors (e.g. for tests) add their own entries.
+  addEngineAlgorithms(registry);
   return registry;
 }
 

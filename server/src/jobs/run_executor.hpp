@@ -34,8 +34,8 @@ struct Scenario {
 
 /// What a run reports when it returns.
 struct RunSummary {
-  std::string status = "succeeded";  ///< succeeded | failed | canceled
-  std::string stop_reason;           ///< as Finished::reason
+  RunStatus status = RunStatus::kSucceeded;  ///< succeeded, failed or canceled
+  std::string stop_reason;                   ///< the name of Finished::reason
   nlohmann::json metrics = nlohmann::json::object();
   std::string error;  ///< message when failed
 };

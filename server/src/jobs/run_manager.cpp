@@ -45,7 +45,7 @@ nlohmann::json runJson(const RunRecord& run) {
           {"budget", budget},
           {"seed", run.seed},
           {"label", run.label},
-          {"status", run.status},
+          {"status", runStatusName(run.status)},
           {"progress", run.progress},
           {"stop_reason", optional(run.stop_reason)},
           {"metrics", run.metrics},
@@ -86,7 +86,7 @@ RunManager::~RunManager() {
 }
 
 RunRecord RunManager::create(const nlohmann::json& body) {
-  const exploration::RunRequest request = library_.runRequest(body, algorithms_.infos());
+  const RunRequest request = library_.runRequest(body, algorithms_.infos());
   RunRecord run;
   run.kind = request.kind;
   run.scene = request.scene;
@@ -100,7 +100,7 @@ RunRecord RunManager::create(const nlohmann::json& body) {
 
   run.id = newRunId();
   run.created_at = nowRfc3339();
-  run.status = "queued";
+  run.status = RunStatus::kQueued;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (shutting_down_) throw HttpError(503, "shutting_down", "the server is shutting down");
@@ -161,7 +161,7 @@ std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
   auto hub = std::make_shared<RunHub>(info);
   // A run that ended in an earlier process (or before its hub was dropped) shows the picture
   // its viewers last saw.
-  if (isTerminalStatus(record.status)) {
+  if (isTerminal(record.status)) {
     const std::string dir = store_.runDir(record.id);
     std::error_code ec;
     if (std::filesystem::exists(dir + "/" + kPictureVoxels, ec)) {
@@ -198,12 +198,12 @@ void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
 void RunManager::resume(const std::vector<std::string>& run_ids) {
   for (const auto& id : run_ids) {
     std::optional<RunRecord> record = store_.run(id);
-    if (!record || record->status != "queued") continue;
+    if (!record || record->status != RunStatus::kQueued) continue;
     try {
       enqueue(*record, buildScenario(*record));
     } catch (const Error& e) {
-      record->status = "failed";
-      record->stop_reason = "failed";
+      record->status = RunStatus::kFailed;
+      record->stop_reason = stopReasonName(StopReason::kFailed);
       record->error = std::string("cannot resume after restart: ") + e.what();
       record->finished_at = nowRfc3339();
       store_.updateRun(*record);
@@ -259,7 +259,7 @@ namespace {
 
 /// A run that stopped because the data directory is full, as its record reports it.
 void recordStorageFull(RunSummary& summary, const StorageError& e) {
-  summary.status = "failed";
+  summary.status = RunStatus::kFailed;
   summary.stop_reason = "storage_full";
   summary.error = std::string("storage_full: the data directory is full; the run stopped at ") +
                   "what it had recorded (" + e.what() + ")";
@@ -291,8 +291,8 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
       std::error_code ec;
       std::filesystem::remove(scenario.run_dir + "/" + kPictureVoxels, ec);
       std::cerr << "tauex serve: run " << record.id << ": " << e.what() << "\n";
-      if (e.full() && record.status == "succeeded") {
-        record.status = "failed";
+      if (e.full() && record.status == RunStatus::kSucceeded) {
+        record.status = RunStatus::kFailed;
         record.stop_reason = "storage_full";
         record.error = std::string(
                            "storage_full: the data directory is full; the run's final "
@@ -303,15 +303,15 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     try {
       store_.updateRun(record);
     } catch (const std::exception& e) {
-      std::cerr << "tauex serve: run " << record.id << ": cannot record its end (" << record.status
-                << "): " << e.what() << "\n";
+      std::cerr << "tauex serve: run " << record.id << ": cannot record its end ("
+                << runStatusName(record.status) << "): " << e.what() << "\n";
     }
     hub->publishStatus(record.status, record.progress);
   };
   if (shutting_down_) return;  // stays queued for the next start
   if (cancel->canceled()) {
-    record.status = "canceled";
-    record.stop_reason = "canceled";
+    record.status = RunStatus::kCanceled;
+    record.stop_reason = stopReasonName(StopReason::kCanceled);
     record.finished_at = nowRfc3339();
     finish();
     return;
@@ -322,7 +322,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
   }
   RunSummary summary;
   try {
-    record.status = "running";
+    record.status = RunStatus::kRunning;
     record.started_at = nowRfc3339();
     store_.updateRun(record);
     hub->publishStatus(record.status, record.progress);
@@ -336,24 +336,24 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     if (e.full()) {
       recordStorageFull(summary, e);
     } else {
-      summary.status = "failed";
-      summary.stop_reason = "failed";
+      summary.status = RunStatus::kFailed;
+      summary.stop_reason = stopReasonName(StopReason::kFailed);
       summary.error = e.what();
     }
   } catch (const std::exception& e) {
-    summary.status = "failed";
-    summary.stop_reason = "failed";
+    summary.status = RunStatus::kFailed;
+    summary.stop_reason = stopReasonName(StopReason::kFailed);
     summary.error = e.what();
   }
   record.status = summary.status;
   record.stop_reason = summary.stop_reason;
-  if (shutting_down_ && summary.status == "canceled") {
-    record.status = "interrupted";
+  if (shutting_down_ && summary.status == RunStatus::kCanceled) {
+    record.status = RunStatus::kInterrupted;
     record.stop_reason = "server_shutdown";
   }
   record.metrics = summary.metrics;
   record.error = summary.error;
-  record.progress = record.status == "succeeded" ? 1.0 : record.progress;
+  record.progress = record.status == RunStatus::kSucceeded ? 1.0 : record.progress;
   record.finished_at = nowRfc3339();
   finish();
 }
@@ -366,8 +366,9 @@ RunRecord RunManager::get(const std::string& id) const {
 
 RunRecord RunManager::cancel(const std::string& id) {
   RunRecord r = get(id);
-  if (isTerminalStatus(r.status)) {
-    throw HttpError(409, "run_finished", "run '" + id + "' has ended already (" + r.status + ")");
+  if (isTerminal(r.status)) {
+    throw HttpError(409, "run_finished",
+                    "run '" + id + "' has ended already (" + runStatusName(r.status) + ")");
   }
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = active_.find(id);
@@ -377,9 +378,10 @@ RunRecord RunManager::cancel(const std::string& id) {
 
 void RunManager::remove(const std::string& id) {
   const RunRecord r = get(id);
-  if (!isTerminalStatus(r.status)) {
-    throw HttpError(409, "run_active",
-                    "run '" + id + "' is " + r.status + "; cancel it before deleting it");
+  if (!isTerminal(r.status)) {
+    throw HttpError(
+        409, "run_active",
+        "run '" + id + "' is " + runStatusName(r.status) + "; cancel it before deleting it");
   }
   store_.deleteRun(id);
   std::lock_guard<std::mutex> lock(mutex_);

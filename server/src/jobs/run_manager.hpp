@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/scene_library.hpp"
-#include "jobs/job_pool.hpp"
 #include "jobs/run_executor.hpp"
+#include "library/scene_library.hpp"
+#include "pool/job_pool.hpp"
 #include "storage/store.hpp"
 #include "stream/run_hub.hpp"
 

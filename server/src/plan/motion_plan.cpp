@@ -67,7 +67,7 @@ MotionPlanQuery makeMotionPlanQuery(std::shared_ptr<const robot::RobotModel> rob
   return q;
 }
 
-nlohmann::json planMotion(const MotionPlanQuery& query, const CancelToken* cancel) {
+MotionPlan planMotion(const MotionPlanQuery& query, const CancelToken* cancel) {
   const robot::RobotModel& model = *query.robot;
   TAUEX_CHECK(query.speed > 0, ErrorCode::kInvalidScenario, "speed", "must be positive [rad/s]");
   auto checker = std::make_shared<planning::SceneValidityChecker>(query.robot, query.scene);
@@ -75,55 +75,62 @@ nlohmann::json planMotion(const MotionPlanQuery& query, const CancelToken* cance
   if (query.goal) checkConfiguration(model, checker->collision(), *query.goal, "goal");
 
   const std::shared_ptr<const cost::EdgeCost> cost = cost::makeCost(query.cost, query.robot);
-  const std::shared_ptr<const cost::EdgeCost> ed = cost::makeCost("ed", query.robot);
-  const std::shared_ptr<const cost::EdgeCost> ista = cost::makeCost("ista", query.robot);
-
+  MotionPlan plan;
   Rng pair_rng = Rng(query.seed).split(1);
-  const VecX start = query.start ? *query.start : randomValid(*checker, model, pair_rng);
-  const VecX goal = query.goal ? *query.goal : randomValid(*checker, model, pair_rng);
+  plan.start = query.start ? *query.start : randomValid(*checker, model, pair_rng);
+  plan.goal = query.goal ? *query.goal : randomValid(*checker, model, pair_rng);
 
   auto planner =
       planning::makePlanner(query.planner, checker, cost, model.lowerLimits(), model.upperLimits(),
                             planning::plannerSettings(query.planner, query.params));
   Rng rng(query.seed);
-  const planning::PlanResult r = planner->solve(start, goal, rng, cancel);
+  plan.result = planner->solve(plan.start, plan.goal, rng, cancel);
+  const planning::PlanResult& r = plan.result;
+  if (!r.found()) return plan;
+  MotionPlan::Scores scores;
+  scores.ista = cost::pathCost(*cost::makeCost("ista", query.robot), r.path);
+  scores.ed = cost::pathCost(*cost::makeCost("ed", query.robot), r.path);
+  if (r.path.size() >= 2) {
+    cost::ExecutionOptions options;
+    options.speed = query.speed;
+    options.record_every = 0;
+    const cost::ExecutionResult e = cost::executePath(model, r.path, options);
+    scores.energy = e.energy;
+    scores.admissible = e.admissible;
+    scores.duration_s = e.duration;
+  }
+  plan.scores = scores;
+  return plan;
+}
 
+nlohmann::json motionPlanJson(const MotionPlanQuery& query, const MotionPlan& plan) {
+  const planning::PlanResult& r = plan.result;
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& q : r.path) path.push_back(io::toJson(q));
   nlohmann::json out = {{"found", r.found()},
                         {"status", planning::planStatusName(r.status)},
                         {"planner", query.planner},
                         {"cost", query.cost},
-                        {"robot", model.id()},
+                        {"robot", query.robot->id()},
                         {"scene", query.scene->id},
                         {"seed", query.seed},
-                        {"start", io::toJson(start)},
-                        {"goal", io::toJson(goal)},
+                        {"start", io::toJson(plan.start)},
+                        {"goal", io::toJson(plan.goal)},
                         {"iterations", r.iterations},
                         {"planning_time_s", r.planning_time_s},
                         {"tree_size", r.tree_size},
-                        {"speed", query.speed}};
-  nlohmann::json path = nlohmann::json::array();
-  for (const auto& q : r.path) path.push_back(io::toJson(q));
-  out["path"] = path;
-  out["ista"] = nullptr;
-  out["ed"] = nullptr;
-  out["energy"] = nullptr;
-  if (!r.found()) return out;
+                        {"speed", query.speed},
+                        {"path", path},
+                        {"ista", nullptr},
+                        {"ed", nullptr},
+                        {"energy", nullptr}};
+  if (!plan.scores) return out;
   out["planner_cost"] = r.cost;
-  out["ista"] = cost::pathCost(*ista, r.path);
-  out["ed"] = cost::pathCost(*ed, r.path);
-  if (r.path.size() < 2) {
-    out["energy"] = 0.0;
-    out["admissible"] = true;
-    out["duration_s"] = 0.0;
-    return out;
-  }
-  cost::ExecutionOptions options;
-  options.speed = query.speed;
-  options.record_every = 0;
-  const cost::ExecutionResult e = cost::executePath(model, r.path, options);
-  out["energy"] = e.energy;
-  out["admissible"] = e.admissible;
-  out["duration_s"] = e.duration;
+  out["ista"] = plan.scores->ista;
+  out["ed"] = plan.scores->ed;
+  out["energy"] = plan.scores->energy;
+  out["admissible"] = plan.scores->admissible;
+  out["duration_s"] = plan.scores->duration_s;
   return out;
 }
 

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tauex/core/events.hpp"
+
 struct sqlite3;
 
 namespace tauex::server {
@@ -31,15 +33,12 @@ struct RunRecord {
   double time_max = 0.0;    ///< budget T_max [s] (0: none)
   std::uint64_t seed = 0;
   std::string label;
-  std::string status = "queued";  ///< queued, running, succeeded, failed, canceled, interrupted
-  double progress = 0.0;          ///< in [0, 1]
+  RunStatus status = RunStatus::kQueued;
+  double progress = 0.0;  ///< in [0, 1]
   std::string stop_reason;
   nlohmann::json metrics = nlohmann::json::object();
   std::string error;
 };
-
-/// True for succeeded, failed, canceled and interrupted.
-bool isTerminalStatus(const std::string& status);
 
 /// One sample of a run's trace.
 struct TraceRow {
@@ -64,9 +63,9 @@ struct ExperimentRecord {
   std::string label;
   /// The study definition (jobs/experiment_study.hpp studyDefinitionJson).
   nlohmann::json definition = nlohmann::json::object();
-  std::string status = "queued";  ///< queued, running, succeeded, failed, canceled, interrupted
-  std::int64_t done = 0;          ///< runs finished (their files are in the study directory)
-  std::int64_t total = 0;         ///< runs of the study
+  RunStatus status = RunStatus::kQueued;
+  std::int64_t done = 0;   ///< runs finished (their files are in the study directory)
+  std::int64_t total = 0;  ///< runs of the study
   std::string error;
 };
 

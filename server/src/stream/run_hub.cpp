@@ -92,7 +92,7 @@ std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
   }
   frames.push_back(textFrame({{"type", "snapshot"},
                               {"seq", seq_},
-                              {"status", status_},
+                              {"status", runStatusName(status_)},
                               {"progress", progress_},
                               {"robot", robot_},
                               {"metrics", metrics_},
@@ -177,16 +177,17 @@ void RunHub::onEvent(const Event& event) {
   notifyAll(ready);
 }
 
-void RunHub::publishStatus(const std::string& status, double progress) {
+void RunHub::publishStatus(RunStatus status, double progress) {
   std::vector<std::shared_ptr<ClientQueue>> ready;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     status_ = status;
     progress_ = progress;
-    publishLocked(
-        {textFrame(
-            {{"type", "status"}, {"seq", ++seq_}, {"status", status}, {"progress", progress}})},
-        ready);
+    publishLocked({textFrame({{"type", "status"},
+                              {"seq", ++seq_},
+                              {"status", runStatusName(status)},
+                              {"progress", progress}})},
+                  ready);
   }
   notifyAll(ready);
 }

@@ -71,7 +71,7 @@ class RunHub : public EventSink {
 
   void onEvent(const Event& event) override;
   /// Publishes a `status` message (queued, running, succeeded, ...) with an optional progress.
-  void publishStatus(const std::string& status, double progress);
+  void publishStatus(RunStatus status, double progress);
 
   /// Queues hello + snapshot for the client and adds it to the live fan-out.
   void subscribe(const std::shared_ptr<ClientQueue>& client);
@@ -127,7 +127,7 @@ class RunHub : public EventSink {
   nlohmann::json robot_ = nullptr;              ///< last joint sample {t, q}
   nlohmann::json metrics_ = nlohmann::json::object();
   nlohmann::json finished_ = nullptr;
-  std::string status_ = "queued";
+  RunStatus status_ = RunStatus::kQueued;
   double progress_ = 0.0;
   std::vector<std::weak_ptr<ClientQueue>> clients_;
   std::size_t seats_ = 0;  ///< ViewerSeats alive

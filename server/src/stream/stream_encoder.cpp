@@ -126,7 +126,7 @@ nlohmann::json eventMessage(const Event& event, std::uint64_t seq) {
     nlohmann::json operator()(const Finished& e) const {
       nlohmann::json j = {{"type", "finished"},
                           {"seq", seq},
-                          {"reason", e.reason},
+                          {"reason", stopReasonName(e.reason)},
                           {"steps", e.steps},
                           {"t", e.t},
                           {"energy", e.energy},

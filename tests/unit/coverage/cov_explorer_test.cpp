@@ -7,6 +7,7 @@
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
+#include "tauex/runs/run.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -45,7 +46,7 @@ TEST_F(CovExplorerTest, ExecutesTheWholeCoveragePathAndExplores) {
   CovExplorer cov(setup());
   Recorder rec;
   const Finished fin = cov.run(rec);
-  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  ASSERT_EQ(fin.reason, StopReason::kCompleted) << fin.message;
   EXPECT_EQ(fin.steps, 1);
   ASSERT_GE(rec.events.size(), 5u);
   // The start is sensed first, then the plan, then the motion; Finished comes last.
@@ -86,7 +87,7 @@ TEST_F(CovExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
   CovExplorer cov(st);
   Recorder rec;
   const Finished fin = cov.run(rec);
-  EXPECT_EQ(fin.reason, "energy_budget");
+  EXPECT_EQ(fin.reason, StopReason::kEnergyBudget);
   EXPECT_GE(fin.energy, 20.0);
   EXPECT_LT(fin.energy - 20.0, 0.1);  // one 1 ms control step of arm6 costs far less
   // The interrupted motion is sensed where it stopped.
@@ -103,7 +104,7 @@ TEST_F(CovExplorerTest, TimeBudgetStopsTheRun) {
   CovExplorer cov(st);
   Recorder rec;
   const Finished fin = cov.run(rec);
-  EXPECT_EQ(fin.reason, "time_budget");
+  EXPECT_EQ(fin.reason, StopReason::kTimeBudget);
   EXPECT_GE(fin.t, 1.5);
   EXPECT_LT(fin.t, 1.5 + 0.0011);
 }
@@ -114,14 +115,14 @@ TEST_F(CovExplorerTest, WholePathRunsPastTheBudgets) {
   CovExplorer free_run(setup());
   Recorder free_rec;
   const Finished unbounded = free_run.run(free_rec);
-  ASSERT_EQ(unbounded.reason, "completed") << unbounded.message;
+  ASSERT_EQ(unbounded.reason, StopReason::kCompleted) << unbounded.message;
   exploration::ExplorationSetup st = setup();
   st.request.budget.energy_max = 20.0;
   st.request.budget.time_max = 1.5;
   CovExplorer cov(st);
   Recorder rec;
   const Finished fin = cov.run(rec);
-  EXPECT_EQ(fin.reason, "completed");
+  EXPECT_EQ(fin.reason, StopReason::kCompleted);
   EXPECT_GT(fin.energy, 20.0);
   EXPECT_GT(fin.t, 1.5);
   EXPECT_EQ(fin.energy, unbounded.energy);
@@ -134,7 +135,7 @@ TEST_F(CovExplorerTest, FinishedCarriesTheCoverAndItsFallbacks) {
   CovExplorer cov(setup());
   Recorder rec;
   const Finished fin = cov.run(rec);
-  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  ASSERT_EQ(fin.reason, StopReason::kCompleted) << fin.message;
   const CoverageResult& r = cov.coverage();
   const double n = static_cast<double>(r.set_size);
   ASSERT_GE(n, 2.0);
@@ -160,7 +161,7 @@ TEST_F(CovExplorerTest, EveryPairFallsBackWhenRrtStarCannotReach) {
   CovExplorer cov(st);
   Recorder rec;
   const Finished fin = cov.run(rec);
-  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  ASSERT_EQ(fin.reason, StopReason::kCompleted) << fin.message;
   const double n = fin.metrics.at("cover_size");
   ASSERT_GE(n, 2.0);
   EXPECT_EQ(fin.metrics.at("rrt_star_failures"), n * (n - 1));
@@ -171,10 +172,10 @@ TEST_F(CovExplorerTest, SameSeedSameRunThroughTheFactory) {
   CovExplorer a(setup(9));
   Recorder ra;
   const Finished fa = a.run(ra);
-  const auto run = makeExplorationRun(setup(9));
+  const auto run = runs::makeExplorationRun(setup(9));
   Recorder rb;
   const Finished fb = run->run(rb);
-  ASSERT_EQ(fa.reason, "completed") << fa.message;
+  ASSERT_EQ(fa.reason, StopReason::kCompleted) << fa.message;
   EXPECT_EQ(fb.reason, fa.reason);
   EXPECT_EQ(fb.energy, fa.energy);
   EXPECT_EQ(fb.t, fa.t);
@@ -211,7 +212,7 @@ TEST_F(CovExplorerTest, CanceledBeforePlanning) {
   CancelToken cancel;
   cancel.cancel();
   Recorder rec;
-  EXPECT_EQ(cov.run(rec, &cancel).reason, "canceled");
+  EXPECT_EQ(cov.run(rec, &cancel).reason, StopReason::kCanceled);
   EXPECT_TRUE(rec.all<PlanChosen>().empty());
 }
 
@@ -224,7 +225,7 @@ TEST_F(CovExplorerTest, ASmallTreeCoversAllItSeesOfTheExplorableRegion) {
   CovExplorer cov(st);
   Recorder rec;
   const Finished fin = cov.run(rec);
-  ASSERT_EQ(fin.reason, "completed") << fin.message;
+  ASSERT_EQ(fin.reason, StopReason::kCompleted) << fin.message;
   const CoverageResult& r = cov.coverage();
   EXPECT_LE(r.tree_size, 4u);
   EXPECT_EQ(r.covered_cells, r.tree_covered_cells);
@@ -233,7 +234,7 @@ TEST_F(CovExplorerTest, ASmallTreeCoversAllItSeesOfTheExplorableRegion) {
 }
 
 TEST_F(CovExplorerTest, RegisteredWithTheExplorationAlgorithms) {
-  const std::vector<AlgorithmInfo> all = explorationRunAlgorithms();
+  const std::vector<AlgorithmInfo> all = runs::explorationRunAlgorithms();
   ASSERT_EQ(all.size(), exploration::explorationAlgorithms().size() + 1);
   const AlgorithmInfo& cov = findAlgorithm(all, "cov", "exploration");
   const ParamSet defaults(cov.params);

@@ -92,7 +92,7 @@ TEST(CoverageRuns, BothAlgorithmsGiveValidPathsAndAlgorithm2IsCheaper) {
                 1e-6 * (1 + r2.tsp_cost));
     std::cout << "[ cost " << c << " ] Algorithm 2 / Algorithm 1 = " << r2.path_cost / r1.path_cost
               << " (|A| = " << r2.set_size << ", tree " << r1.tree_size << ", "
-              << tspMethodName(r2.tsp_method) << ")\n";
+              << tspMethodName(r2.tsp_method.value()) << ")\n";
   }
 }
 
@@ -166,7 +166,7 @@ struct VectorSink final : EventSink {
 TEST(CoverageRun, EventsFollowTheExplorerOrderAndMatchTheSummary) {
   static const io::Catalog cat = io::Catalog::load(testing::scenesDir());
   const AlgorithmInfo& info = findAlgorithm(coverageAlgorithms(), "cover_optimal", "coverage");
-  exploration::RunRequest req;
+  RunRequest req;
   req.kind = "coverage";
   req.scene = "four_spheres";
   req.algorithm = "cover_optimal";
@@ -185,7 +185,7 @@ TEST(CoverageRun, EventsFollowTheExplorerOrderAndMatchTheSummary) {
   EXPECT_EQ(plan->path.size(), s.result.path.size());
   const auto* fin = std::get_if<Finished>(&sink.events.back());
   ASSERT_NE(fin, nullptr);
-  EXPECT_EQ(fin->reason, "completed");
+  EXPECT_EQ(fin->reason, StopReason::kCompleted);
   EXPECT_DOUBLE_EQ(fin->energy, s.energy);
   EXPECT_GT(s.energy, 0.0);
   // Covered volume never shrinks; at the end it is close to what the cover counted (sensing

@@ -109,7 +109,7 @@ TEST(ExplorableRegion, BadSampleCountNamesTheParameter) {
 TEST(ExplorableRegion, CoverageRunsCoverTheExplorableGoal) {
   const World& s = world();
   const AlgorithmInfo& info = findAlgorithm(coverageAlgorithms(), "cover_optimal", "coverage");
-  exploration::RunRequest req;
+  RunRequest req;
   req.kind = "coverage";
   req.scene = "tiny";
   req.algorithm = "cover_optimal";
@@ -126,7 +126,7 @@ TEST(ExplorableRegion, CoverageRunsCoverTheExplorableGoal) {
   // The scene declares no coverage_goal box: the box goal is an error, the explorable one works.
   TAUEX_EXPECT_ERROR(
       [&] {
-        exploration::RunRequest box = req;
+        RunRequest box = req;
         box.params.setString("goal", "box");
         runCoverage(s.robot, s.scene, box, sink);
       }(),

@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/map/occupancy_map.hpp"
 #include "tauex/robot/holding_torque.hpp"
+#include "tauex/runs/run.hpp"
 #include "tauex/sensor/range_sensor.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
@@ -310,7 +310,7 @@ TEST(StudyStatistics, MeanStdAndStudentInterval) {
   const SampleStats s = sampleStats({1, 2, 3, 4});
   EXPECT_DOUBLE_EQ(s.mean, 2.5);
   EXPECT_DOUBLE_EQ(s.std, std::sqrt(5.0 / 3.0));
-  EXPECT_NEAR(s.ci95, 3.18244631 * std::sqrt(5.0 / 3.0) / 2.0, 1e-9);
+  EXPECT_NEAR(s.ci95, 3.182446305284263 * std::sqrt(5.0 / 3.0) / 2.0, 1e-9);
   EXPECT_EQ(s.n, 4);
   const SampleStats one = sampleStats({7});
   EXPECT_EQ(one.mean, 7);
@@ -319,10 +319,10 @@ TEST(StudyStatistics, MeanStdAndStudentInterval) {
   // Student t quantiles (R: qt(0.975, df)).
   EXPECT_NEAR(studentT975(1), 12.7062, 1e-4);
   EXPECT_NEAR(studentT975(9), 2.262157, 1e-6);
-  EXPECT_NEAR(studentT975(31), 2.039513, 1e-4);
-  EXPECT_NEAR(studentT975(49), 2.009575, 1e-4);
-  EXPECT_NEAR(studentT975(100), 1.983972, 1e-4);
-  EXPECT_NEAR(studentT975(100000), 1.959985, 1e-4);
+  EXPECT_NEAR(studentT975(31), 2.039513, 1e-6);
+  EXPECT_NEAR(studentT975(49), 2.009575, 1e-6);
+  EXPECT_NEAR(studentT975(100), 1.983972, 1e-6);
+  EXPECT_NEAR(studentT975(100000), 1.959985, 1e-5);
   TAUEX_EXPECT_ERROR(sampleStats({}), ErrorCode::kInvalidArgument, "values");
 }
 
@@ -592,7 +592,7 @@ TEST(StudyProtocol, EveryAlgorithmSensesAlikeAndStopsBelowOneWholeCell) {
   d.energy_unit = 1;
   d.params = {{"resolution", 0.05}};
   for (const auto& a : d.algorithms) {
-    const exploration::RunRequest r = studyRequest(d, all, {a, "S", 1}, "arm6");
+    const RunRequest r = studyRequest(d, all, {a, "S", 1}, "arm6");
     if (r.params.has("sense_step")) {
       EXPECT_EQ(r.params.getDouble("sense_step"), kStudySenseStep) << a;
     }
@@ -603,7 +603,7 @@ TEST(StudyProtocol, EveryAlgorithmSensesAlikeAndStopsBelowOneWholeCell) {
   // What the definition sets wins: sensing at vertices only, a threshold of the user's.
   d.params = {{"min_gain", 0.02}, {"sense_step", 0.0}};
   for (const auto& a : d.algorithms) {
-    const exploration::RunRequest r = studyRequest(d, all, {a, "S", 1}, "arm6");
+    const RunRequest r = studyRequest(d, all, {a, "S", 1}, "arm6");
     if (r.params.has("sense_step")) {
       EXPECT_EQ(r.params.getDouble("sense_step"), 0.0) << a;
     }
@@ -660,10 +660,10 @@ TEST_F(ExplorationStudyTest, ResumingAfterAnInterruptionGivesTheSameResults) {
 // table.
 TEST_F(ExplorationStudyTest, CovRunsItsWholePathAndReportsItsCover) {
   StudyEnvironment env = *env_;
-  env.algorithms = coverage::explorationRunAlgorithms();
+  env.algorithms = runs::explorationRunAlgorithms();
   env.runner = [](const exploration::ExplorationSetup& setup, EventSink& sink,
                   const CancelToken* cancel) {
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
   ExplorationStudyDefinition d;
   d.algorithms = {"cov", "exp_d_rrt_star"};

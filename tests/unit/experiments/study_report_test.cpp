@@ -125,6 +125,20 @@ TEST(StudyReport, SlowCurvesDoNotConverge) {
   EXPECT_EQ(claim(report, "C8").verdict, Verdict::kNotReproduced);
 }
 
+// An algorithm that stops early is flat at a low volume; convergence is judged on the one that
+// explores most, which here is still growing.
+TEST(StudyReport, AnEarlyStopIsNoConvergenceOfTheLeader) {
+  std::map<std::string, Shape> shapes;
+  for (const auto& [name, s] : dissertationShapes()) shapes[name] = {s.final_volume, 40.0};
+  shapes["rf"] = {0.30, 0.5};  // flat from a few units on, at a third of the leader's volume
+  const StudyReport report = buildStudyReport({{"near", syntheticStudy(shapes, 0.5, 0.55, 6)}});
+  const ClaimResult& c8 = claim(report, "C8");
+  EXPECT_EQ(c8.verdict, Verdict::kNotReproduced) << c8.outcomes[0].evidence;
+  EXPECT_NE(c8.outcomes[0].evidence.find("exp_tau_rrt_star +"), std::string::npos);
+  EXPECT_NE(c8.outcomes[0].evidence.find("(flattest: rf +0.00 %"), std::string::npos)
+      << c8.outcomes[0].evidence;
+}
+
 TEST(StudyReport, ClaimsWithoutTheirAlgorithmsAreNotApplicableAndVerdictsCombine) {
   std::map<std::string, Shape> two = {{"exp_tau_rrt_star", {1.0, 2.0}}, {"rf", {0.5, 2.0}}};
   const StudyResults small = syntheticStudy(two, 0.5, 0.55, 6);

@@ -1,6 +1,8 @@
 // The exploration baselines rf, mer, mer_cspace and set, run through the Explorer like Algorithm 5.
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -89,6 +91,32 @@ TEST_P(BaselineTest, IsRegisteredWithItsParameters) {
   }
 }
 
+// The registry ties each name to exactly one way of running: a variant of Algorithm 5 or a
+// baseline's own loop; names are unique and an unknown one names the known ones.
+TEST(ExplorationAlgorithms, EachEntryRunsOneWay) {
+  std::set<std::string> names;
+  int variants = 0, baselines = 0;
+  for (const ExplorationAlgorithm& a : explorationAlgorithmEntries()) {
+    EXPECT_TRUE(names.insert(a.info.name).second) << a.info.name;
+    EXPECT_NE(a.variant.has_value(), a.baseline != nullptr) << a.info.name;
+    EXPECT_EQ(&explorationAlgorithm(a.info.name), &a);
+    variants += a.variant.has_value();
+    baselines += a.baseline != nullptr;
+  }
+  EXPECT_EQ(variants, 4);
+  EXPECT_EQ(baselines, 4);
+  EXPECT_FALSE(explorationAlgorithm("exp_tau_rrt_star_v").variant->utility);
+  EXPECT_EQ(explorationAlgorithm("exp_d_rrt_star").variant->cost, "ed");
+  EXPECT_EQ(explorationAlgorithm("exp_tau_rrt").variant->planner, "rrt");
+  TAUEX_EXPECT_ERROR(explorationAlgorithm("cov"), ErrorCode::kUnknownAlgorithm, "algorithm");
+  try {
+    explorationAlgorithm("nope");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mer_cspace"), std::string::npos) << e.what();
+  }
+}
+
 // The whole run on the tiny room: it ends by itself, its events come in Algorithm 5's order,
 // volumes, energy and time never decrease, and no chosen path enters space that was unknown (or
 // occupied) in the map at the moment it was chosen — the map rebuilt from the change sets
@@ -100,7 +128,7 @@ TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "no_informative_configuration") << fin.message;
+  EXPECT_EQ(fin.reason, StopReason::kNoInformativeConfiguration) << fin.message;
   ASSERT_FALSE(rec.events.empty());
   ASSERT_TRUE(std::holds_alternative<ScanApplied>(rec.events.front()));
   EXPECT_TRUE(std::holds_alternative<Finished>(rec.events.back()));
@@ -179,8 +207,8 @@ TEST_P(BaselineTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
   st.scene = std::make_shared<const geometry::Scene>(s);
   Recorder rec;
   const Finished fin = Explorer(st).run(rec);
-  EXPECT_NE(fin.reason, "no_valid_start") << fin.message;
-  EXPECT_NE(fin.reason, "failed") << fin.message;
+  EXPECT_NE(fin.reason, StopReason::kNoValidStart) << fin.message;
+  EXPECT_NE(fin.reason, StopReason::kFailed) << fin.message;
   ASSERT_FALSE(rec.all<PlanChosen>().empty());
   const VecX root = rec.all<PlanChosen>().front().path.front();
   EXPECT_TRUE(st.robot->withinLimits(root));
@@ -193,7 +221,7 @@ TEST_P(BaselineTest, StartOutsideTheSafeRegionIsNoValidStart) {
   s.safe_region.radius = 0.1;
   st.scene = std::make_shared<const geometry::Scene>(s);
   Recorder rec;
-  EXPECT_EQ(Explorer(st).run(rec).reason, "no_valid_start");
+  EXPECT_EQ(Explorer(st).run(rec).reason, StopReason::kNoValidStart);
 }
 
 TEST_P(BaselineTest, CancelStopsTheRun) {
@@ -201,7 +229,7 @@ TEST_P(BaselineTest, CancelStopsTheRun) {
   cancel.cancel();
   Recorder rec;
   const Finished fin = Explorer(setup(GetParam())).run(rec, &cancel);
-  EXPECT_EQ(fin.reason, "canceled");
+  EXPECT_EQ(fin.reason, StopReason::kCanceled);
   EXPECT_EQ(fin.steps, 0);
 }
 
@@ -227,7 +255,7 @@ TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "max_iterations") << fin.message;
+  EXPECT_EQ(fin.reason, StopReason::kMaxIterations) << fin.message;
   EXPECT_EQ(fin.steps, 3);
   const auto scans = rec.all<ScanApplied>();
   ASSERT_GE(scans.size(), 2u);
@@ -250,7 +278,7 @@ TEST(MerCSpace, TheRobotsOwnCellsBlockNoSampleOnAPedestal) {
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "max_iterations") << fin.message;
+  EXPECT_EQ(fin.reason, StopReason::kMaxIterations) << fin.message;
   EXPECT_EQ(fin.steps, 3);
 }
 

@@ -45,7 +45,7 @@ TEST_F(ExplorerTest, TinySceneExploresToCompletion) {
   Explorer explorer(setup(tinyScene()));
   Recorder rec;
   const Finished fin = explorer.run(rec);
-  EXPECT_EQ(fin.reason, "no_informative_configuration");
+  EXPECT_EQ(fin.reason, StopReason::kNoInformativeConfiguration);
   ASSERT_FALSE(rec.events.empty());
   EXPECT_TRUE(std::holds_alternative<Finished>(rec.events.back()));
 
@@ -94,7 +94,8 @@ TEST_F(ExplorerTest, VariantsRun) {
     st.request.params.setNumber("max_iterations", 3);
     Recorder rec;
     const Finished fin = Explorer(st).run(rec);
-    EXPECT_TRUE(fin.reason == "max_iterations" || fin.reason == "no_informative_configuration")
+    EXPECT_TRUE(fin.reason == StopReason::kMaxIterations ||
+                fin.reason == StopReason::kNoInformativeConfiguration)
         << name << ": " << fin.reason;
     EXPECT_GT(fin.volumes.explored, 0.0) << name;
   }
@@ -134,7 +135,7 @@ TEST_F(ExplorerTest, TheStraddlingCellRunOfTheStudyContinues) {
   st.request.budget.energy_max = 10 * 320.0;
   Recorder rec;
   const Finished fin = Explorer(st).run(rec);
-  EXPECT_NE(fin.reason, "failed") << fin.message;
+  EXPECT_NE(fin.reason, StopReason::kFailed) << fin.message;
   EXPECT_GT(fin.steps, 24);
 }
 
@@ -150,8 +151,8 @@ TEST_F(ExplorerTest, EachMotionRecordsItsTorqueRatio) {
   b[1] -= 0.5;
   b[2] += 0.4;
   const std::vector<VecX> path = {session.q, b};
-  EXPECT_EQ(session.executeAndSense(path, 0.0), "");
-  const Finished fin = session.finish("done");
+  EXPECT_EQ(session.executeAndSense(path, 0.0), std::nullopt);
+  const Finished fin = session.finish(StopReason::kCompleted);
 
   cost::ExecutionOptions o;
   o.speed = st.request.params.getDouble("speed");
@@ -215,7 +216,7 @@ TEST_F(ExplorerTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
   st.request.params.setNumber("max_iterations", 1);
   Recorder rec;
   const Finished fin = Explorer(st).run(rec);
-  EXPECT_EQ(fin.reason, "max_iterations") << fin.message;
+  EXPECT_EQ(fin.reason, StopReason::kMaxIterations) << fin.message;
   ASSERT_EQ(rec.all<PlanChosen>().size(), 1U);
   const VecX root = rec.all<PlanChosen>().front().path.front();
   EXPECT_TRUE(robot->withinLimits(root));
@@ -227,14 +228,14 @@ TEST_F(ExplorerTest, StartOutsideTheSafeRegionIsNoValidStart) {
   s.safe_region.radius = 0.1;  // the folded arm does not fit: it touches unknown space
   ExplorationSetup st = setup(std::make_shared<const geometry::Scene>(s));
   Recorder rec;
-  EXPECT_EQ(Explorer(st).run(rec).reason, "no_valid_start");
+  EXPECT_EQ(Explorer(st).run(rec).reason, StopReason::kNoValidStart);
 }
 
 TEST_F(ExplorerTest, CancelStopsAtTheNextStep) {
   CancelToken cancel;
   cancel.cancel();
   Recorder rec;
-  EXPECT_EQ(Explorer(setup(tinyScene())).run(rec, &cancel).reason, "canceled");
+  EXPECT_EQ(Explorer(setup(tinyScene())).run(rec, &cancel).reason, StopReason::kCanceled);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ std::vector<AlgorithmInfo> algorithms() {
 class RunRequestIoTest : public ::testing::Test {
  protected:
   Catalog catalog_ = Catalog::load(testing::scenesDir());
-  exploration::RunRequest parse(const std::string& text) {
+  RunRequest parse(const std::string& text) {
     return runRequestFromJson(nlohmann::json::parse(text), catalog_, algorithms());
   }
 };

@@ -1,4 +1,4 @@
-#include "jobs/cpu_affinity.hpp"
+#include "pool/cpu_affinity.hpp"
 
 #include <pthread.h>
 #include <sched.h>
@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "jobs/job_pool.hpp"
+#include "pool/job_pool.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::server {

@@ -9,8 +9,8 @@
 
 #include "http/problem.hpp"
 #include "jobs/experiment_study.hpp"
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/io/json_reader.hpp"
+#include "tauex/runs/run.hpp"
 #include "temp_dir.hpp"
 #include "testing/matchers.hpp"
 
@@ -31,7 +31,7 @@ const nlohmann::json kTiny = {
 ExperimentRecord waitUntilEnded(const ExperimentManager& m, const std::string& id) {
   for (int i = 0; i < 6000; ++i) {
     const ExperimentRecord e = m.get(id);
-    if (isTerminalStatus(e.status)) return e;
+    if (isTerminal(e.status)) return e;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ADD_FAILURE() << "experiment " << id << " did not end";
@@ -46,14 +46,14 @@ class ExperimentManagerTest : public ::testing::Test {
 };
 
 TEST_F(ExperimentManagerTest, RunsTheStudyAndWritesWhatTheEngineAggregates) {
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), {}, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), {}, {});
   const ExperimentRecord created = m.create(kTiny);
-  EXPECT_EQ(created.status, "queued");
+  EXPECT_EQ(created.status, RunStatus::kQueued);
   EXPECT_EQ(created.total, 4);
   EXPECT_EQ(created.label, "tiny");
   // Results only once it has succeeded.
   const ExperimentRecord e = waitUntilEnded(m, created.id);
-  ASSERT_EQ(e.status, "succeeded") << e.error;
+  ASSERT_EQ(e.status, RunStatus::kSucceeded) << e.error;
   EXPECT_EQ(e.done, 4);
   EXPECT_FALSE(e.started_at.empty());
   EXPECT_FALSE(e.finished_at.empty());
@@ -78,7 +78,7 @@ TEST_F(ExperimentManagerTest, RunsTheStudyAndWritesWhatTheEngineAggregates) {
 }
 
 TEST_F(ExperimentManagerTest, NotFoundAndNotFinishedAreProblems) {
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), {}, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), {}, {});
   try {
     m.get("nope");
     ADD_FAILURE();
@@ -109,18 +109,18 @@ TEST_F(ExperimentManagerTest, ACanceledQueuedExperimentNeverRuns) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     ++runs;
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), runner, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), runner, {});
   const ExperimentRecord first = m.create(kTiny);
   const ExperimentRecord second = m.create(kTiny);
   const ExperimentRecord canceled = m.cancel(second.id);
-  EXPECT_EQ(canceled.status, "canceled");
-  EXPECT_EQ(m.get(second.id).status, "canceled");
+  EXPECT_EQ(canceled.status, RunStatus::kCanceled);
+  EXPECT_EQ(m.get(second.id).status, RunStatus::kCanceled);
   open = true;
-  EXPECT_EQ(waitUntilEnded(m, first.id).status, "succeeded");
+  EXPECT_EQ(waitUntilEnded(m, first.id).status, RunStatus::kSucceeded);
   EXPECT_EQ(runs, 4);
-  EXPECT_EQ(m.get(second.id).status, "canceled");
+  EXPECT_EQ(m.get(second.id).status, RunStatus::kCanceled);
   try {
     m.resultsDir(second.id);
     ADD_FAILURE();
@@ -144,9 +144,9 @@ TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
   experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
                                         const CancelToken* cancel) {
     while (!open) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), runner, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), runner, {});
   const ExperimentRecord first = m.create(kTiny);
   const ExperimentRecord second = m.create(kTiny);
   // Queued or running: 409, and nothing is deleted.
@@ -171,7 +171,7 @@ TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
             }),
             "404 experiment_not_found");
   open = true;
-  ASSERT_EQ(waitUntilEnded(m, first.id).status, "succeeded");
+  ASSERT_EQ(waitUntilEnded(m, first.id).status, RunStatus::kSucceeded);
   const fs::path dir = fs::path(dir_.str()) / "experiments";
   ASSERT_TRUE(fs::exists(dir / first.id / "results.json"));
   EXPECT_FALSE(fs::exists(dir / second.id));
@@ -195,9 +195,9 @@ TEST_F(ExperimentManagerTest, TooManyActiveExperimentsGet429) {
   experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
                                         const CancelToken* cancel) {
     while (!open) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), runner, limits);
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), runner, limits);
   const ExperimentRecord first = m.create(kTiny);
   try {
     m.create(kTiny);
@@ -207,16 +207,16 @@ TEST_F(ExperimentManagerTest, TooManyActiveExperimentsGet429) {
     EXPECT_EQ(e.problem().code, "too_many_experiments");
   }
   open = true;
-  EXPECT_EQ(waitUntilEnded(m, first.id).status, "succeeded");
+  EXPECT_EQ(waitUntilEnded(m, first.id).status, RunStatus::kSucceeded);
 }
 
 TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
   // Uninterrupted reference.
   std::string reference_dir;
   {
-    ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), {}, {});
+    ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), {}, {});
     const ExperimentRecord e = waitUntilEnded(m, m.create(kTiny).id);
-    ASSERT_EQ(e.status, "succeeded") << e.error;
+    ASSERT_EQ(e.status, RunStatus::kSucceeded) << e.error;
     reference_dir = m.resultsDir(e.id);
   }
   // The server stops after the second run has finished: the experiment stays queued with its
@@ -230,9 +230,9 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
       if (++started == 3) {
         while (!cancel->canceled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
-      return coverage::makeExplorationRun(setup)->run(sink, cancel);
+      return runs::makeExplorationRun(setup)->run(sink, cancel);
     };
-    ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), runner, {});
+    ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), runner, {});
     id = m.create(kTiny).id;
     for (int i = 0; i < 6000 && started < 3; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -241,7 +241,7 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
     m.shutdown();
     EXPECT_EQ(started, 3) << "no run starts after the stop";
     const ExperimentRecord stopped = m.get(id);
-    EXPECT_EQ(stopped.status, "queued");
+    EXPECT_EQ(stopped.status, RunStatus::kQueued);
     EXPECT_EQ(stopped.done, 2);
     EXPECT_TRUE(stopped.finished_at.empty());
   }
@@ -250,14 +250,14 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
   experiments::StudyRunner counting = [&](const exploration::ExplorationSetup& setup,
                                           EventSink& sink, const CancelToken* cancel) {
     ++ran;
-    return coverage::makeExplorationRun(setup)->run(sink, cancel);
+    return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), counting, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), counting, {});
   const std::vector<std::string> queued = store_.recoverExperiments();
   ASSERT_EQ(queued, std::vector<std::string>{id});
   m.resume(queued);
   const ExperimentRecord e = waitUntilEnded(m, id);
-  ASSERT_EQ(e.status, "succeeded") << e.error;
+  ASSERT_EQ(e.status, RunStatus::kSucceeded) << e.error;
   EXPECT_EQ(ran, 2);
   nlohmann::json resumed = io::readJsonFile(m.resultsDir(id) + "/results.json");
   nlohmann::json reference = io::readJsonFile(reference_dir + "/results.json");
@@ -267,8 +267,11 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
 }
 
 TEST_F(ExperimentManagerTest, StoreRecoveryRequeuesRunningExperimentsAndKeepsFinishedOnes) {
-  for (const auto& [id, status] : std::vector<std::pair<std::string, std::string>>{
-           {"a", "succeeded"}, {"b", "running"}, {"c", "queued"}, {"d", "canceled"}}) {
+  for (const auto& [id, status] :
+       std::vector<std::pair<std::string, RunStatus>>{{"a", RunStatus::kSucceeded},
+                                                      {"b", RunStatus::kRunning},
+                                                      {"c", RunStatus::kQueued},
+                                                      {"d", RunStatus::kCanceled}}) {
     ExperimentRecord e;
     e.id = id;
     e.created_at = nowRfc3339();
@@ -278,8 +281,8 @@ TEST_F(ExperimentManagerTest, StoreRecoveryRequeuesRunningExperimentsAndKeepsFin
     store_.insertExperiment(e);
   }
   EXPECT_EQ(store_.recoverExperiments(), (std::vector<std::string>{"b", "c"}));
-  EXPECT_EQ(store_.experiment("a")->status, "succeeded");
-  EXPECT_EQ(store_.experiment("b")->status, "queued");
+  EXPECT_EQ(store_.experiment("a")->status, RunStatus::kSucceeded);
+  EXPECT_EQ(store_.experiment("b")->status, RunStatus::kQueued);
   EXPECT_EQ(store_.experiment("d")->definition, (nlohmann::json{{"x", "d"}}));
   // Newest first, paged by ordinal, filtered by status.
   const auto page = store_.experiments(2, 0, "");
@@ -288,9 +291,9 @@ TEST_F(ExperimentManagerTest, StoreRecoveryRequeuesRunningExperimentsAndKeepsFin
   EXPECT_EQ(store_.experiments(10, page[1].ordinal, "").size(), 2u);
   EXPECT_EQ(store_.experiments(10, 0, "queued").size(), 2u);
   // A definition that can no longer be read is interrupted on resume, not lost.
-  ExperimentManager m(store_, library_, coverage::explorationRunAlgorithms(), {}, {});
+  ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), {}, {});
   m.resume({"b"});
-  EXPECT_EQ(m.get("b").status, "interrupted");
+  EXPECT_EQ(m.get("b").status, RunStatus::kInterrupted);
   EXPECT_NE(m.get("b").error.find("cannot resume"), std::string::npos);
 }
 

@@ -1,11 +1,11 @@
-#include "api/experiment_request.hpp"
+#include "jobs/experiment_request.hpp"
 
 #include <gtest/gtest.h>
 
 #include "http/problem.hpp"
-#include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/robot/holding_torque.hpp"
+#include "tauex/runs/run.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::server {
@@ -28,7 +28,7 @@ double unitOf(const experiments::ExplorationStudyDefinition& d) {
 }
 
 ExperimentRequest parse(const nlohmann::json& body, std::size_t max_runs = 2000) {
-  return experimentRequestFromJson(body, coverage::explorationRunAlgorithms(), kScenes, max_runs,
+  return experimentRequestFromJson(body, runs::explorationRunAlgorithms(), kScenes, max_runs,
                                    unitOf);
 }
 
@@ -39,7 +39,7 @@ TEST(ExperimentRequest, DefaultsAreThoseOfTheCli) {
             (std::vector<std::string>{"exp_tau_rrt_star", "exp_tau_rrt", "exp_d_rrt_star",
                                       "exp_tau_rrt_star_v", "rf", "mer_cspace", "set", "cov"}));
   EXPECT_EQ(r.definition.algorithms,
-            experiments::studyAlgorithms(coverage::explorationRunAlgorithms()));
+            experiments::studyAlgorithms(runs::explorationRunAlgorithms()));
   EXPECT_EQ(r.definition.scenes, (std::vector<std::string>{"E1", "E2", "E3"}));
   EXPECT_EQ(r.definition.seeds, experiments::parseSeedList("1-50", "seeds"));
   EXPECT_EQ(r.definition.budgets, experiments::parseBudgetList("0:30:0.5", "budgets"));

@@ -34,7 +34,7 @@ class ScriptedExecutor : public RunExecutor {
     double energy = 0.0;
     for (long long k = 0; k < steps; ++k) {
       if (cancel.canceled()) {
-        summary.status = "canceled";
+        summary.status = RunStatus::kCanceled;
         summary.stop_reason = "canceled";
         return summary;
       }
@@ -57,7 +57,7 @@ class ScriptedExecutor : public RunExecutor {
       if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     }
     Finished done;
-    done.reason = "completed";
+    done.reason = StopReason::kCompleted;
     done.steps = static_cast<int>(steps);
     done.energy = energy;
     sink.onEvent(done);
@@ -187,7 +187,7 @@ class ServerFixture : public ::testing::Test {
     nlohmann::json run;
     for (int i = 0; i < 4000; ++i) {
       run = json(request(http::verb::get, "/api/v1/runs/" + id));
-      if (isTerminalStatus(run.at("status").get<std::string>())) return run;
+      if (isTerminal(parseRunStatus(run.at("status").get<std::string>()).value())) return run;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     ADD_FAILURE() << "run " << id << " did not end: " << run.dump();
@@ -467,8 +467,8 @@ TEST_F(ServerFixture, PlansAnswerWithTheEngineResult) {
   EXPECT_EQ(res[http::field::content_type], "application/json");
   const nlohmann::json plan = json(res);
   // The same query computed here, without the server, gives the same answer.
-  const nlohmann::json direct =
-      planMotion(planQueryFromJson(nlohmann::json::parse(body), *library_, 20000));
+  const MotionPlanQuery query = planQueryFromJson(nlohmann::json::parse(body), *library_, 20000);
+  const nlohmann::json direct = motionPlanJson(query, planMotion(query));
   EXPECT_EQ(plan.at("found"), direct.at("found"));
   EXPECT_EQ(plan.at("path"), direct.at("path"));
   EXPECT_EQ(plan.at("start"), direct.at("start"));

@@ -45,9 +45,14 @@ class MotionPlanTest : public ::testing::Test {
   }
 };
 
+// The plan of `q` as the API answers it.
+nlohmann::json planJson(const MotionPlanQuery& q, const CancelToken* cancel = nullptr) {
+  return motionPlanJson(q, planMotion(q, cancel));
+}
+
 TEST_F(MotionPlanTest, AnswersWithTheKeysOfTauexPlanAndIsDeterministic) {
-  const nlohmann::json a = planMotion(query());
-  const nlohmann::json b = planMotion(query());
+  const nlohmann::json a = planJson(query());
+  const nlohmann::json b = planJson(query());
   for (const char* key :
        {"found", "status", "planner", "cost", "robot", "scene", "seed", "start", "goal",
         "iterations", "planning_time_s", "tree_size", "speed", "path", "ista", "ed", "energy"}) {
@@ -64,7 +69,7 @@ TEST_F(MotionPlanTest, AnswersWithTheKeysOfTauexPlanAndIsDeterministic) {
 TEST_F(MotionPlanTest, APathIsValidScoredTwiceAndExecuted) {
   MotionPlanQuery q = query();
   q.params.setNumber("iterations", 400);
-  const nlohmann::json r = planMotion(q);
+  const nlohmann::json r = planJson(q);
   ASSERT_TRUE(r.at("found").get<bool>()) << r.dump();
   const nlohmann::json& path = r.at("path");
   ASSERT_GE(path.size(), 2u);
@@ -86,10 +91,10 @@ TEST_F(MotionPlanTest, APathIsValidScoredTwiceAndExecuted) {
 
 TEST_F(MotionPlanTest, GivenStartAndGoalAreKeptAndChecked) {
   MotionPlanQuery q = query("ed");
-  const nlohmann::json drawn = planMotion(q);
+  const nlohmann::json drawn = planJson(q);
   q.start = fromJson(drawn.at("start"));
   q.goal = fromJson(drawn.at("goal"));
-  const nlohmann::json given = planMotion(q);
+  const nlohmann::json given = planJson(q);
   EXPECT_EQ(given.at("start"), drawn.at("start"));
   EXPECT_EQ(given.at("goal"), drawn.at("goal"));
   EXPECT_EQ(given.at("path"), drawn.at("path"));
@@ -111,7 +116,7 @@ TEST_F(MotionPlanTest, GivenStartAndGoalAreKeptAndChecked) {
 TEST_F(MotionPlanTest, ACanceledQueryEndsWithoutAPath) {
   CancelToken cancel;
   cancel.cancel();
-  const nlohmann::json r = planMotion(query(), &cancel);
+  const nlohmann::json r = planJson(query(), &cancel);
   EXPECT_FALSE(r.at("found").get<bool>());
   EXPECT_EQ(r.at("status"), "canceled");
   EXPECT_TRUE(r.at("path").empty());

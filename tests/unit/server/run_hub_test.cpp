@@ -53,7 +53,7 @@ TEST(RunHub, JoinerGetsHelloSnapshotThenLiveFramesInOrder) {
   RunHub hub(info());
   auto client = std::make_shared<ClientQueue>(100, nullptr);
   hub.subscribe(client);
-  hub.publishStatus("running", 0.0);
+  hub.publishStatus(RunStatus::kRunning, 0.0);
   hub.onEvent(scanOf(1, 1, VoxelState::kFree));
   hub.onEvent(EnergySpent{1, 0.5, 2.0});
   const Received r = drain(*client);
@@ -140,10 +140,10 @@ TEST(RunHub, FinishedRunReplaysItsEnd) {
   RunHub hub(info());
   hub.onEvent(scanOf(1, 5, VoxelState::kOccupied));
   Finished done;
-  done.reason = "no_informative_configuration";
+  done.reason = StopReason::kNoInformativeConfiguration;
   done.steps = 1;
   hub.onEvent(done);
-  hub.publishStatus("succeeded", 1.0);
+  hub.publishStatus(RunStatus::kSucceeded, 1.0);
   auto viewer = std::make_shared<ClientQueue>(10, nullptr);
   hub.subscribe(viewer);
   const Received r = drain(*viewer);
@@ -195,17 +195,17 @@ TEST(RunHub, AFinishedRunsPictureSurvivesInANewHub) {
   hub.onEvent(moved);
   hub.onEvent(EnergySpent{3, 1.5, 4.0});
   Finished done;
-  done.reason = "max_iterations";
+  done.reason = StopReason::kMaxIterations;
   done.steps = 3;
   done.energy = 4.0;
   hub.onEvent(done);
-  hub.publishStatus("succeeded", 1.0);
+  hub.publishStatus(RunStatus::kSucceeded, 1.0);
   const auto [state, voxels] = hub.finalPicture();
 
   // Through JSON text and bytes, as the files keep them.
   RunHub restored(info());
   restored.restorePicture(nlohmann::json::parse(state.dump()), voxels);
-  restored.publishStatus("succeeded", 1.0);
+  restored.publishStatus(RunStatus::kSucceeded, 1.0);
   const std::vector<VoxelChange> a = hub.voxels();
   const std::vector<VoxelChange> b = restored.voxels();
   ASSERT_EQ(a.size(), 2u);

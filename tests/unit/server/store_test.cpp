@@ -24,7 +24,7 @@ RunRecord runWith(const std::string& id, const std::string& status) {
   r.params = {{"alpha", 0.5}};
   r.energy_max = 100;
   r.seed = 42;
-  r.status = status;
+  r.status = parseRunStatus(status).value();
   return r;
 }
 
@@ -93,12 +93,12 @@ TEST(Store, RecoveryInterruptsRunningAndRequeuesQueued) {
   Store store(dir.str());
   const std::vector<std::string> queued = store.recover();
   EXPECT_EQ(queued, (std::vector<std::string>{"c", "d"}));
-  EXPECT_EQ(store.run("b")->status, "interrupted");
+  EXPECT_EQ(store.run("b")->status, RunStatus::kInterrupted);
   EXPECT_EQ(store.run("b")->stop_reason, "server_restart");
   EXPECT_FALSE(store.run("b")->finished_at.empty());
   // Finished runs and their data are untouched.
   const RunRecord a = *store.run("a");
-  EXPECT_EQ(a.status, "succeeded");
+  EXPECT_EQ(a.status, RunStatus::kSucceeded);
   EXPECT_EQ(a.params.at("alpha"), 0.5);
   EXPECT_EQ(a.seed, 42u);
   ASSERT_EQ(store.trace("a").size(), 2u);
@@ -124,7 +124,7 @@ TEST(Store, RunsPageNewestFirstWithStatusFilter) {
   EXPECT_EQ(second[0].id, "r3");
   const std::vector<RunRecord> failed = store.runs(10, 0, "failed");
   ASSERT_EQ(failed.size(), 3u);
-  for (const auto& r : failed) EXPECT_EQ(r.status, "failed");
+  for (const auto& r : failed) EXPECT_EQ(r.status, RunStatus::kFailed);
 }
 
 TEST(Store, RunsFilteredBySceneAndAlgorithmPageWithTheFilter) {
@@ -163,10 +163,10 @@ TEST(Store, UpdateAndDelete) {
   Store store(dir.str());
   RunRecord r = runWith("x", "queued");
   store.insertRun(r);
-  r.status = "canceled";
+  r.status = RunStatus::kCanceled;
   r.metrics = {{"energy", 1.5}};
   store.updateRun(r);
-  EXPECT_EQ(store.run("x")->status, "canceled");
+  EXPECT_EQ(store.run("x")->status, RunStatus::kCanceled);
   EXPECT_EQ(store.run("x")->metrics.at("energy"), 1.5);
   store.appendTrace("x", {{1, 0, 0, 0, 0}});
   const std::string files = store.runDir("x");
@@ -184,7 +184,7 @@ TEST(Store, CachedRecordsAreTheCommittedOnes) {
   store.insertRun(r);
   const std::shared_ptr<const RunRecord> inserted = store.cachedRun("x");
   ASSERT_NE(inserted, nullptr);
-  r.status = "running";
+  r.status = RunStatus::kRunning;
   r.started_at = nowRfc3339();
   r.progress = 0.25;
   r.metrics = {{"energy", 2.5}, {"steps", 3}};
@@ -192,8 +192,8 @@ TEST(Store, CachedRecordsAreTheCommittedOnes) {
   const std::shared_ptr<const RunRecord> updated = store.cachedRun("x");
   ASSERT_NE(updated, nullptr);
   EXPECT_NE(updated, inserted);  // a write makes a new record; the old one is unchanged
-  EXPECT_EQ(inserted->status, "queued");
-  EXPECT_EQ(updated->status, "running");
+  EXPECT_EQ(inserted->status, RunStatus::kQueued);
+  EXPECT_EQ(updated->status, RunStatus::kRunning);
   // What memory says is what the database says: a second store on the same files reads it.
   Store reader(dir.str());
   EXPECT_EQ(reader.cachedRun("x"), nullptr);
@@ -203,7 +203,7 @@ TEST(Store, CachedRecordsAreTheCommittedOnes) {
     EXPECT_EQ(m->ordinal, r.ordinal);
     EXPECT_EQ(m->created_at, r.created_at);
     EXPECT_EQ(m->started_at, r.started_at);
-    EXPECT_EQ(m->status, "running");
+    EXPECT_EQ(m->status, RunStatus::kRunning);
     EXPECT_EQ(m->progress, 0.25);
     EXPECT_EQ(m->metrics, r.metrics);
     EXPECT_EQ(m->params, r.params);
@@ -224,7 +224,7 @@ TEST(Store, RecoveryDropsTheCache) {
   ASSERT_NE(store.cachedRun("b"), nullptr);
   store.recover();
   EXPECT_EQ(store.cachedRun("b"), nullptr);
-  EXPECT_EQ(store.run("b")->status, "interrupted");
+  EXPECT_EQ(store.run("b")->status, RunStatus::kInterrupted);
 }
 
 TEST(Store, ScenesSurviveReopening) {

@@ -80,7 +80,7 @@ TEST(EventMessage, EachEventHasItsTypeAndSequence) {
   EXPECT_EQ(eventMessage(EnergySpent{1, 0.2, 3.0}, 12).at("energy"), 3.0);
   EXPECT_EQ(eventMessage(PlanChosen{}, 13).at("type"), "plan");
   Finished done;
-  done.reason = "energy_budget";
+  done.reason = StopReason::kEnergyBudget;
   j = eventMessage(done, 14);
   EXPECT_EQ(j.at("type"), "finished");
   EXPECT_EQ(j.at("reason"), "energy_budget");

@@ -23,4 +23,23 @@ struct AlgorithmInfo {
 const AlgorithmInfo& findAlgorithm(const std::vector<AlgorithmInfo>& all, const std::string& name,
                                    const std::string& kind);
 
+/// The `info` of each entry of a registry (a list of structs with an AlgorithmInfo `info`), in
+/// order.
+template <class Entry>
+std::vector<AlgorithmInfo> infosOf(const std::vector<Entry>& entries) {
+  std::vector<AlgorithmInfo> infos;
+  infos.reserve(entries.size());
+  for (const Entry& e : entries) infos.push_back(e.info);
+  return infos;
+}
+
+/// The entry of that name and kind in a registry; `infos` is infosOf(entries).
+/// \throws tauex::Error unknown_algorithm as findAlgorithm.
+template <class Entry>
+const Entry& findEntry(const std::vector<Entry>& entries, const std::vector<AlgorithmInfo>& infos,
+                       const std::string& name, const std::string& kind) {
+  const AlgorithmInfo& info = findAlgorithm(infos, name, kind);
+  return entries[static_cast<std::size_t>(&info - infos.data())];
+}
+
 }  // namespace tauex

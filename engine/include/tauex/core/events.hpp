@@ -1,8 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -69,15 +72,61 @@ struct PlanChosen {
   int tree_size = 0;
 };
 
+/// Why a run ended. Its name (stopReasonName) is what files, the API and the stream carry.
+enum class StopReason : std::uint8_t {
+  kNoInformativeConfiguration,  ///< "no_informative_configuration": nothing left worth a move
+  kEnergyBudget,                ///< "energy_budget": J_max reached
+  kTimeBudget,                  ///< "time_budget": T_max reached
+  kMaxIterations,               ///< "max_iterations": the iteration limit used up
+  kCanceled,                    ///< "canceled"
+  kNoValidStart,                ///< "no_valid_start": the start configuration is in collision
+  kCompleted,                   ///< "completed": a planned path (COV's) executed to its end
+  kFailed,                      ///< "failed": see Finished::message
+};
+
+/// The name of a stop reason, e.g. "energy_budget".
+const char* stopReasonName(StopReason reason);
+
+/// The stop reason of that name, or std::nullopt for any other string.
+std::optional<StopReason> parseStopReason(std::string_view name);
+
+/// Writes stopReasonName(reason).
+std::ostream& operator<<(std::ostream& out, StopReason reason);
+
+/// Where a run stands, as the server lists it. Its name (runStatusName) is the API's.
+enum class RunStatus : std::uint8_t {
+  kQueued,       ///< "queued"
+  kRunning,      ///< "running"
+  kSucceeded,    ///< "succeeded"
+  kFailed,       ///< "failed"
+  kCanceled,     ///< "canceled"
+  kInterrupted,  ///< "interrupted": the server stopped while it ran or waited
+};
+
+/// The name of a run status, e.g. "succeeded".
+const char* runStatusName(RunStatus status);
+
+/// The run status of that name, or std::nullopt for any other string.
+std::optional<RunStatus> parseRunStatus(std::string_view name);
+
+/// Writes runStatusName(status).
+std::ostream& operator<<(std::ostream& out, RunStatus status);
+
+/// Whether a run in this status has ended (succeeded, failed, canceled or interrupted).
+bool isTerminal(RunStatus status);
+
+/// The status of a run that ended for `reason`: canceled for kCanceled, failed for kFailed and
+/// kNoValidStart, succeeded otherwise.
+RunStatus statusOf(StopReason reason);
+
 /// The run ended.
 struct Finished {
-  std::string reason;  ///< no_informative_configuration, energy_budget, time_budget,
-                       ///< max_iterations, canceled, no_valid_start, completed, failed
+  StopReason reason = StopReason::kFailed;
   int steps = 0;
   double t = 0.0;
   double energy = 0.0;
   MapVolumes volumes;
-  std::string message;  ///< detail for "failed"
+  std::string message;  ///< detail for kFailed and kNoValidStart
   /// Max of EnergySpent::torque_ratio over the run (0 if nothing was executed); > 1: some step
   /// exceeded a torque limit.
   double max_torque_ratio = 0.0;

@@ -15,6 +15,15 @@ namespace tauex::coverage {
 /// [rad/s]. The seed is the run request's.
 const std::vector<AlgorithmInfo>& coverageAlgorithms();
 
+/// How a coverage algorithm plans: coverRrt (Algorithm 1) or coverOptimal (Algorithm 2).
+using CoveragePlan = CoverageResult (*)(const CoverageProblem& problem,
+                                        const CoverageSettings& settings, Rng& rng,
+                                        const CancelToken* cancel);
+
+/// The planner of the coverage algorithm of that name.
+/// \throws tauex::Error (unknown_algorithm) listing the known names.
+CoveragePlan coveragePlan(const std::string& name);
+
 /// The COV exploration baseline (kind "exploration", chapter 5's reference): Algorithm 2 with
 /// full knowledge of the scene on the explorable region, its path executed to the end (see
 /// CovExplorer). Parameters: K, K_prime, step [rad], goal_radius [rad], rewire_factor, cost

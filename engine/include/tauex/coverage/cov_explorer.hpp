@@ -56,21 +56,4 @@ class CovExplorer {
   std::unique_ptr<Impl> impl_;
 };
 
-/// An exploration run of any algorithm users can choose for kind "exploration".
-class ExplorationRun {
- public:
-  virtual ~ExplorationRun() = default;
-  /// Runs to the end, sending every event to `sink`; returns the Finished event (also sent).
-  virtual Finished run(EventSink& sink, const CancelToken* cancel = nullptr) = 0;
-  /// The map as the robot built it.
-  virtual const map::OccupancyMap& map() const = 0;
-};
-
-/// Every exploration algorithm: exploration::explorationAlgorithms() followed by covAlgorithm().
-std::vector<AlgorithmInfo> explorationRunAlgorithms();
-
-/// The run of setup.request.algorithm: a CovExplorer for "cov", an exploration::Explorer
-/// otherwise. \throws tauex::Error as their constructors.
-std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup);
-
 }  // namespace tauex::coverage

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,9 @@ struct CoverageResult {
   double covered_fraction = 0;         ///< covered_cells / goal_cells
   double covered_fraction_coverable = 0;  ///< covered_cells / coverable_cells
   double path_cost = 0;                   ///< the path under the run's cost c (ĉ₀ + Σ c(e))
-  TspMethod tsp_method = TspMethod::kHeldKarp;  ///< Algorithm 2: how the tour was found
-  double tsp_cost = 0;                          ///< Algorithm 2: tour cost over the weights w_ij
+  /// Algorithm 2: how the tour was found (unset for Algorithm 1, which tours nothing)
+  std::optional<TspMethod> tsp_method;
+  double tsp_cost = 0;             ///< Algorithm 2: tour cost over the weights w_ij
   std::size_t fallback_paths = 0;  ///< Algorithm 2: tour legs γ_ij taken from the RRT, not RRT*
   /// Algorithm 2: ordered pairs (q_i, q_j) of A, i ≠ j, whose RRT* from q_i reached no node
   /// within goal_radius of q_j with a valid motion to it, so γ_ij is the RRT path (of the

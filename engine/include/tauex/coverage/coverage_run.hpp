@@ -5,8 +5,8 @@
 
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
+#include "tauex/core/run_request.hpp"
 #include "tauex/coverage/coverage_planner.hpp"
-#include "tauex/exploration/run_request.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/robot/robot_model.hpp"
 
@@ -38,7 +38,7 @@ struct CoverageRunSummary {
 ///         (unknown_algorithm) for another algorithm name.
 CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
                                std::shared_ptr<const geometry::Scene> scene,
-                               const exploration::RunRequest& request, EventSink& sink,
+                               const RunRequest& request, EventSink& sink,
                                const CancelToken* cancel = nullptr);
 
 }  // namespace tauex::coverage

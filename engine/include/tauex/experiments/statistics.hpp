@@ -46,7 +46,7 @@ struct TwoSampleTest {
 /// most 8 values p is exact (2·min(P(U ≤ u), P(U ≥ u)) under H₀, capped at 1); otherwise U is
 /// compared with N(n_x·n_y/2, n_x·n_y/12·(n+1 − Σ(t³−t)/(n(n−1)))) with a continuity
 /// correction of ½, p = erfc(|z|/√2). p is 1 when every value is tied.
-/// 	hrows tauex::Error (invalid_argument) if either sample is empty.
+/// \throws tauex::Error (invalid_argument) if either sample is empty.
 TwoSampleTest mannWhitneyU(const std::vector<double>& x, const std::vector<double>& y);
 
 /// Holm's step-down adjustment of a family of p-values for multiple comparisons: with the
@@ -56,5 +56,22 @@ std::vector<double> holmAdjust(const std::vector<double>& p_values);
 
 /// Arithmetic mean (NaN for an empty sample).
 double mean(const std::vector<double>& values);
+
+/// Mean, sample standard deviation and the half-width of the 95 % confidence interval of the
+/// mean (Student t, n − 1 degrees of freedom) of one sample; std and ci95 are 0 for n = 1.
+struct SampleStats {
+  double mean = 0.0;
+  double std = 0.0;
+  double ci95 = 0.0;
+  int n = 0;
+};
+
+/// \throws tauex::Error (invalid_argument) for an empty sample.
+SampleStats sampleStats(const std::vector<double>& values);
+
+/// The 97.5 % quantile of Student's t with `dof` ≥ 1 degrees of freedom (the factor of a
+/// two-sided 95 % interval), from Boost.Math's students_t.
+/// \throws tauex::Error (invalid_argument) if dof < 1.
+double studentT975(int dof);
 
 }  // namespace tauex::experiments

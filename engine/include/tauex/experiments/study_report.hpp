@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "tauex/experiments/exploration_study.hpp"
 #include "tauex/experiments/statistics.hpp"
+#include "tauex/experiments/study_results.hpp"
 
 namespace tauex::experiments {
 

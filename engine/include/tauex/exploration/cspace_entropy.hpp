@@ -5,11 +5,12 @@
 #include <vector>
 
 #include "tauex/core/types.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/map/dense_grid.hpp"
 #include "tauex/robot/robot_model.hpp"
 
 namespace tauex::exploration {
+
+class MapValidityChecker;
 
 /// Binary entropy H(p) = −p·log₂p − (1 − p)·log₂(1 − p) [bit]; 0 at p ≤ 0 and p ≥ 1.
 double binaryEntropy(double p);

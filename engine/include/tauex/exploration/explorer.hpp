@@ -6,7 +6,7 @@
 
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
-#include "tauex/exploration/run_request.hpp"
+#include "tauex/core/run_request.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/map/occupancy_map.hpp"
 #include "tauex/robot/robot_model.hpp"

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,13 +62,13 @@ struct RunSession {
   /// Senses at the current configuration, integrates the scan, emits ScanApplied.
   void sense(double predicted_gain);
   /// Emits and returns the Finished event (with `metrics`).
-  Finished finish(const std::string& reason, const std::string& message = "");
+  Finished finish(StopReason reason, const std::string& message = "");
   /// Executes `path` (path[0] ≈ q) in simulation, sensing at every vertex after the first (and
   /// every sense_step of travel) and where a budget or cancellation stops it mid-path. Emits,
   /// per stretch of motion up to a sensing point: RobotMoved, EnergySpent, ScanApplied (the last
-  /// one carries predicted_gain). Returns the stop reason ("energy_budget", "time_budget",
-  /// "canceled") or "".
-  std::string executeAndSense(const std::vector<VecX>& path, double predicted_gain);
+  /// one carries predicted_gain). Returns the stop reason (kEnergyBudget, kTimeBudget,
+  /// kCanceled) or std::nullopt when the path was executed to its end.
+  std::optional<StopReason> executeAndSense(const std::vector<VecX>& path, double predicted_gain);
 
   /// Validity in the current map (unknown blocks), self-filtered at the current configuration q
   /// (MapValidityChecker: occupied cells meeting the arm where it stands are free); a new

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tauex/core/algorithm_info.hpp"
-#include "tauex/exploration/run_request.hpp"
+#include "tauex/core/run_request.hpp"
 #include "tauex/io/catalog.hpp"
 
 namespace tauex::io {
@@ -17,11 +17,11 @@ namespace tauex::io {
 /// \throws tauex::Error (invalid_scenario, unknown_robot, unknown_scene, unknown_algorithm,
 ///         invalid_parameter).
 /// `algorithms` are the algorithms a caller offers (e.g. exploration::explorationAlgorithms()).
-exploration::RunRequest runRequestFromJson(const nlohmann::json& j, const Catalog& catalog,
-                                           const std::vector<AlgorithmInfo>& algorithms);
+RunRequest runRequestFromJson(const nlohmann::json& j, const Catalog& catalog,
+                              const std::vector<AlgorithmInfo>& algorithms);
 
 /// The request as JSON, parameters with their values (defaults included).
-nlohmann::json runRequestToJson(const exploration::RunRequest& request);
+nlohmann::json runRequestToJson(const RunRequest& request);
 
 /// A ParamSet's values as a JSON object.
 nlohmann::json paramsToJson(const ParamSet& params);

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tauex/core/algorithm_info.hpp"
-#include "tauex/experiments/exploration_study.hpp"
+#include "tauex/experiments/study_definition.hpp"
 
 namespace tauex::server {
 

@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jobs/job_pool.hpp"
+#include "pool/job_pool.hpp"
 #include "storage/store.hpp"
 #include "tauex/core/algorithm_info.hpp"
-#include "tauex/exploration/run_request.hpp"
+#include "tauex/core/run_request.hpp"
 #include "tauex/geometry/volume.hpp"
 #include "tauex/io/catalog.hpp"
 
@@ -40,8 +40,8 @@ class SceneLibrary {
   /// paths and defaults).
   /// \throws tauex::Error (invalid_scenario, unknown_robot, unknown_scene, unknown_algorithm,
   ///         invalid_parameter) naming the field.
-  exploration::RunRequest runRequest(const nlohmann::json& body,
-                                     const std::vector<AlgorithmInfo>& algorithms) const;
+  RunRequest runRequest(const nlohmann::json& body,
+                        const std::vector<AlgorithmInfo>& algorithms) const;
 
   /// Free/occupied volumes of a scene on the default grid, cached; nullopt while an uploaded
   /// scene's are being computed.

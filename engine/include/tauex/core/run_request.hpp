@@ -6,7 +6,7 @@
 
 #include "tauex/core/params.hpp"
 
-namespace tauex::exploration {
+namespace tauex {
 
 /// Limits of one run (eqs. 5.8–5.10). A run stops when either is reached, keeping what it
 /// measured up to that instant.
@@ -30,4 +30,4 @@ struct RunRequest {
   std::string label;
 };
 
-}  // namespace tauex::exploration
+}  // namespace tauex

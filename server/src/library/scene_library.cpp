@@ -1,4 +1,4 @@
-#include "api/scene_library.hpp"
+#include "library/scene_library.hpp"
 
 #include <unistd.h>
 
@@ -149,8 +149,8 @@ std::vector<io::SceneEntry> SceneLibrary::scenes() const {
   return catalog_.scenes();
 }
 
-exploration::RunRequest SceneLibrary::runRequest(
-    const nlohmann::json& body, const std::vector<AlgorithmInfo>& algorithms) const {
+RunRequest SceneLibrary::runRequest(const nlohmann::json& body,
+                                    const std::vector<AlgorithmInfo>& algorithms) const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   return io::runRequestFromJson(body, catalog_, algorithms);
 }

@@ -1,4 +1,4 @@
-#include "api/experiment_request.hpp"
+#include "jobs/experiment_request.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,8 +1,8 @@
-#include "jobs/job_pool.hpp"
+#include "pool/job_pool.hpp"
 
 #include <iostream>
 
-#include "jobs/cpu_affinity.hpp"
+#include "pool/cpu_affinity.hpp"
 
 namespace tauex::server {
 

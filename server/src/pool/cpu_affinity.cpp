@@ -1,4 +1,4 @@
-#include "jobs/cpu_affinity.hpp"
+#include "pool/cpu_affinity.hpp"
 
 #include <pthread.h>
 #include <sched.h>

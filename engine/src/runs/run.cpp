@@ -1,0 +1,107 @@
+#include "tauex/runs/run.hpp"
+
+#include <chrono>
+#include <utility>
+
+#include "tauex/coverage/algorithms.hpp"
+#include "tauex/coverage/cov_explorer.hpp"
+#include "tauex/exploration/algorithms.hpp"
+
+namespace tauex::runs {
+namespace {
+
+template <class Run>
+class RunAdapter final : public ExplorationRun {
+ public:
+  explicit RunAdapter(exploration::ExplorationSetup setup) : run_(std::move(setup)) {}
+  Finished run(EventSink& sink, const CancelToken* cancel) override {
+    return run_.run(sink, cancel);
+  }
+  const map::OccupancyMap& map() const override { return run_.map(); }
+
+ private:
+  Run run_;
+};
+
+// The registry of exploration runs: each entry makes its run.
+struct ExplorationRunEntry {
+  AlgorithmInfo info;
+  std::unique_ptr<ExplorationRun> (*make)(exploration::ExplorationSetup setup);
+};
+
+template <class Run>
+std::unique_ptr<ExplorationRun> makeRun(exploration::ExplorationSetup setup) {
+  return std::make_unique<RunAdapter<Run>>(std::move(setup));
+}
+
+const std::vector<ExplorationRunEntry>& explorationRunEntries() {
+  static const std::vector<ExplorationRunEntry> all = [] {
+    std::vector<ExplorationRunEntry> entries;
+    for (const auto& a : exploration::explorationAlgorithms()) {
+      entries.push_back({a, &makeRun<exploration::Explorer>});
+    }
+    entries.push_back({coverage::covAlgorithm(), &makeRun<coverage::CovExplorer>});
+    return entries;
+  }();
+  return all;
+}
+
+// Keeps the Finished event a run sends on to `next`.
+class FinishedTap final : public EventSink {
+ public:
+  explicit FinishedTap(EventSink& next) : next_(next) {}
+  void onEvent(const Event& event) override {
+    if (const auto* f = std::get_if<Finished>(&event)) finished = *f;
+    next_.onEvent(event);
+  }
+  Finished finished;
+
+ private:
+  EventSink& next_;
+};
+
+}  // namespace
+
+const std::vector<AlgorithmInfo>& explorationRunAlgorithms() {
+  static const std::vector<AlgorithmInfo> all = infosOf(explorationRunEntries());
+  return all;
+}
+
+const std::vector<AlgorithmInfo>& runAlgorithms() {
+  static const std::vector<AlgorithmInfo> all = [] {
+    std::vector<AlgorithmInfo> infos = explorationRunAlgorithms();
+    const auto& more = coverage::coverageAlgorithms();
+    infos.insert(infos.end(), more.begin(), more.end());
+    return infos;
+  }();
+  return all;
+}
+
+std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup) {
+  return findEntry(explorationRunEntries(), explorationRunAlgorithms(), setup.request.algorithm,
+                   "exploration")
+      .make(std::move(setup));
+}
+
+RunOutcome execute(const exploration::ExplorationSetup& setup, EventSink& sink,
+                   const CancelToken* cancel, const std::string& map_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunOutcome out;
+  if (setup.request.kind == "coverage") {
+    FinishedTap tap(sink);
+    out.coverage = coverage::runCoverage(setup.robot, setup.scene, setup.request, tap, cancel);
+    out.finished = tap.finished;
+  } else {
+    const auto run = makeExplorationRun(setup);
+    out.finished = run->run(sink, cancel);
+    if (!map_dir.empty()) {
+      run->map().writeFull(map_dir + "/map.ot");
+      run->map().writeBinary(map_dir + "/map.bt");
+    }
+  }
+  out.status = statusOf(out.finished.reason);
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace tauex::runs

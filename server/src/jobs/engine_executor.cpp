@@ -1,0 +1,94 @@
+#include "jobs/engine_executor.hpp"
+
+#include <limits>
+
+#include "tauex/coverage/tsp.hpp"
+
+namespace tauex::server {
+
+namespace {
+double limitOrInfinity(double v) {
+  return v > 0 ? v : std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
+nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
+  if (outcome.coverage) {
+    const coverage::CoverageRunSummary& s = *outcome.coverage;
+    const coverage::CoverageResult& r = s.result;
+    nlohmann::json m = {{"set_size", r.set_size},
+                        {"tree_size", r.tree_size},
+                        {"goal_cells", r.goal_cells},
+                        {"coverable_cells", r.coverable_cells},
+                        {"covered_cells", r.covered_cells},
+                        {"covered_fraction", r.covered_fraction},
+                        {"covered_fraction_coverable", r.covered_fraction_coverable},
+                        {"covered_m3", s.covered_volume},
+                        {"goal_m3", s.goal_volume},
+                        {"path_vertices", r.path.size()},
+                        {"path_cost", r.path_cost},
+                        {"ed_length", s.ed_length},
+                        {"ista_cost", s.ista_cost},
+                        {"energy", s.energy},
+                        {"time_s", s.duration_s},
+                        {"admissible", s.admissible},
+                        {"planning_time_s", r.time_s},
+                        {"wall_time_s", s.wall_time_s}};
+    if (r.success && r.tsp_method) {
+      m["tsp_method"] = coverage::tspMethodName(*r.tsp_method);
+      m["fallback_paths"] = r.fallback_paths;
+    }
+    return m;
+  }
+  const Finished& fin = outcome.finished;
+  nlohmann::json m = {{"explored_m3", fin.volumes.explored},
+                      {"unknown_m3", fin.volumes.unknown},
+                      {"free_m3", fin.volumes.free},
+                      {"occupied_m3", fin.volumes.occupied},
+                      {"energy", fin.energy},
+                      {"time_s", fin.t},
+                      {"steps", fin.steps},
+                      {"scans", fin.scans},
+                      {"max_torque_ratio", fin.max_torque_ratio},
+                      {"torque_exceeded", fin.max_torque_ratio > 1.0},
+                      {"wall_time_s", outcome.wall_time_s}};
+  for (const auto& [name, value] : fin.metrics) m[name] = value;
+  return m;
+}
+
+RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
+  exploration::ExplorationSetup setup;
+  setup.robot = scenario.robot;
+  setup.scene = scenario.scene;
+  setup.request.kind = scenario.kind;
+  setup.request.robot = scenario.robot->id();
+  setup.request.scene = scenario.scene->id;
+  setup.request.algorithm = scenario.algorithm;
+  setup.request.params = scenario.params;
+  setup.request.budget.energy_max = limitOrInfinity(scenario.energy_max);
+  setup.request.budget.time_max = limitOrInfinity(scenario.time_max);
+  setup.request.seed = scenario.seed;
+  // Several runs may share the machine: each scores its tree on one thread.
+  setup.threads = 1;
+  const runs::RunOutcome outcome = runs::execute(setup, sink, &cancel, scenario.run_dir);
+
+  RunSummary summary;
+  summary.stop_reason = stopReasonName(outcome.finished.reason);
+  summary.status = outcome.status;
+  if (summary.status == RunStatus::kFailed) {
+    summary.error =
+        outcome.finished.message.empty() ? summary.stop_reason : outcome.finished.message;
+  }
+  summary.metrics = outcomeMetrics(outcome);
+  return summary;
+}
+
+void addEngineAlgorithms(AlgorithmRegistry& registry) {
+  for (const auto& a : runs::runAlgorithms()) {
+    registry.add({a.name, a.kind, a.summary, a.params, [] {
+                    return std::make_unique<EngineExecutor>();
+                  }});
+  }
+}
+
+}  // namespace tauex::server

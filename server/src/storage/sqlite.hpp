@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <sqlite3.h>
+
+#include "tauex/core/events.hpp"
+
+// The small SQLite layer under the stores: errors that name a full disk, transactions that roll
+// back on failure, prepared statements.
+
+namespace tauex::server::sqlite {
+
+/// The error of a failed SQLite call: a StorageError, full() when the disk (or quota) is full.
+[[noreturn]] void throwDatabaseError(sqlite3* db, int rc);
+
+/// Runs `sql`. \throws StorageError.
+void execSql(sqlite3* db, const char* sql);
+
+/// BEGIN on construction; ROLLBACK on scope exit unless commit() succeeded, so that a failed
+/// write never leaves a transaction open for the statements after it.
+class Transaction {
+ public:
+  explicit Transaction(sqlite3* db) : db_(db) { execSql(db_, "BEGIN"); }
+  ~Transaction() {
+    // SQLite may have rolled back already (e.g. on SQLITE_FULL): only roll back what is open.
+    if (!committed_ && sqlite3_get_autocommit(db_) == 0) {
+      sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    }
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit() {
+    execSql(db_, "COMMIT");
+    committed_ = true;
+  }
+
+ private:
+  sqlite3* db_;
+  bool committed_ = false;
+};
+
+/// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    const int rc = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr);
+    if (rc != SQLITE_OK) throwDatabaseError(db, rc);
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  /// true while rows come; throws on error.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throwDatabaseError(db_, rc);
+  }
+  std::string text(int col) const {
+    const auto* p = sqlite3_column_text(stmt_, col);
+    return p ? reinterpret_cast<const char*>(p) : "";
+  }
+  double real(int col) const { return sqlite3_column_double(stmt_, col); }
+  std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+/// A status column as stored; a value this server does not know (a newer server's) reads as
+/// interrupted, which no code path resumes or overwrites.
+inline RunStatus statusColumn(const std::string& text) {
+  return parseRunStatus(text).value_or(RunStatus::kInterrupted);
+}
+
+}  // namespace tauex::server::sqlite
