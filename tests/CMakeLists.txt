@@ -75,9 +75,9 @@ tauex_add_unit_test(sensor_test
           unit/sensor/gain_bound_test.cpp
   LIBS tauex::sensor tauex::io)
 
-tauex_add_unit_test(exploration_map_validity_test
-  SOURCES unit/exploration/map_validity_checker_test.cpp
-  LIBS tauex::exploration tauex::io)
+tauex_add_unit_test(session_map_validity_test
+  SOURCES unit/session/map_validity_checker_test.cpp
+  LIBS tauex::session tauex::io)
 
 tauex_add_unit_test(exploration_explorer_test
   SOURCES unit/exploration/explorer_test.cpp

@@ -17,7 +17,6 @@
 #include "tauex/coverage/goal_region.hpp"
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/exploration/view_planner.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/map/occupancy_map.hpp"
@@ -25,6 +24,7 @@
 #include "tauex/runs/run.hpp"
 #include "tauex/sensor/gain_predictor.hpp"
 #include "tauex/sensor/range_sensor.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 namespace {
 
@@ -173,7 +173,7 @@ BENCHMARK(BM_OctomapGain)->Arg(16)->Arg(50)->Unit(benchmark::kMicrosecond);
 
 void BM_MapValidityCheck(benchmark::State& state) {
   World& w = world();
-  const exploration::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
+  const session::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
   std::size_t i = 0, valid = 0;
   for (auto _ : state) valid += checker.isValid(w.qs[i++ % w.qs.size()]);
   state.counters["valid_fraction"] =
@@ -184,7 +184,7 @@ BENCHMARK(BM_MapValidityCheck)->Unit(benchmark::kMicrosecond);
 void BM_MapValidityCheckerBuild(benchmark::State& state) {
   World& w = world();
   for (auto _ : state) {
-    const exploration::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
+    const session::MapValidityChecker checker(w.model, w.scene.X_WB, w.explored.grid());
     benchmark::DoNotOptimize(&checker);
   }
 }
@@ -260,8 +260,8 @@ struct CountingSink : EventSink {
   }
 };
 
-exploration::ExplorationSetup e1Setup(const io::Catalog& catalog) {
-  exploration::ExplorationSetup setup;
+session::RunSetup e1Setup(const io::Catalog& catalog) {
+  session::RunSetup setup;
   setup.robot = catalog.robot("arm6");
   setup.scene = catalog.scene("E1").scene;
   setup.request.scene = "E1";
@@ -296,7 +296,7 @@ const IterationStart& firstIteration() {
 const IterationStart& midRun() {
   static const IterationStart mid = [] {
     const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
-    exploration::ExplorationSetup setup = e1Setup(catalog);
+    session::RunSetup setup = e1Setup(catalog);
     setup.request.params.setNumber("max_iterations", 20);
     exploration::Explorer explorer(setup);
     CountingSink sink;
@@ -328,7 +328,7 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   for (auto _ : state) {
     Rng rng(1);
     auto checker =
-        std::make_shared<exploration::MapValidityChecker>(w.model, w.scene.X_WB, at.grid, at.q);
+        std::make_shared<session::MapValidityChecker>(w.model, w.scene.X_WB, at.grid, at.q);
     checker->setMotionCertificates(state.range(2) != 0);
     choice = planner.choose(at.grid, at.q, rng, nullptr, checker);
     sum.checker_s += choice.timings.checker_s;
@@ -397,7 +397,7 @@ void BM_CovRunE3(benchmark::State& state) {
   CountingSink sink;
   coverage::SensorCoverage::setMarkedCells(state.range(0) != 0);
   for (auto _ : state) {
-    exploration::ExplorationSetup setup;
+    session::RunSetup setup;
     setup.robot = catalog.robot("arm6");
     setup.scene = catalog.scene("E3").scene;
     setup.request.scene = "E3";
@@ -445,7 +445,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
-    exploration::ExplorationSetup setup = e1Setup(catalog);
+    session::RunSetup setup = e1Setup(catalog);
     setup.request.params.setString("dynamics", optimised ? "fast" : "simbody");
     setup.request.params.setNumber("prune_gain", optimised ? 1 : 0);
     setup.threads = static_cast<int>(state.range(1));

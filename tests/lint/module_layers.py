@@ -4,14 +4,16 @@ layer, tauex_server_layer in server/CMakeLists.txt), or when the module graph of
 docs/architecture.md is not the one engine/CMakeLists.txt declares.
 
     tests/lint/module_layers.py [REPO]            check
-    tests/lint/module_layers.py --graph [REPO]    print the graph's edges as Mermaid lines
+    tests/lint/module_layers.py --write [REPO]    rewrite the module graph of docs/architecture.md
 
 Reads every tauex_add_module(NAME ... DEPENDS ... [PRIVATE_DEPENDS ...]) of engine/CMakeLists.txt,
 takes the transitive closure of its tauex::* dependencies, and checks each #include "tauex/M/..."
 in engine/src/NAME/ and engine/include/tauex/NAME/ against it. Also fails on a dependency cycle.
-The diagram's arrows ("a --> b" in the mermaid block of docs/architecture.md) must be the
-transitive reduction of the declared links: each link, less those implied by a longer path.
-Prints one line per offending include or arrow and exits 1.
+The first mermaid block of docs/architecture.md is generated from the same file: a node per
+module, labelled by the comment above its tauex_add_module ("# NAME: label", continued on "#  "
+lines), and an arrow per link of the transitive reduction of the declared links (each link, less
+those implied by a longer path); the check fails when the block is not the generated one.
+Prints one line per offending include, and one for the diagram, and exits 1.
 """
 import pathlib
 import re
@@ -55,16 +57,31 @@ def reduction(deps: dict, reach: dict) -> set:
     return edges
 
 
-def diagram_edges(text: str) -> set:
-    block = re.search(r"```mermaid\n(.*?)```", text, re.S)
-    if not block:
-        return set()
-    edges = set()
-    for line in block.group(1).splitlines():
-        m = re.match(r"\s*(\w+)(?:\[.*\])?\s*-->\s*(\w+)\s*$", line)
-        if m:
-            edges.add((m.group(1), m.group(2)))
-    return edges
+def labels(cmake: str) -> dict:
+    out = {}
+    for m in re.finditer(r"((?:^#.*\n)+)tauex_add_module\((\w+)", cmake, re.M):
+        text = " ".join(line.lstrip("#").strip() for line in m.group(1).splitlines())
+        if text.startswith(m.group(2) + ": "):
+            out[m.group(2)] = text[len(m.group(2)) + 2:]
+    return out
+
+
+def mermaid(cmake: str, edges: set) -> str:
+    """The module graph as a mermaid block body, modules in the order the file declares them."""
+    names = list(modules(cmake))
+    label = labels(cmake)
+    lines = ["graph BT"]
+    for name in names:
+        node = f'{name}["{name}: {label[name]}"]' if name in label else name
+        targets = sorted(b for a, b in edges if a == name)
+        if not targets:
+            lines.append(f"  {node}")
+        for i, b in enumerate(targets):
+            lines.append(f"  {node if i == 0 else name} --> {b}")
+    return "\n".join(lines) + "\n"
+
+
+MERMAID = re.compile(r"```mermaid\n(.*?)```", re.S)
 
 
 def check_includes(repo, deps, reach, include, folders, message) -> int:
@@ -85,14 +102,17 @@ def check_includes(repo, deps, reach, include, folders, message) -> int:
 
 
 def main() -> int:
-    args = [a for a in sys.argv[1:] if a != "--graph"]
+    args = [a for a in sys.argv[1:] if a != "--write"]
     repo = pathlib.Path(args[0] if args else ".")
-    deps = modules((repo / "engine/CMakeLists.txt").read_text())
+    cmake = (repo / "engine/CMakeLists.txt").read_text()
+    deps = modules(cmake)
     reach = closure(deps)
     edges = reduction(deps, reach)
-    if "--graph" in sys.argv:
-        for a, b in sorted(edges):
-            print(f"  {a} --> {b}")
+    doc = repo / "docs/architecture.md"
+    text = doc.read_text()
+    graph = mermaid(cmake, edges)
+    if "--write" in sys.argv:
+        doc.write_text(MERMAID.sub(lambda m: "```mermaid\n" + graph + "```", text, count=1))
         return 0
     bad = check_includes(repo, deps, reach, re.compile(r'^\s*#\s*include\s+"tauex/(\w+)/'),
                          lambda name: [repo / "engine/src" / name, repo / "engine/include/tauex" / name],
@@ -106,13 +126,10 @@ def main() -> int:
                           lambda name: [repo / "server/src" / name],
                           "server layer {name} includes {other}/ but does not link "
                           "tauex_server_{other}")
-    drawn = diagram_edges((repo / "docs/architecture.md").read_text())
-    for a, b in sorted(edges - drawn):
-        print(f"docs/architecture.md: the module graph lacks {a} --> {b} (engine/CMakeLists.txt)")
-        bad += 1
-    for a, b in sorted(drawn - edges):
-        print(f"docs/architecture.md: the module graph draws {a} --> {b}, which engine/CMakeLists.txt "
-              "does not declare (or a longer path implies)")
+    block = MERMAID.search(text)
+    if not block or block.group(1) != graph:
+        print("docs/architecture.md: the module graph is not the one engine/CMakeLists.txt declares "
+              "(tests/lint/module_layers.py --write rewrites it)")
         bad += 1
     if bad:
         return 1

@@ -51,11 +51,10 @@ inline geometry::Scene tinyRoomScene(const io::Catalog& catalog) {
 
 /// An exploration of `scene` by arm6 with `algorithm` (an exploration algorithm) at its default
 /// parameters, seed `seed`, one thread; tests set what they vary on top.
-inline exploration::ExplorationSetup explorationSetup(const io::Catalog& catalog,
-                                                      std::shared_ptr<const geometry::Scene> scene,
-                                                      const std::string& algorithm,
-                                                      std::uint64_t seed) {
-  exploration::ExplorationSetup st;
+inline session::RunSetup explorationSetup(const io::Catalog& catalog,
+                                          std::shared_ptr<const geometry::Scene> scene,
+                                          const std::string& algorithm, std::uint64_t seed) {
+  session::RunSetup st;
   st.robot = catalog.robot("arm6");
   st.scene = std::move(scene);
   st.request.scene = st.scene->id;
@@ -89,8 +88,7 @@ enum class Budget { kEnergy, kTime };
 /// Runs `st` with the energy budget (kEnergy) or the time budget [s] (kTime) `limit` and expects
 /// it to stop there, within one 1 ms control step; with an energy budget, the last EnergySpent
 /// event is at the final energy. Returns the run's events (the last one is Finished).
-inline RecordingSink expectBudgetStop(exploration::ExplorationSetup st, Budget budget,
-                                      double limit) {
+inline RecordingSink expectBudgetStop(session::RunSetup st, Budget budget, double limit) {
   const bool energy = budget == Budget::kEnergy;
   (energy ? st.request.budget.energy_max : st.request.budget.time_max) = limit;
   RecordingSink rec;
@@ -112,9 +110,8 @@ inline RecordingSink expectBudgetStop(exploration::ExplorationSetup st, Budget b
 
 /// Runs `st` as it is and again with `threads` threads and expects the same events, in order,
 /// to the last bit of their JSON. Returns the events of the first run.
-inline RecordingSink expectSameRunWithThreads(const exploration::ExplorationSetup& st,
-                                              int threads) {
-  exploration::ExplorationSetup other = st;
+inline RecordingSink expectSameRunWithThreads(const session::RunSetup& st, int threads) {
+  session::RunSetup other = st;
   other.threads = threads;
   RecordingSink a, b;
   exploration::Explorer(st).run(a);

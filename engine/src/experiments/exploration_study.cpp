@@ -18,6 +18,7 @@
 
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/protocols.hpp"
+#include "tauex/exploration/explorer.hpp"
 #include "tauex/robot/holding_torque.hpp"
 
 namespace tauex::experiments {
@@ -561,11 +562,10 @@ double exploredAt(const StudyRunTrace& trace, double energy) {
 }
 
 StudyRunner explorerRunner() {
-  return
-      [](const exploration::ExplorationSetup& setup, EventSink& sink, const CancelToken* cancel) {
-        exploration::Explorer explorer(setup);
-        return explorer.run(sink, cancel);
-      };
+  return [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
+    exploration::Explorer explorer(setup);
+    return explorer.run(sink, cancel);
+  };
 }
 
 StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& shard,
@@ -636,7 +636,7 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
   if (progress && !runs.empty()) progress(done, summary.runs, runs.front());
   parallelFor(static_cast<long>(todo.size()), jobs, [&](long i) {
     const StudyRunKey& key = todo[static_cast<std::size_t>(i)];
-    exploration::ExplorationSetup setup;
+    session::RunSetup setup;
     setup.scene = env.scenes.at(key.scene);
     setup.robot = env.robots.at(setup.scene->robot);
     setup.request = requests[static_cast<std::size_t>(i)];

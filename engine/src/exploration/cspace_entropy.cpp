@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "tauex/core/error.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/robot/collision_geometry.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 namespace tauex::exploration {
 namespace {
@@ -16,7 +16,7 @@ void checkPrior(double p) {
 }
 
 // Cells (closed boxes) of the grid that the capsule meets, appended to `out`; false if the
-// capsule leaves the grid box (MapValidityChecker's rule: then it is blocked).
+// capsule leaves the grid box (session::MapValidityChecker's rule: then it is blocked).
 bool capsuleCells(const map::DenseGrid& grid, const robot::WorldCapsule& c, std::vector<int>& out) {
   const double res = grid.resolution();
   const Vec3 lo = c.p0.cwiseMin(c.p1) - Vec3::Constant(c.radius);
@@ -35,7 +35,8 @@ bool capsuleCells(const map::DenseGrid& grid, const robot::WorldCapsule& c, std:
     for (int y = i0[1]; y <= i1[1]; ++y) {
       for (int x = i0[0]; x <= i1[0]; ++x) {
         const Vec3 cmin = grid.origin() + res * Vec3(x, y, z);
-        if (segmentBoxDistanceSquared(c.p0, c.p1, cmin, cmin + Vec3::Constant(res)) <= r2) {
+        if (session::segmentBoxDistanceSquared(c.p0, c.p1, cmin, cmin + Vec3::Constant(res)) <=
+            r2) {
           out.push_back(grid.linear(x, y, z));
         }
       }
@@ -66,7 +67,8 @@ CSpaceEntropy::CSpaceEntropy(std::shared_ptr<const robot::RobotModel> model, con
     : samples_(std::move(samples)), prior_(occupancy_prior) {
   TAUEX_CHECK(model != nullptr, ErrorCode::kInvalidArgument, "model", "is null");
   checkPrior(occupancy_prior);
-  const MapValidityChecker self(model, X_WB, grid);  // only its self-collision test is used
+  const session::MapValidityChecker self(model, X_WB,
+                                         grid);  // only its self-collision test is used
   cells_.resize(samples_.size());
   always_blocked_.assign(samples_.size(), 0);
   std::vector<robot::WorldCapsule> capsules;
@@ -88,7 +90,7 @@ CSpaceEntropy::CSpaceEntropy(std::shared_ptr<const robot::RobotModel> model, con
   update(grid);
 }
 
-void CSpaceEntropy::update(const map::DenseGrid& grid, const MapValidityChecker* checker) {
+void CSpaceEntropy::update(const map::DenseGrid& grid, const session::MapValidityChecker* checker) {
   unknown_.assign(samples_.size(), -1);
   watchers_.assign(static_cast<std::size_t>(grid.numCells()), {});
   const auto obstacle = [&](int c) {

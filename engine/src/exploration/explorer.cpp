@@ -3,66 +3,56 @@
 #include <memory>
 #include <utility>
 
-#include "exploration/execution.hpp"
 #include "tauex/core/error.hpp"
+#include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/view_planner.hpp"
+#include "tauex/session/run_session.hpp"
 
 namespace tauex::exploration {
 
-struct Explorer::Impl : RunSession {
+struct Explorer::Impl {
+  session::RunSession s;
+  // How the requested algorithm runs (the registry's entry).
+  const ExplorationAlgorithm& algorithm;
   // Algorithm 5's choice of each iteration (null for the baselines rf, mer, set, which plan on
   // their own).
   std::unique_ptr<const ViewPlanner> planner;
 
-  // How the requested algorithm runs (the registry's entry).
-  const ExplorationAlgorithm& algorithm;
-
-  explicit Impl(ExplorationSetup s)
-      : RunSession(std::move(s)), algorithm(explorationAlgorithm(setup.request.algorithm)) {
+  explicit Impl(session::RunSetup setup)
+      : s(std::move(setup)), algorithm(explorationAlgorithm(s.setup().request.algorithm)) {
     if (algorithm.variant) {
-      planner = std::make_unique<const ViewPlanner>(setup.robot, setup.scene->X_WB,
-                                                    setup.request.algorithm, setup.request.params,
-                                                    setup.threads);
+      const session::RunSetup& st = s.setup();
+      planner = std::make_unique<const ViewPlanner>(st.robot, st.scene->X_WB, st.request.algorithm,
+                                                    st.request.params, st.threads);
     }
   }
 
   Finished run() {
-    sense(0.0);
-    const long long max_iterations = p().getInt("max_iterations");
-    for (step = 1; step <= max_iterations; ++step) {
-      if (canceled()) return finish(StopReason::kCanceled);
-      const std::shared_ptr<const MapValidityChecker> root_checker = checker();
-      VecX root;
-      if (!baseline::planningRoot(*this, *root_checker, root)) {
-        return finish(step == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
-                      "the current configuration is in collision with the map");
-      }
-      ViewChoice choice = planner->choose(map.grid(), root, rng, cancel, root_checker);
+    if (algorithm.baseline != nullptr) return algorithm.baseline(s);
+    return s.runIterations([&](const std::shared_ptr<const session::MapValidityChecker>& checker,
+                               const VecX& root) -> std::optional<Finished> {
+      ViewChoice choice = planner->choose(s.map().grid(), root, s.rng(), s.cancel(), checker);
       switch (choice.status) {
         case ViewStatus::kInvalidStart:
-          return finish(step == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
-                        "the current configuration is in collision with the map");
-        case ViewStatus::kCanceled: return finish(StopReason::kCanceled);
-        case ViewStatus::kNotInformative: return finish(StopReason::kNoInformativeConfiguration);
+          return s.finish(s.step() == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
+                          "the current configuration is in collision with the map");
+        case ViewStatus::kCanceled: return s.finish(StopReason::kCanceled);
+        case ViewStatus::kNotInformative: return s.finish(StopReason::kNoInformativeConfiguration);
         case ViewStatus::kChosen: break;
       }
       PlanChosen plan;
-      plan.step = step;
       plan.path = std::move(choice.path);
       plan.predicted_gain = choice.predicted_gain;
       plan.predicted_cost = choice.predicted_cost;
       plan.utility = choice.utility;
       plan.tree_size = choice.tree_size;
-      emit(plan);
-      const std::optional<StopReason> stop = executeAndSense(plan.path, plan.predicted_gain);
-      ++completed_steps;
-      if (stop) return finish(*stop);
-    }
-    return finish(StopReason::kMaxIterations);
+      if (const std::optional<StopReason> stop = s.execute(std::move(plan))) return s.finish(*stop);
+      return std::nullopt;
+    });
   }
 };
 
-Explorer::Explorer(ExplorationSetup setup) {
+Explorer::Explorer(session::RunSetup setup) {
   TAUEX_CHECK(setup.robot != nullptr && setup.scene != nullptr, ErrorCode::kInvalidArgument,
               "setup", "robot and scene are required");
   TAUEX_CHECK(setup.request.kind == "exploration", ErrorCode::kInvalidScenario, "kind",
@@ -75,14 +65,12 @@ Explorer::Explorer(ExplorationSetup setup) {
 Explorer::~Explorer() = default;
 
 Finished Explorer::run(EventSink& sink, const CancelToken* cancel) {
-  impl_->sink = &sink;
-  impl_->cancel = cancel;
-  if (impl_->algorithm.baseline != nullptr) return impl_->algorithm.baseline(*impl_);
+  impl_->s.bind(sink, cancel);
   return impl_->run();
 }
 
 const map::OccupancyMap& Explorer::map() const {
-  return impl_->map;
+  return impl_->s.map();
 }
 
 }  // namespace tauex::exploration

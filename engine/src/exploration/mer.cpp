@@ -43,16 +43,16 @@ std::vector<float> cellEntropies(const map::OccupancyMap& m) {
 // from the sensor at q: stopped by the robot's own links, at max range and after the first
 // occupied cell (which is observed).
 template <typename F>
-void forEachViewedCell(const RunSession& s, const VecX& q, F&& f) {
-  const auto& model = *s.setup.robot;
-  const auto& grid = s.map.grid();
+void forEachViewedCell(const session::RunSession& s, const VecX& q, F&& f) {
+  const auto& model = s.robot();
+  const auto& grid = s.map().grid();
   thread_local std::vector<robot::WorldCapsule> capsules, occluders;
-  robot::worldCapsules(model, s.setup.scene->X_WB, q, capsules);
-  const Pose X_WS = s.sensor.sensorPose(q);
+  robot::worldCapsules(model, s.setup().scene->X_WB, q, capsules);
+  const Pose X_WS = s.sensor().sensorPose(q);
   const Vec3 o = X_WS.translation();
   sensor::occludingCapsules(capsules, o, occluders);
   const double max_range = model.sensor().max_range;
-  for (const Vec3& dir_S : s.predictor.pattern().directions) {
+  for (const Vec3& dir_S : s.predictor().pattern().directions) {
     const Vec3 d = X_WS.linear() * dir_S;
     double z_end = max_range;
     for (const auto& c : occluders) {
@@ -67,22 +67,23 @@ void forEachViewedCell(const RunSession& s, const VecX& q, F&& f) {
 
 // ER [bit·m³] of the sensor at q: Σ over the prediction pattern's sectors of the cells' entropy
 // times the sector volume inside each cell.
-double expectedEntropyReduction(const RunSession& s, const std::vector<float>& w, const VecX& q) {
+double expectedEntropyReduction(const session::RunSession& s, const std::vector<float>& w,
+                                const VecX& q) {
   double sum = 0.0;
   forEachViewedCell(s, q, [&](int li, double z_in, double z_out) {
     sum += static_cast<double>(w[static_cast<std::size_t>(li)]) *
            (z_out * z_out * z_out - z_in * z_in * z_in);
   });
-  return s.predictor.pattern().pixel_area * sum / 3.0;
+  return s.predictor().pattern().pixel_area * sum / 3.0;
 }
 
 // ER [bit] of the sensor at q for the configuration-space entropy: the cells its view crosses,
 // each once.
-double cspaceEntropyReduction(const RunSession& s, const CSpaceEntropy& h, const VecX& q) {
+double cspaceEntropyReduction(const session::RunSession& s, const CSpaceEntropy& h, const VecX& q) {
   thread_local std::vector<int> cells;
   thread_local std::vector<std::uint32_t> stamp;
   thread_local std::uint32_t mark = 0;
-  const auto n = static_cast<std::size_t>(s.map.grid().numCells());
+  const auto n = static_cast<std::size_t>(s.map().grid().numCells());
   if (stamp.size() != n) {
     stamp.assign(n, 0);
     mark = 0;
@@ -108,24 +109,24 @@ struct Roadmap {
 
 // The ER of each candidate configuration in the current map, in order; `checker` is the
 // iteration's (self-filtered where the robot stands).
-using ErScores = std::function<std::vector<double>(const MapValidityChecker& checker,
+using ErScores = std::function<std::vector<double>(const session::MapValidityChecker& checker,
                                                    const std::vector<VecX>& candidates)>;
 
 // The roadmap loop both variants share (see the file comment): the run stops when no reachable
 // milestone's ER exceeds min_entropy.
-Finished runRoadmapExploration(RunSession& s, double min_entropy, const ErScores& scores) {
+Finished runRoadmapExploration(session::RunSession& s, double min_entropy, const ErScores& scores) {
   const ParamSet& p = s.p();
   const auto per_iteration = static_cast<std::size_t>(p.getInt("samples_per_iteration"));
   const auto max_nodes = static_cast<std::size_t>(p.getInt("max_nodes"));
   const auto neighbors = static_cast<std::size_t>(p.getInt("neighbors"));
-  const auto& model = *s.setup.robot;
+  const auto& model = s.robot();
 
   Roadmap rm;
   planning::NearestNeighbors nn(model.dof());
   std::vector<std::pair<std::size_t, double>> near;
 
-  const baseline::Iteration iteration =
-      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+  const session::RunSession::Iteration iteration =
+      [&](const std::shared_ptr<const session::MapValidityChecker>& checker,
           const VecX& q0) -> std::optional<Finished> {
     // Milestones that the map now blocks leave the roadmap.
     for (std::size_t i = 0; i < rm.q.size(); ++i) {
@@ -209,52 +210,54 @@ Finished runRoadmapExploration(RunSession& s, double min_entropy, const ErScores
       }
     }
     if (path.empty()) return s.finish(StopReason::kNoInformativeConfiguration);
-    const double gain = s.predictor.predict(s.map.grid(), path.back());
+    const double gain = s.predictor().predict(s.map().grid(), path.back());
     const std::optional<StopReason> stop =
         baseline::move(s, path, gain, baseline::pathLength(path), best_er, static_cast<int>(n));
     if (stop) return s.finish(*stop);
     return std::nullopt;
   };
-  return baseline::runIterations(s, iteration);
+  return s.runIterations(iteration);
 }
 
 }  // namespace
 
-Finished runMaxEntropyReduction(RunSession& s) {
-  return runRoadmapExploration(s, s.p().getDouble("min_entropy"),
-                               [&](const MapValidityChecker&, const std::vector<VecX>& qs) {
-                                 const std::vector<float> w = cellEntropies(s.map);
-                                 std::vector<double> er(qs.size(), 0.0);
-                                 s.parallelFor(qs.size(), [&](std::size_t i) {
-                                   er[i] = expectedEntropyReduction(s, w, qs[i]);
-                                 });
-                                 return er;
-                               });
+Finished runMaxEntropyReduction(session::RunSession& s) {
+  return runRoadmapExploration(
+      s, s.p().getDouble("min_entropy"),
+      [&](const session::MapValidityChecker&, const std::vector<VecX>& qs) {
+        const std::vector<float> w = cellEntropies(s.map());
+        std::vector<double> er(qs.size(), 0.0);
+        s.parallelFor(qs.size(), [&](std::size_t i) {
+          er[i] = expectedEntropyReduction(s, w, qs[i]);
+        });
+        return er;
+      });
 }
 
-Finished runCSpaceEntropyReduction(RunSession& s) {
+Finished runCSpaceEntropyReduction(session::RunSession& s) {
   const ParamSet& p = s.p();
-  const auto& model = *s.setup.robot;
+  const auto& model = s.robot();
   std::vector<VecX> samples;
   const auto n = static_cast<std::size_t>(p.getInt("entropy_samples"));
   VecX x(model.dof());
   for (std::size_t k = 0; k < n; ++k) {
     for (Eigen::Index j = 0; j < x.size(); ++j) {
-      x[j] = s.rng.uniform(model.lowerLimits()[j], model.upperLimits()[j]);
+      x[j] = s.rng().uniform(model.lowerLimits()[j], model.upperLimits()[j]);
     }
     samples.push_back(x);
   }
-  CSpaceEntropy h(s.setup.robot, s.setup.scene->X_WB, s.map.grid(), std::move(samples),
+  CSpaceEntropy h(s.setup().robot, s.setup().scene->X_WB, s.map().grid(), std::move(samples),
                   p.getDouble("occupancy_prior"));
-  return runRoadmapExploration(s, p.getDouble("min_entropy_reduction"),
-                               [&](const MapValidityChecker& checker, const std::vector<VecX>& qs) {
-                                 h.update(s.map.grid(), &checker);
-                                 std::vector<double> er(qs.size(), 0.0);
-                                 s.parallelFor(qs.size(), [&](std::size_t i) {
-                                   er[i] = cspaceEntropyReduction(s, h, qs[i]);
-                                 });
-                                 return er;
-                               });
+  return runRoadmapExploration(
+      s, p.getDouble("min_entropy_reduction"),
+      [&](const session::MapValidityChecker& checker, const std::vector<VecX>& qs) {
+        h.update(s.map().grid(), &checker);
+        std::vector<double> er(qs.size(), 0.0);
+        s.parallelFor(qs.size(), [&](std::size_t i) {
+          er[i] = cspaceEntropyReduction(s, h, qs[i]);
+        });
+        return er;
+      });
 }
 
 }  // namespace tauex::exploration

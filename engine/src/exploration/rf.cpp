@@ -6,7 +6,7 @@
 
 namespace tauex::exploration {
 
-Finished runRatingFunctions(RunSession& s) {
+Finished runRatingFunctions(session::RunSession& s) {
   const ParamSet& p = s.p();
   const double w_gain = p.getDouble("w_gain");
   const double w_dist = p.getDouble("w_dist");
@@ -16,10 +16,10 @@ Finished runRatingFunctions(RunSession& s) {
   const int climb_steps = static_cast<int>(p.getInt("climb_steps"));
   const auto samples = static_cast<std::size_t>(p.getInt("samples"));
   const double min_gain = p.getDouble("min_gain");
-  const int n = s.setup.robot->dof();
+  const int n = s.robot().dof();
 
-  const baseline::Iteration iteration =
-      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+  const session::RunSession::Iteration iteration =
+      [&](const std::shared_ptr<const session::MapValidityChecker>& checker,
           const VecX& q0) -> std::optional<Finished> {
     auto ratings = [&](const std::vector<VecX>& qs, std::vector<double>* gains) {
       std::vector<double> v = s.predictGains(qs);
@@ -102,7 +102,7 @@ Finished runRatingFunctions(RunSession& s) {
     if (!moved) return s.finish(StopReason::kNoInformativeConfiguration);
     return std::nullopt;
   };
-  return baseline::runIterations(s, iteration);
+  return s.runIterations(iteration);
 }
 
 }  // namespace tauex::exploration

@@ -79,27 +79,27 @@ struct LocalTree {
 
 }  // namespace
 
-Finished runSensorExplorationTree(RunSession& s) {
+Finished runSensorExplorationTree(session::RunSession& s) {
   const ParamSet& p = s.p();
   const double delta = p.getDouble("delta");
   const double rho = p.getDouble("rho");
   const long long k_samples = p.getInt("K");
   const double local_step = p.getDouble("local_step");
   const double min_gain = p.getDouble("min_gain");
-  const auto& model = *s.setup.robot;
+  const auto& model = s.robot();
   const double lfb_radius = rho + model.sensor().max_range;
 
   std::vector<EstNode> est;
-  est.push_back({s.q, -1, {}});
+  est.push_back({s.q(), -1, {}});
   int cur = 0;
 
-  const baseline::Iteration iteration =
-      [&](const std::shared_ptr<const MapValidityChecker>& checker,
+  const session::RunSession::Iteration iteration =
+      [&](const std::shared_ptr<const session::MapValidityChecker>& checker,
           const VecX& q0) -> std::optional<Finished> {
-    const auto& grid = s.map.grid();
-    const Vec3 s0 = s.sensor.sensorPose(q0).translation();
+    const auto& grid = s.map().grid();
+    const Vec3 s0 = s.sensor().sensorPose(q0).translation();
     auto admissible = [&](const VecX& x) {
-      const Vec3 sx = s.sensor.sensorPose(x).translation();
+      const Vec3 sx = s.sensor().sensorPose(x).translation();
       return (sx - s0).norm() <= rho && clearLine(grid, s0, sx);
     };
     // Grows a tree in the ball D around q0; `lazy`: no collision checks, admissible nodes only.
@@ -110,7 +110,7 @@ Finished runSensorExplorationTree(RunSession& s) {
       planning::NearestNeighbors nn(model.dof());
       nn.add(q0);
       for (long long i = 0; i < k_samples; ++i) {
-        const VecX x = sampleBall(s.rng, q0, delta);
+        const VecX x = sampleBall(s.rng(), q0, delta);
         if (!model.withinLimits(x)) continue;
         const auto near = static_cast<int>(nn.nearest(x));
         const VecX& from = tree.q[static_cast<std::size_t>(near)];
@@ -212,7 +212,7 @@ Finished runSensorExplorationTree(RunSession& s) {
     if (stop) return s.finish(*stop);
     return std::nullopt;
   };
-  return baseline::runIterations(s, iteration);
+  return s.runIterations(iteration);
 }
 
 }  // namespace tauex::exploration

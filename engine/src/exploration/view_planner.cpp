@@ -11,10 +11,10 @@
 #include "tauex/core/parallel.hpp"
 #include "tauex/cost/factory.hpp"
 #include "tauex/exploration/algorithms.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/planning/rrt.hpp"
 #include "tauex/robot/arm_pose.hpp"
 #include "tauex/sensor/gain_bound.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 namespace tauex::exploration {
 namespace {
@@ -187,12 +187,13 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
 
 ViewChoice ViewPlanner::choose(const map::DenseGrid& grid, const VecX& q, Rng& rng,
                                const CancelToken* cancel,
-                               std::shared_ptr<const MapValidityChecker> checker) const {
+                               std::shared_ptr<const session::MapValidityChecker> checker) const {
   using Clock = std::chrono::steady_clock;
   ViewChoice out;
   auto t0 = Clock::now();
   // Self-filtered at q: the map's view of the arm's own volume is not an obstacle.
-  if (checker == nullptr) checker = std::make_shared<MapValidityChecker>(robot_, X_WB_, grid, q);
+  if (checker == nullptr)
+    checker = std::make_shared<session::MapValidityChecker>(robot_, X_WB_, grid, q);
   const bool start_valid = checker->isValid(q);
   out.timings.checker_s = secondsSince(t0);
   if (!start_valid) {

@@ -6,32 +6,20 @@
 #include "tauex/coverage/algorithms.hpp"
 #include "tauex/coverage/cov_explorer.hpp"
 #include "tauex/exploration/algorithms.hpp"
+#include "tauex/exploration/explorer.hpp"
 
 namespace tauex::runs {
 namespace {
 
-template <class Run>
-class RunAdapter final : public ExplorationRun {
- public:
-  explicit RunAdapter(exploration::ExplorationSetup setup) : run_(std::move(setup)) {}
-  Finished run(EventSink& sink, const CancelToken* cancel) override {
-    return run_.run(sink, cancel);
-  }
-  const map::OccupancyMap& map() const override { return run_.map(); }
-
- private:
-  Run run_;
-};
-
 // The registry of exploration runs: each entry makes its run.
 struct ExplorationRunEntry {
   AlgorithmInfo info;
-  std::unique_ptr<ExplorationRun> (*make)(exploration::ExplorationSetup setup);
+  std::unique_ptr<session::ExplorationRun> (*make)(session::RunSetup setup);
 };
 
 template <class Run>
-std::unique_ptr<ExplorationRun> makeRun(exploration::ExplorationSetup setup) {
-  return std::make_unique<RunAdapter<Run>>(std::move(setup));
+std::unique_ptr<session::ExplorationRun> makeRun(session::RunSetup setup) {
+  return std::make_unique<Run>(std::move(setup));
 }
 
 const std::vector<ExplorationRunEntry>& explorationRunEntries() {
@@ -77,14 +65,14 @@ const std::vector<AlgorithmInfo>& runAlgorithms() {
   return all;
 }
 
-std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup) {
+std::unique_ptr<session::ExplorationRun> makeExplorationRun(session::RunSetup setup) {
   return findEntry(explorationRunEntries(), explorationRunAlgorithms(), setup.request.algorithm,
                    "exploration")
       .make(std::move(setup));
 }
 
-RunOutcome execute(const exploration::ExplorationSetup& setup, EventSink& sink,
-                   const CancelToken* cancel, const std::string& map_dir) {
+RunOutcome execute(const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel,
+                   const std::string& map_dir) {
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome out;
   if (setup.request.kind == "coverage") {

@@ -92,7 +92,7 @@ int run(const std::vector<std::string>& argv) {
   TAUEX_CHECK(!ec, ErrorCode::kIoError, *out, "cannot create directory: " + ec.message());
   const bool json = args.flag("json");
 
-  exploration::ExplorationSetup setup;
+  session::RunSetup setup;
   setup.robot = catalog.robot(request.robot);
   const auto own = catalog.scene(request.scene).scene;
   setup.scene = io::placeRobot(own, *setup.robot, ErrorCode::kInvalidScenario, "robot",

@@ -246,8 +246,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
     env.scenes[name] = scene;
     env.robots[scene->robot] = catalog.robot(scene->robot);
   }
-  env.runner = [](const exploration::ExplorationSetup& setup, EventSink& sink,
-                  const CancelToken* cancel) {
+  env.runner = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
     return runs::execute(setup, sink, cancel).finished;
   };
 

@@ -57,7 +57,7 @@ nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
 }
 
 RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
-  exploration::ExplorationSetup setup;
+  session::RunSetup setup;
   setup.robot = scenario.robot;
   setup.scene = scenario.scene;
   setup.request.kind = scenario.kind;

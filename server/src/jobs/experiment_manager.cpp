@@ -67,8 +67,7 @@ ExperimentManager::ExperimentManager(Store& store, SceneLibrary& library,
       // On Slurm a worker only waits for its job array, so every active experiment has one.
       pool_(slurm_ ? std::max<std::size_t>(1, limits.max_active) : 1, std::move(cpus)) {
   if (!runner_) {
-    runner_ = [](const exploration::ExplorationSetup& setup, EventSink& sink,
-                 const CancelToken* cancel) {
+    runner_ = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
       return runs::execute(setup, sink, cancel).finished;
     };
   }
@@ -160,7 +159,7 @@ experiments::StudyEnvironment ExperimentManager::environment(
     env.robots[scene->robot] = library_.robot(scene->robot);
   }
   // A canceled study does not build the runs it will not do.
-  env.runner = [runner = runner_](const exploration::ExplorationSetup& setup, EventSink& sink,
+  env.runner = [runner = runner_](const session::RunSetup& setup, EventSink& sink,
                                   const CancelToken* cancel) {
     if (cancel != nullptr && cancel->canceled()) {
       Finished f;

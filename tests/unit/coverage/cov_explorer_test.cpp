@@ -25,8 +25,8 @@ class CovExplorerTest : public ::testing::Test {
     return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
-  exploration::ExplorationSetup setup(std::uint64_t seed = 5) const {
-    exploration::ExplorationSetup st;
+  session::RunSetup setup(std::uint64_t seed = 5) const {
+    session::RunSetup st;
     st.robot = catalog_.robot("arm6");
     st.scene = tinyScene();
     st.request.scene = st.scene->id;
@@ -81,7 +81,7 @@ TEST_F(CovExplorerTest, ExecutesTheWholeCoveragePathAndExplores) {
 }
 
 TEST_F(CovExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
-  exploration::ExplorationSetup st = setup();
+  session::RunSetup st = setup();
   st.request.params.setNumber("whole_path", 0);
   st.request.budget.energy_max = 20.0;
   CovExplorer cov(st);
@@ -98,7 +98,7 @@ TEST_F(CovExplorerTest, EnergyBudgetStopsMidPathWithinOneControlStep) {
 }
 
 TEST_F(CovExplorerTest, TimeBudgetStopsTheRun) {
-  exploration::ExplorationSetup st = setup();
+  session::RunSetup st = setup();
   st.request.params.setNumber("whole_path", 0);
   st.request.budget.time_max = 1.5;
   CovExplorer cov(st);
@@ -116,7 +116,7 @@ TEST_F(CovExplorerTest, WholePathRunsPastTheBudgets) {
   Recorder free_rec;
   const Finished unbounded = free_run.run(free_rec);
   ASSERT_EQ(unbounded.reason, StopReason::kCompleted) << unbounded.message;
-  exploration::ExplorationSetup st = setup();
+  session::RunSetup st = setup();
   st.request.budget.energy_max = 20.0;
   st.request.budget.time_max = 1.5;
   CovExplorer cov(st);
@@ -155,7 +155,7 @@ TEST_F(CovExplorerTest, FinishedCarriesTheCoverAndItsFallbacks) {
 // With K' = 1 and goal_radius 0 no RRT* reaches another configuration of the cover: every one
 // of the |A|(|A| − 1) pairs falls back to the RRT path, and so does every leg of the tour.
 TEST_F(CovExplorerTest, EveryPairFallsBackWhenRrtStarCannotReach) {
-  exploration::ExplorationSetup st = setup();
+  session::RunSetup st = setup();
   st.request.params.setNumber("K_prime", 1);
   st.request.params.setNumber("goal_radius", 0.0);
   CovExplorer cov(st);
@@ -190,7 +190,7 @@ TEST_F(CovExplorerTest, MarkedCellsRunIsEventForEventTheSortedSamplesRun) {
   // SensorCoverage::setMarkedCells off and on: the same events, on E1.
   std::vector<std::string> dumped[2];
   for (const bool marked : {false, true}) {
-    exploration::ExplorationSetup st = setup(3);
+    session::RunSetup st = setup(3);
     st.scene = catalog_.scene("E1").scene;
     st.request.scene = "E1";
     st.request.params.setNumber("K", 60);
@@ -219,7 +219,7 @@ TEST_F(CovExplorerTest, CanceledBeforePlanning) {
 TEST_F(CovExplorerTest, ASmallTreeCoversAllItSeesOfTheExplorableRegion) {
   // Four RRT nodes see far less than 40 sampled configurations: Algorithm 2 alone would fail
   // (coverage_target 1 of the explorable cells); COV covers what its tree sees.
-  exploration::ExplorationSetup st = setup();
+  session::RunSetup st = setup();
   st.request.params.setNumber("K", 3);
   st.request.params.setNumber("coverage_target", 1.0);
   CovExplorer cov(st);
@@ -247,9 +247,14 @@ TEST_F(CovExplorerTest, RegisteredWithTheExplorationAlgorithms) {
   for (const auto& a : exploration::explorationAlgorithms()) {
     EXPECT_EQ(findAlgorithm(all, a.name, "exploration").name, a.name);
   }
-  exploration::ExplorationSetup st = setup();
-  st.request.algorithm = "exp_tau_rrt_star";
-  TAUEX_EXPECT_ERROR(CovExplorer{st}, ErrorCode::kUnknownAlgorithm, "algorithm");
+  // The registry picks the run by name; no run compares names itself.
+  session::RunSetup st = setup();
+  EXPECT_NE(dynamic_cast<CovExplorer*>(runs::makeExplorationRun(st).get()), nullptr);
+  const session::RunSetup other =
+      testing::explorationSetup(catalog_, st.scene, "exp_tau_rrt_star", 1);
+  EXPECT_EQ(dynamic_cast<CovExplorer*>(runs::makeExplorationRun(other).get()), nullptr);
+  st.request.algorithm = "no_such_algorithm";
+  TAUEX_EXPECT_ERROR(runs::makeExplorationRun(st), ErrorCode::kUnknownAlgorithm, "algorithm");
   st.request.algorithm = "cov";
   st.request.kind = "coverage";
   TAUEX_EXPECT_ERROR(CovExplorer{st}, ErrorCode::kInvalidScenario, "kind");

@@ -661,8 +661,7 @@ TEST_F(ExplorationStudyTest, ResumingAfterAnInterruptionGivesTheSameResults) {
 TEST_F(ExplorationStudyTest, CovRunsItsWholePathAndReportsItsCover) {
   StudyEnvironment env = *env_;
   env.algorithms = runs::explorationRunAlgorithms();
-  env.runner = [](const exploration::ExplorationSetup& setup, EventSink& sink,
-                  const CancelToken* cancel) {
+  env.runner = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
     return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
   ExplorationStudyDefinition d;

@@ -8,11 +8,11 @@
 
 #include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/explorer.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
 #include "tauex/robot/collision_geometry.hpp"
 #include "tauex/sensor/range_sensor.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -34,7 +34,7 @@ bool meetsUnknown(const map::DenseGrid& grid, const robot::WorldCapsule& c) {
            x <= std::min(grid.size(0) - 1, static_cast<int>(std::floor(hi.x()))); ++x) {
         if (grid.state(x, y, z) != VoxelState::kUnknown) continue;
         const Vec3 cmin = grid.origin() + res * Vec3(x, y, z);
-        if (segmentBoxDistanceSquared(c.p0, c.p1, cmin, cmin + Vec3::Constant(res)) <=
+        if (session::segmentBoxDistanceSquared(c.p0, c.p1, cmin, cmin + Vec3::Constant(res)) <=
             c.radius * c.radius) {
           return true;
         }
@@ -54,8 +54,8 @@ class BaselineTest : public ::testing::TestWithParam<std::string> {
   }
 
   // Small sample counts so that each run ends in seconds.
-  ExplorationSetup setup(const std::string& algorithm) const {
-    ExplorationSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 5);
+  session::RunSetup setup(const std::string& algorithm) const {
+    session::RunSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 5);
     st.request.params.setNumber("max_iterations", 60);
     st.request.params.setNumber("min_gain", 0.02);
     st.request.params.setNumber("plan_iterations", 600);
@@ -124,7 +124,7 @@ TEST(ExplorationAlgorithms, EachEntryRunsOneWay) {
 // at the end (capsules shrunk by 2 cm: the cubic spline the controller tracks passes through the
 // path's vertices but bulges off its straight segments).
 TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
-  const ExplorationSetup st = setup(GetParam());
+  const session::RunSetup st = setup(GetParam());
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
@@ -148,7 +148,7 @@ TEST_P(BaselineTest, TinySceneExploresToCompletionThroughKnownFreeSpaceOnly) {
     const auto* plan = std::get_if<PlanChosen>(&e);
     if (plan == nullptr) continue;
     ++plans;
-    const MapValidityChecker checker(st.robot, st.scene->X_WB, replay.grid());
+    const session::MapValidityChecker checker(st.robot, st.scene->X_WB, replay.grid());
     ASSERT_GE(plan->path.size(), 2U);
     for (std::size_t k = 1; k < plan->path.size(); ++k) {
       EXPECT_TRUE(checker.isMotionValid(plan->path[k - 1], plan->path[k]))
@@ -184,11 +184,11 @@ TEST_P(BaselineTest, TimeBudgetStopsTheRun) {
 }
 
 TEST_P(BaselineTest, SameSeedSameRunWithAnyThreadCount) {
-  ExplorationSetup a = setup(GetParam());
+  session::RunSetup a = setup(GetParam());
   a.request.params.setNumber("max_iterations", 4);
   const Recorder ra = testing::expectSameRunWithThreads(a, 3);
   // Another seed is another run.
-  ExplorationSetup c = a;
+  session::RunSetup c = a;
   c.request.seed = 6;
   Recorder rc;
   Explorer(c).run(rc);
@@ -198,7 +198,7 @@ TEST_P(BaselineTest, SameSeedSameRunWithAnyThreadCount) {
 // The controller can leave a joint a hair past a limit its path touched (EXP-d-RRT*, E3, seed
 // 10 of the study: 2.4e-7 rad): the root is then the configuration projected onto the limits.
 TEST_P(BaselineTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
-  ExplorationSetup st = setup(GetParam());
+  session::RunSetup st = setup(GetParam());
   st.request.params.setNumber("max_iterations", 1);
   geometry::Scene s = *st.scene;
   const VecX& lower = st.robot->lowerLimits();
@@ -216,7 +216,7 @@ TEST_P(BaselineTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
 }
 
 TEST_P(BaselineTest, StartOutsideTheSafeRegionIsNoValidStart) {
-  ExplorationSetup st = setup(GetParam());
+  session::RunSetup st = setup(GetParam());
   geometry::Scene s = *st.scene;
   s.safe_region.radius = 0.1;
   st.scene = std::make_shared<const geometry::Scene>(s);
@@ -237,8 +237,8 @@ TEST_P(BaselineTest, CancelStopsTheRun) {
 // roadmap leads, explores, and its utility (the expected entropy reduction of the chosen
 // milestone [bit]) is positive and at most the C-space entropy of its samples (each ≤ 1 bit).
 // mer_cspace in a scene of the catalog, seed 1, for three iterations with a small roadmap.
-ExplorationSetup smallMerCSpace(const io::Catalog& catalog, const std::string& scene) {
-  ExplorationSetup st = testing::explorationSetup(
+session::RunSetup smallMerCSpace(const io::Catalog& catalog, const std::string& scene) {
+  session::RunSetup st = testing::explorationSetup(
       catalog, std::make_shared<const geometry::Scene>(*catalog.scene(scene).scene), "mer_cspace",
       1);
   st.request.params.setNumber("max_iterations", 3);
@@ -251,7 +251,7 @@ ExplorationSetup smallMerCSpace(const io::Catalog& catalog, const std::string& s
 
 TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
   const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
-  const ExplorationSetup st = smallMerCSpace(catalog, "E1");
+  const session::RunSetup st = smallMerCSpace(catalog, "E1");
   Explorer explorer(st);
   Recorder rec;
   const Finished fin = explorer.run(rec);
@@ -272,7 +272,7 @@ TEST(MerCSpace, ExploresE1UnderASmallIterationLimit) {
 // samples: MER keeps exploring instead of finding no informative milestone after one step.
 TEST(MerCSpace, TheRobotsOwnCellsBlockNoSampleOnAPedestal) {
   const io::Catalog catalog = io::Catalog::load(testing::scenesDir());
-  ExplorationSetup st = smallMerCSpace(catalog, "ur5e_E1");
+  session::RunSetup st = smallMerCSpace(catalog, "ur5e_E1");
   st.robot = catalog.robot("ur5e");
   st.request.params.setNumber("sense_step", 0.2);  // the study's protocol
   Explorer explorer(st);

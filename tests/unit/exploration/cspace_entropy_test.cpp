@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/robot/collision_geometry.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -92,7 +92,7 @@ TEST_F(CSpaceEntropyTest, BodyCellsAreTheCellsTheCapsulesMeet) {
     const Vec3 lo = grid_.origin() + grid_.resolution() * Vec3(c.x, c.y, c.z);
     const Vec3 hi = lo + Vec3::Constant(grid_.resolution());
     for (const auto& cap : caps) {
-      if (segmentBoxDistanceSquared(cap.p0, cap.p1, lo, hi) <= cap.radius * cap.radius) {
+      if (session::segmentBoxDistanceSquared(cap.p0, cap.p1, lo, hi) <= cap.radius * cap.radius) {
         return true;
       }
     }
@@ -108,9 +108,9 @@ TEST_F(CSpaceEntropyTest, BodyCellsAreTheCellsTheCapsulesMeet) {
 
   // The same rule as the map's validity checker: one of those cells unknown blocks q.
   map::DenseGrid g = grid_;
-  EXPECT_TRUE(MapValidityChecker(robot_, X_WB_, g).isValid(e.sample(0)));
+  EXPECT_TRUE(session::MapValidityChecker(robot_, X_WB_, g).isValid(e.sample(0)));
   g.set(cells[cells.size() / 2], VoxelState::kUnknown);
-  EXPECT_FALSE(MapValidityChecker(robot_, X_WB_, g).isValid(e.sample(0)));
+  EXPECT_FALSE(session::MapValidityChecker(robot_, X_WB_, g).isValid(e.sample(0)));
 }
 
 TEST_F(CSpaceEntropyTest, EntropyAndExpectedReductionOfASmallCaseByHand) {
@@ -180,7 +180,7 @@ TEST_F(CSpaceEntropyTest, CellsTheBodyCoversWhereItStandsAreNoObstacle) {
   EXPECT_EQ(h.unknownCells(1), -1);
   EXPECT_EQ(h.entropy(), 0.0);
   // With the checker of the robot standing hanging down, that cell is free, as for the planner.
-  const MapValidityChecker standing(robot_, X_WB_, grid_, samples()[0]);
+  const session::MapValidityChecker standing(robot_, X_WB_, grid_, samples()[0]);
   ASSERT_GT(standing.selfFilteredCells(), 0);
   h.update(grid_, &standing);
   EXPECT_EQ(h.unknownCells(0), 0);
@@ -188,7 +188,7 @@ TEST_F(CSpaceEntropyTest, CellsTheBodyCoversWhereItStandsAreNoObstacle) {
   EXPECT_DOUBLE_EQ(h.entropy(), 1.0);  // the forward arm free with probability 1/2
   EXPECT_DOUBLE_EQ(h.expectedReduction({*forward_only}), 1.0);
   // A checker without self-filtering blocks it again.
-  const MapValidityChecker plain(robot_, X_WB_, grid_);
+  const session::MapValidityChecker plain(robot_, X_WB_, grid_);
   h.update(grid_, &plain);
   EXPECT_EQ(h.unknownCells(0), -1);
   EXPECT_EQ(h.entropy(), 0.0);

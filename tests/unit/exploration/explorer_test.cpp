@@ -7,11 +7,11 @@
 
 #include "tauex/cost/energy.hpp"
 #include "tauex/exploration/algorithms.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
-#include "tauex/exploration/run_session.hpp"
 #include "tauex/exploration/view_planner.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
+#include "tauex/session/map_validity_checker.hpp"
+#include "tauex/session/run_session.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -31,9 +31,9 @@ class ExplorerTest : public ::testing::Test {
     return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
-  ExplorationSetup setup(std::shared_ptr<const geometry::Scene> scene,
-                         const std::string& algorithm = "exp_tau_rrt_star") const {
-    ExplorationSetup st = testing::explorationSetup(catalog_, std::move(scene), algorithm, 3);
+  session::RunSetup setup(std::shared_ptr<const geometry::Scene> scene,
+                          const std::string& algorithm = "exp_tau_rrt_star") const {
+    session::RunSetup st = testing::explorationSetup(catalog_, std::move(scene), algorithm, 3);
     st.request.params.setNumber("K", 150);
     st.request.params.setNumber("max_iterations", 60);
     st.request.params.setNumber("min_gain", 0.02);
@@ -83,14 +83,14 @@ TEST_F(ExplorerTest, TimeBudgetStopsTheRun) {
 }
 
 TEST_F(ExplorerTest, SameSeedSameRunWithAnyThreadCount) {
-  ExplorationSetup a = setup(tinyScene());
+  session::RunSetup a = setup(tinyScene());
   a.request.params.setNumber("max_iterations", 4);
   testing::expectSameRunWithThreads(a, 2);
 }
 
 TEST_F(ExplorerTest, VariantsRun) {
   for (const char* name : {"exp_tau_rrt", "exp_d_rrt_star", "exp_tau_rrt_star_v"}) {
-    ExplorationSetup st = setup(tinyScene(), name);
+    session::RunSetup st = setup(tinyScene(), name);
     st.request.params.setNumber("max_iterations", 3);
     Recorder rec;
     const Finished fin = Explorer(st).run(rec);
@@ -102,13 +102,13 @@ TEST_F(ExplorerTest, VariantsRun) {
 }
 
 // The straddling cell: after a scan, an occupied cell overlaps the arm where it stands. The
-// checker of Algorithm 5 (ViewPlanner) and of the baselines (RunSession::checker) self-filters
-// it, so the current configuration stays a valid root.
+// checker of Algorithm 5 (ViewPlanner) and of the baselines (session::RunSession::checker)
+// self-filters it, so the current configuration stays a valid root.
 TEST_F(ExplorerTest, AnOccupiedCellUnderTheArmLeavesTheRootValid) {
-  ExplorationSetup st = setup(tinyScene());
-  RunSession session(st);
+  session::RunSetup st = setup(tinyScene());
+  session::RunSession run(st);
   std::vector<robot::WorldCapsule> caps;
-  robot::worldCapsules(*st.robot, st.scene->X_WB, session.q, caps);
+  robot::worldCapsules(*st.robot, st.scene->X_WB, run.q(), caps);
   const robot::WorldCapsule& hand = caps.back();
   const Vec3 under_arm = 0.5 * (hand.p0 + hand.p1) + Vec3(0, 0, 0.99 * hand.radius);
   map::Scan scan;
@@ -116,21 +116,22 @@ TEST_F(ExplorerTest, AnOccupiedCellUnderTheArmLeavesTheRootValid) {
   scan.endpoints = {under_arm};
   scan.outcomes = {map::RayOutcome::kHit};
   // The safe region's cells start clamped free: a few hits turn them occupied.
-  for (int i = 0; i < 5; ++i) session.map.integrateScan(scan);
-  ASSERT_EQ(session.map.grid().stateAt(under_arm), VoxelState::kOccupied);
-  ASSERT_FALSE(MapValidityChecker(st.robot, st.scene->X_WB, session.map.grid()).isValid(session.q));
+  for (int i = 0; i < 5; ++i) run.integrate(scan);
+  ASSERT_EQ(run.map().grid().stateAt(under_arm), VoxelState::kOccupied);
+  ASSERT_FALSE(
+      session::MapValidityChecker(st.robot, st.scene->X_WB, run.map().grid()).isValid(run.q()));
 
-  EXPECT_TRUE(session.checker()->isValid(session.q));
+  EXPECT_TRUE(run.checker()->isValid(run.q()));
   const ViewPlanner planner(st.robot, st.scene->X_WB, st.request.algorithm, st.request.params, 1);
   Rng rng(1);
-  EXPECT_NE(planner.choose(session.map.grid(), session.q, rng).status, ViewStatus::kInvalidStart);
+  EXPECT_NE(planner.choose(run.map().grid(), run.q(), rng).status, ViewStatus::kInvalidStart);
 }
 
 // The study's failed run (EXP-d-RRT*, E3, seed 10, the study's parameters: the algorithm's
 // defaults) stopped at step 24 with "the current configuration is in collision with the map";
 // replayed to 10 energy units it goes on.
 TEST_F(ExplorerTest, TheStraddlingCellRunOfTheStudyContinues) {
-  ExplorationSetup st =
+  session::RunSetup st =
       testing::explorationSetup(catalog_, catalog_.scene("E3").scene, "exp_d_rrt_star", 10);
   st.request.budget.energy_max = 10 * 320.0;
   Recorder rec;
@@ -142,17 +143,17 @@ TEST_F(ExplorerTest, TheStraddlingCellRunOfTheStudyContinues) {
 // The torque admissibility of each stretch of motion is the largest |τ_i| / limit_i of the
 // torques the executed trajectory needed (the simulation that computes the energy).
 TEST_F(ExplorerTest, EachMotionRecordsItsTorqueRatio) {
-  ExplorationSetup st = setup(tinyScene());
+  session::RunSetup st = setup(tinyScene());
   st.request.params.setNumber("sense_step", 0.2);  // several stretches on the path
-  RunSession session(st);
+  session::RunSession run(st);
   Recorder rec;
-  session.sink = &rec;
-  VecX b = session.q;
+  run.bind(rec, nullptr);
+  VecX b = run.q();
   b[1] -= 0.5;
   b[2] += 0.4;
-  const std::vector<VecX> path = {session.q, b};
-  EXPECT_EQ(session.executeAndSense(path, 0.0), std::nullopt);
-  const Finished fin = session.finish(StopReason::kCompleted);
+  const std::vector<VecX> path = {run.q(), b};
+  EXPECT_EQ(run.executeAndSense(path, 0.0), std::nullopt);
+  const Finished fin = run.finish(StopReason::kCompleted);
 
   cost::ExecutionOptions o;
   o.speed = st.request.params.getDouble("speed");
@@ -184,7 +185,7 @@ TEST_F(ExplorerTest, EachMotionRecordsItsTorqueRatio) {
 // A whole run: the summary's max_torque_ratio is the max over the trace, scans are counted,
 // and the same seed gives the same values.
 TEST_F(ExplorerTest, TheRunSummaryHoldsTheMaxTorqueRatioAndTheScans) {
-  ExplorationSetup st = setup(tinyScene());
+  session::RunSetup st = setup(tinyScene());
   st.request.params.setNumber("max_iterations", 4);
   auto run = [&] {
     Recorder rec;
@@ -212,7 +213,7 @@ TEST_F(ExplorerTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
   const int last = robot->dof() - 1;
   s.start.assign(robot->home().data(), robot->home().data() + robot->dof());
   s.start.back() = lower[last] - 2.4e-7;
-  ExplorationSetup st = setup(std::make_shared<const geometry::Scene>(s));
+  session::RunSetup st = setup(std::make_shared<const geometry::Scene>(s));
   st.request.params.setNumber("max_iterations", 1);
   Recorder rec;
   const Finished fin = Explorer(st).run(rec);
@@ -226,7 +227,7 @@ TEST_F(ExplorerTest, AStartAHairPastAJointLimitIsProjectedOntoTheLimits) {
 TEST_F(ExplorerTest, StartOutsideTheSafeRegionIsNoValidStart) {
   geometry::Scene s = *tinyScene();
   s.safe_region.radius = 0.1;  // the folded arm does not fit: it touches unknown space
-  ExplorationSetup st = setup(std::make_shared<const geometry::Scene>(s));
+  session::RunSetup st = setup(std::make_shared<const geometry::Scene>(s));
   Recorder rec;
   EXPECT_EQ(Explorer(st).run(rec).reason, StopReason::kNoValidStart);
 }

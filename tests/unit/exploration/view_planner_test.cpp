@@ -33,8 +33,8 @@ class ViewPlannerTest : public ::testing::Test {
     return std::make_shared<const geometry::Scene>(testing::tinyRoomScene(catalog_));
   }
 
-  ExplorationSetup setup(int threads, const std::string& algorithm = "exp_tau_rrt_star") const {
-    ExplorationSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 11);
+  session::RunSetup setup(int threads, const std::string& algorithm = "exp_tau_rrt_star") const {
+    session::RunSetup st = testing::explorationSetup(catalog_, tinyScene(), algorithm, 11);
     st.request.params.setNumber("K", 200);
     st.request.params.setNumber("max_iterations", 3);
     st.request.params.setNumber("min_gain", 0.02);
@@ -53,7 +53,7 @@ class ViewPlannerTest : public ::testing::Test {
 };
 
 TEST_F(ViewPlannerTest, GainsAndChoiceDoNotDependOnTheThreadCount) {
-  ExplorationSetup st = setup(1);
+  session::RunSetup st = setup(1);
   st.request.params.setNumber("K", 1000);
   const map::OccupancyMap m = firstScanMap(*st.scene, st.request.params);
   std::vector<ViewChoice> choices;
@@ -82,7 +82,7 @@ TEST_F(ViewPlannerTest, GainsAndChoiceDoNotDependOnTheThreadCount) {
 TEST_F(ViewPlannerTest, ChoiceIsTheNodeOfLargestUtility) {
   // Cross-check choose() against the utility recomputed from its parts: every node's gain from
   // predictGains on a tree grown the same way, and U = v^α c^(α−1) of the chosen path.
-  const ExplorationSetup st = setup(2);
+  const session::RunSetup st = setup(2);
   const map::OccupancyMap m = firstScanMap(*st.scene, st.request.params);
   const ViewPlanner planner(robot_, st.scene->X_WB, st.request.algorithm, st.request.params, 2);
   Rng rng(5);
@@ -105,7 +105,7 @@ TEST_F(ViewPlannerTest, ChoiceIsTheNodeOfLargestUtility) {
 }
 
 TEST_F(ViewPlannerTest, FirstPlanOfARunIsTheViewPlannersChoice) {
-  ExplorationSetup st = setup(2);
+  session::RunSetup st = setup(2);
   st.request.params.setNumber("max_iterations", 1);
   Recorder rec;
   Explorer(st).run(rec);
@@ -190,8 +190,8 @@ TEST_F(ViewPlannerTest, PrunedRunsAreEventForEventEqualOnTheThreeScenes) {
   for (const std::string scene_id : {"E1", "E2", "E3"}) {
     std::vector<std::string> reference;
     for (const bool prune : {false, true}) {
-      ExplorationSetup st = testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene,
-                                                      "exp_tau_rrt_star", 2);
+      session::RunSetup st = testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene,
+                                                       "exp_tau_rrt_star", 2);
       st.request.params.setNumber("K", 300);
       st.request.params.setNumber("max_iterations", 5);
       st.request.params.setNumber("prune_gain", prune ? 1 : 0);
@@ -220,7 +220,7 @@ TEST_F(ViewPlannerTest, CertifiedMotionRunsAreEventForEventEqualOnTheThreeScenes
     for (const std::string scene_id : {"E1", "E2", "E3"}) {
       std::vector<std::string> reference;
       for (const bool certify : {false, true}) {
-        ExplorationSetup st =
+        session::RunSetup st =
             testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene, algorithm, 2);
         st.request.params.setNumber(algorithm == "set" ? "plan_iterations" : "K", 300);
         st.request.params.setNumber("max_iterations", algorithm == "set" ? 3 : 5);

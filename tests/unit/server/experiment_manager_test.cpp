@@ -103,7 +103,7 @@ TEST_F(ExperimentManagerTest, ACanceledQueuedExperimentNeverRuns) {
   // The worker is busy with a first experiment whose runs wait for a gate.
   std::atomic<bool> open{false};
   std::atomic<int> runs{0};
-  experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
+  experiments::StudyRunner runner = [&](const session::RunSetup& setup, EventSink& sink,
                                         const CancelToken* cancel) {
     while (!open && !(cancel && cancel->canceled())) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -141,7 +141,7 @@ std::string problemCode(const std::function<void()>& f) {
 TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
   // The worker runs a first experiment whose runs wait for a gate; a second one is queued.
   std::atomic<bool> open{false};
-  experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
+  experiments::StudyRunner runner = [&](const session::RunSetup& setup, EventSink& sink,
                                         const CancelToken* cancel) {
     while (!open) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     return runs::makeExplorationRun(setup)->run(sink, cancel);
@@ -192,7 +192,7 @@ TEST_F(ExperimentManagerTest, TooManyActiveExperimentsGet429) {
   ExperimentLimits limits;
   limits.max_active = 1;
   std::atomic<bool> open{false};
-  experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup, EventSink& sink,
+  experiments::StudyRunner runner = [&](const session::RunSetup& setup, EventSink& sink,
                                         const CancelToken* cancel) {
     while (!open) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     return runs::makeExplorationRun(setup)->run(sink, cancel);
@@ -224,8 +224,8 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
   std::string id;
   {
     std::atomic<int> started{0};
-    experiments::StudyRunner runner = [&](const exploration::ExplorationSetup& setup,
-                                          EventSink& sink, const CancelToken* cancel) {
+    experiments::StudyRunner runner = [&](const session::RunSetup& setup, EventSink& sink,
+                                          const CancelToken* cancel) {
       // The third run is in flight when the server stops.
       if (++started == 3) {
         while (!cancel->canceled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -247,8 +247,8 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
   }
   // The next start resumes it: two runs left.
   std::atomic<int> ran{0};
-  experiments::StudyRunner counting = [&](const exploration::ExplorationSetup& setup,
-                                          EventSink& sink, const CancelToken* cancel) {
+  experiments::StudyRunner counting = [&](const session::RunSetup& setup, EventSink& sink,
+                                          const CancelToken* cancel) {
     ++ran;
     return runs::makeExplorationRun(setup)->run(sink, cancel);
   };

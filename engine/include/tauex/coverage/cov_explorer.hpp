@@ -7,8 +7,8 @@
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/coverage/coverage_planner.hpp"
-#include "tauex/exploration/explorer.hpp"
 #include "tauex/map/occupancy_map.hpp"
+#include "tauex/session/run_setup.hpp"
 
 namespace tauex::coverage {
 
@@ -35,19 +35,17 @@ namespace tauex::coverage {
 /// "energy_budget" / "time_budget" mid-path, "canceled", "failed" when Algorithm 2 finds no
 /// cover (message: what stayed uncovered; nothing is executed). One run per instance; not
 /// thread-safe.
-class CovExplorer {
+class CovExplorer final : public session::ExplorationRun {
  public:
   /// \throws tauex::Error (invalid_scenario) for another kind or a robot/scene mismatch,
-  ///         (unknown_algorithm) for another algorithm, (invalid_parameter) for bad values.
-  explicit CovExplorer(exploration::ExplorationSetup setup);
-  ~CovExplorer();
+  ///         (invalid_parameter) for bad values.
+  explicit CovExplorer(session::RunSetup setup);
+  ~CovExplorer() override;
   CovExplorer(const CovExplorer&) = delete;
   CovExplorer& operator=(const CovExplorer&) = delete;
 
-  /// Runs to the end, sending every event to `sink`; returns the Finished event (also sent).
-  Finished run(EventSink& sink, const CancelToken* cancel = nullptr);
-  /// The map as the robot built it (after run: the final map).
-  const map::OccupancyMap& map() const;
+  Finished run(EventSink& sink, const CancelToken* cancel = nullptr) override;
+  const map::OccupancyMap& map() const override;
   /// Algorithm 2's result (after run; empty before).
   const CoverageResult& coverage() const;
 

@@ -9,8 +9,8 @@
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/experiments/study_files.hpp"
-#include "tauex/exploration/explorer.hpp"
 #include "tauex/geometry/scene.hpp"
+#include "tauex/session/run_setup.hpp"
 
 // Running a study (or one shard of it) into a directory, resumable.
 
@@ -18,8 +18,8 @@ namespace tauex::experiments {
 
 /// Runs one request and sends its events to `sink` (must be callable from several threads at
 /// once, one run each).
-using StudyRunner = std::function<Finished(const exploration::ExplorationSetup& setup,
-                                           EventSink& sink, const CancelToken* cancel)>;
+using StudyRunner = std::function<Finished(const session::RunSetup& setup, EventSink& sink,
+                                           const CancelToken* cancel)>;
 
 /// The runner of the exploration module's Explorer.
 StudyRunner explorerRunner();

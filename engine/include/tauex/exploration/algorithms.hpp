@@ -7,13 +7,15 @@
 #include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/events.hpp"
 
-namespace tauex::exploration {
-
+namespace tauex::session {
 class RunSession;
+}  // namespace tauex::session
+
+namespace tauex::exploration {
 
 /// A baseline exploration algorithm running on a session: plan-move-sense until it stops;
 /// returns the Finished event (also emitted).
-using BaselineRun = Finished (*)(RunSession& session);
+using BaselineRun = Finished (*)(session::RunSession& session);
 
 /// Which of Table 5.1's components a variant of Algorithm 5 keeps.
 struct Algorithm5Variant {

@@ -1,12 +1,12 @@
 #pragma once
 
 #include "tauex/core/events.hpp"
-#include "tauex/exploration/run_session.hpp"
+#include "tauex/session/run_session.hpp"
 
-// The baselines of chapter 5 (Table 5.1): each runs on a RunSession, plan-move-sense until it
-// stops, sensing and moving as Algorithm 5 does (RunSession::executeAndSense), and returns the
-// Finished event (also emitted). exploration::explorationAlgorithm(name).baseline is the one of
-// each name; the Explorer runs them.
+// The baselines of chapter 5 (Table 5.1): each runs on a session::RunSession, plan-move-sense until
+// it stops, sensing and moving as Algorithm 5 does (session::RunSession::executeAndSense), and
+// returns the Finished event (also emitted). exploration::explorationAlgorithm(name).baseline is
+// the one of each name; the Explorer runs them.
 
 namespace tauex::exploration {
 
@@ -23,7 +23,7 @@ namespace tauex::exploration {
 /// maximum it jumps instead: of `samples` random valid configurations, the best-rated one with
 /// positive rating and gain above min_gain, reached by a straight segment if valid, else by RRT
 /// under ED. No such sample (or none reachable): the run stops.
-Finished runRatingFunctions(RunSession& session);
+Finished runRatingFunctions(session::RunSession& session);
 
 /// mer and mer_cspace: maximal expected entropy reduction (Wang & Gupta 2007, after Yu & Gupta
 /// 2004; dissertation sec. 5.4.2). mer_cspace uses Wang & Gupta's configuration-space entropy, as
@@ -56,10 +56,10 @@ Finished runRatingFunctions(RunSession& session);
 /// ray, as in the gain prediction); its ER is the expected fall of the samples' entropy [bit]
 /// when those cells become known. The run stops when no milestone's ER exceeds
 /// min_entropy_reduction.
-Finished runMaxEntropyReduction(RunSession& session);
+Finished runMaxEntropyReduction(session::RunSession& session);
 
 /// mer_cspace: see runMaxEntropyReduction.
-Finished runCSpaceEntropyReduction(RunSession& session);
+Finished runCSpaceEntropyReduction(session::RunSession& session);
 
 /// set: sensor-based exploration tree with local growth (Freda, Oriolo & Vecchioli 2008;
 /// dissertation sec. 5.4.3).
@@ -79,6 +79,6 @@ Finished runCSpaceEntropyReduction(RunSession& session);
 ///     from the planner (a straight segment or RRT under ED).
 ///  4. Both fail: the node is exhausted and the robot backtracks to its parent in the EST. The
 ///     run stops when the root is exhausted.
-Finished runSensorExplorationTree(RunSession& session);
+Finished runSensorExplorationTree(session::RunSession& session);
 
 }  // namespace tauex::exploration

@@ -8,9 +8,11 @@
 #include "tauex/map/dense_grid.hpp"
 #include "tauex/robot/robot_model.hpp"
 
-namespace tauex::exploration {
-
+namespace tauex::session {
 class MapValidityChecker;
+}  // namespace tauex::session
+
+namespace tauex::exploration {
 
 /// Binary entropy H(p) = −p·log₂p − (1 − p)·log₂(1 − p) [bit]; 0 at p ≤ 0 and p ≥ 1.
 double binaryEntropy(double p);
@@ -29,15 +31,15 @@ double configurationEntropyReduction(int unknown, int seen, double occupancy_pri
 /// unknown cells are each occupied with probability p₀, P(q_k free) = 0 if its body (the
 /// robot's capsules at q_k) meets an obstacle cell, leaves the grid or collides with itself,
 /// else (1 − p₀)^u_k with u_k the unknown cells the body meets (closed cell boxes, as
-/// MapValidityChecker). The C-space entropy is Σ_k H(P(q_k free)) [bit]; the expected entropy
-/// reduction of a scan that observes a set of cells is Σ_k configurationEntropyReduction(u_k,
-/// s_k, p₀), s_k the observed cells among q_k's unknown ones. The cells each sample's body
-/// meets are found once (the grid's geometry never changes); update() reads the cell states.
-/// An obstacle cell is an occupied cell that the planner's checker also blocks: the occupied
-/// cells the robot's own body covers where it stands (MapValidityChecker's self-filtering) are
-/// free for every sample, as for the planner; otherwise the cells the base link covers in every
-/// configuration would block every sample once seen occupied.
-/// Not thread-safe to update; const queries are thread-safe between updates.
+/// session::MapValidityChecker). The C-space entropy is Σ_k H(P(q_k free)) [bit]; the expected
+/// entropy reduction of a scan that observes a set of cells is Σ_k
+/// configurationEntropyReduction(u_k, s_k, p₀), s_k the observed cells among q_k's unknown ones.
+/// The cells each sample's body meets are found once (the grid's geometry never changes); update()
+/// reads the cell states. An obstacle cell is an occupied cell that the planner's checker also
+/// blocks: the occupied cells the robot's own body covers where it stands
+/// (session::MapValidityChecker's self-filtering) are free for every sample, as for the planner;
+/// otherwise the cells the base link covers in every configuration would block every sample once
+/// seen occupied. Not thread-safe to update; const queries are thread-safe between updates.
 class CSpaceEntropy {
  public:
   /// \param X_WB robot base pose in W
@@ -51,7 +53,7 @@ class CSpaceEntropy {
 
   /// Reads the states of the sample's cells from `grid` (the same geometry as at construction).
   /// With `checker` (made on the same grid), an occupied cell it does not block is free.
-  void update(const map::DenseGrid& grid, const MapValidityChecker* checker = nullptr);
+  void update(const map::DenseGrid& grid, const session::MapValidityChecker* checker = nullptr);
 
   /// Number of samples.
   std::size_t size() const { return samples_.size(); }

@@ -8,19 +8,20 @@
 #include "tauex/core/params.hpp"
 #include "tauex/core/random.hpp"
 #include "tauex/cost/cost.hpp"
-#include "tauex/exploration/map_validity_checker.hpp"
 #include "tauex/map/dense_grid.hpp"
 #include "tauex/planning/planner.hpp"
 #include "tauex/planning/search_tree.hpp"
 #include "tauex/robot/robot_model.hpp"
 #include "tauex/sensor/gain_predictor.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 namespace tauex::exploration {
 
 /// Wall-clock split of one ViewPlanner::choose call [s] (for benchmarks; no result depends on
 /// it).
 struct ViewTimings {
-  double checker_s = 0.0;  ///< snapshot of the map for collision checking (MapValidityChecker)
+  double checker_s =
+      0.0;  ///< snapshot of the map for collision checking (session::MapValidityChecker)
   double tree_s = 0.0;     ///< growing the K-sample tree in the map's free space
   double gain_s = 0.0;     ///< predicted gain of every tree node
   double utility_s = 0.0;  ///< utilities of every node, the best node and its path
@@ -56,9 +57,9 @@ struct ViewChoice {
 };
 
 /// One iteration's choice of Algorithm 5 and its variants (Table 5.1), shared by Explorer and
-/// the benchmarks: snapshot the map's dense grid into a MapValidityChecker (unknown blocks;
-/// self-filtered at the current configuration, so that an occupied cell straddling the arm's
-/// surface does not invalidate the root), grow the variant's tree (RRT* or RRT, ISTA or ED
+/// the benchmarks: snapshot the map's dense grid into a session::MapValidityChecker (unknown
+/// blocks; self-filtered at the current configuration, so that an occupied cell straddling the
+/// arm's surface does not invalidate the root), grow the variant's tree (RRT* or RRT, ISTA or ED
 /// cost, params K, step, rewire_factor) from the current configuration, predict the gain v of
 /// every node on `threads` threads and pick the node of largest utility U = v^α·c^(α−1) with c = ε
 /// + cost of its tree path (v alone for exp_tau_rrt_star_v) among the nodes with v > min_gain; ties
@@ -87,7 +88,7 @@ class ViewPlanner {
   /// (e.g. self-filtered where the robot stands); otherwise one self-filtered at q is made.
   ViewChoice choose(const map::DenseGrid& grid, const VecX& q, Rng& rng,
                     const CancelToken* cancel = nullptr,
-                    std::shared_ptr<const MapValidityChecker> checker = nullptr) const;
+                    std::shared_ptr<const session::MapValidityChecker> checker = nullptr) const;
 
   /// Predicted gain [m³] of every node of `tree` on `grid` (index i: node i).
   std::vector<double> predictGains(const map::DenseGrid& grid,

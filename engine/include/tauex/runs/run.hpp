@@ -9,20 +9,9 @@
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/coverage/coverage_run.hpp"
-#include "tauex/exploration/explorer.hpp"
-#include "tauex/map/occupancy_map.hpp"
+#include "tauex/session/run_setup.hpp"
 
 namespace tauex::runs {
-
-/// An exploration run of any algorithm users can choose for kind "exploration".
-class ExplorationRun {
- public:
-  virtual ~ExplorationRun() = default;
-  /// Runs to the end, sending every event to `sink`; returns the Finished event (also sent).
-  virtual Finished run(EventSink& sink, const CancelToken* cancel = nullptr) = 0;
-  /// The map as the robot built it.
-  virtual const map::OccupancyMap& map() const = 0;
-};
 
 /// Every exploration algorithm (exploration::explorationAlgorithms() followed by COV,
 /// coverage::covAlgorithm()), in the order users see them.
@@ -35,7 +24,7 @@ const std::vector<AlgorithmInfo>& runAlgorithms();
 /// The run of setup.request.algorithm: a coverage::CovExplorer for COV, an
 /// exploration::Explorer for the exploration module's algorithms.
 /// \throws tauex::Error (unknown_algorithm) for any other name, else as their constructors.
-std::unique_ptr<ExplorationRun> makeExplorationRun(exploration::ExplorationSetup setup);
+std::unique_ptr<session::ExplorationRun> makeExplorationRun(session::RunSetup setup);
 
 /// How one run ended.
 struct RunOutcome {
@@ -54,7 +43,7 @@ struct RunOutcome {
 /// through here.
 /// \throws tauex::Error as makeExplorationRun and coverage::runCoverage; io_error if a map
 ///         file cannot be written.
-RunOutcome execute(const exploration::ExplorationSetup& setup, EventSink& sink,
+RunOutcome execute(const session::RunSetup& setup, EventSink& sink,
                    const CancelToken* cancel = nullptr, const std::string& map_dir = "");
 
 }  // namespace tauex::runs

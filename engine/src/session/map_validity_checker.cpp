@@ -1,4 +1,4 @@
-#include "tauex/exploration/map_validity_checker.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "tauex/core/error.hpp"
 
-namespace tauex::exploration {
+namespace tauex::session {
 
 double segmentBoxDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& box_min,
                                  const Vec3& box_max) {
@@ -381,4 +381,4 @@ bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
   return true;
 }
 
-}  // namespace tauex::exploration
+}  // namespace tauex::session

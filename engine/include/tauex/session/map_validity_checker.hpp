@@ -10,7 +10,7 @@
 #include "tauex/robot/collision_geometry.hpp"
 #include "tauex/robot/robot_model.hpp"
 
-namespace tauex::exploration {
+namespace tauex::session {
 
 /// Exact squared distance [m²] between the segment p0–p1 and the axis-aligned box
 /// [box_min, box_max] (0 if they meet): the squared distance along the segment is a piecewise
@@ -126,4 +126,4 @@ class MapValidityChecker : public planning::ValidityChecker {
   int num_capsules_ = 0;
 };
 
-}  // namespace tauex::exploration
+}  // namespace tauex::session

@@ -1,4 +1,4 @@
-#include "tauex/exploration/map_validity_checker.hpp"
+#include "tauex/session/map_validity_checker.hpp"
 
 #include <memory>
 
@@ -10,7 +10,7 @@
 #include "tauex/sensor/range_sensor.hpp"
 #include "testing/matchers.hpp"
 
-namespace tauex::exploration {
+namespace tauex::session {
 namespace {
 
 /// Reference distance: golden-section search of the convex function t ↦ |p(t) − box|².
@@ -258,4 +258,4 @@ TEST_F(MapValidityCheckerTest, EveryScenesStartIsValidInItsInitialMap) {
 }
 
 }  // namespace
-}  // namespace tauex::exploration
+}  // namespace tauex::session

@@ -1,0 +1,239 @@
+#include "tauex/session/run_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tauex/cost/energy.hpp"
+
+namespace tauex::session {
+namespace {
+
+sensor::GainOptions gainOptions(const RunSetup& s) {
+  const ParamSet& p = s.request.params;
+  return sensor::stridedGainOptions(s.robot->sensor(),
+                                    p.has("gain_stride") ? static_cast<int>(p.getInt("gain_stride"))
+                                                         : sensor::kDefaultGainStride);
+}
+
+}  // namespace
+
+RunSession::RunSession(RunSetup s)
+    : setup_(std::move(s)),
+      map_(sensor::mapConfigFor(*setup_.scene, setup_.request.params.getDouble("resolution"))),
+      world_(std::make_shared<sensor::SceneRayCaster>(*setup_.scene)),
+      sensor_(setup_.robot, world_, setup_.scene->X_WB),
+      predictor_(setup_.robot, setup_.scene->X_WB, gainOptions(setup_)),
+      rng_(setup_.request.seed) {
+  q_ = setup_.scene->start.empty()
+           ? setup_.robot->home()
+           : VecX(Eigen::Map<const VecX>(setup_.scene->start.data(),
+                                         static_cast<Eigen::Index>(setup_.scene->start.size())));
+}
+
+void RunSession::sense(double predicted_gain) {
+  const double explored_before = map_.volumes().explored;
+  ScanApplied e;
+  e.step = step_;
+  e.t = t_;
+  e.changes = map_.integrateScan(sensor_.scan(q_));
+  ++scans_;
+  e.volumes = map_.volumes();
+  e.predicted_gain = predicted_gain;
+  e.obtained_gain = e.volumes.explored - explored_before;
+  e.energy = energy_;
+  emit(e);
+}
+
+Finished RunSession::finish(StopReason reason, const std::string& message) {
+  Finished f;
+  f.reason = reason;
+  f.steps = completed_steps_;
+  f.t = t_;
+  f.energy = energy_;
+  f.volumes = map_.volumes();
+  f.message = message;
+  f.max_torque_ratio = max_torque_ratio_;
+  f.scans = scans_;
+  f.metrics = metrics_;
+  emit(f);
+  return f;
+}
+
+std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& path,
+                                                      double predicted_gain) {
+  const Budget& budget = setup_.request.budget;
+  const double t0 = t_, e0 = energy_;
+  struct Sample {
+    double t;  // since the start of this path [s]
+    VecX q;
+    double energy;        // spent on this path so far
+    double torque_ratio;  // max_i |τ_i| / limit_i of the torque computed at t
+  };
+  const VecX& limits = setup_.robot->torqueLimits();
+  double torque_ratio = 0.0;
+  std::vector<Sample> samples;
+  std::optional<StopReason> stop;
+  cost::ExecutionOptions opt;
+  opt.speed = p().getDouble("speed");
+  opt.dynamics = cost::dynamicsByName(p().has("dynamics") ? p().getString("dynamics") : "fast");
+  opt.record_every = 0;
+  opt.on_torque = [&](double, const VecX& tau) {
+    torque_ratio = (tau.array().abs() / limits.array()).maxCoeff();
+  };
+  opt.on_step = [&](double ts, const VecX& qs, double es) {
+    samples.push_back({ts, qs, es, torque_ratio});
+    if (e0 + es >= budget.energy_max) {
+      stop = StopReason::kEnergyBudget;
+      return false;
+    }
+    if (t0 + ts >= budget.time_max) {
+      stop = StopReason::kTimeBudget;
+      return false;
+    }
+    if (cancel_ != nullptr && cancel_->canceled()) {
+      stop = StopReason::kCanceled;
+      return false;
+    }
+    return true;
+  };
+  const cost::ExecutionResult r = cost::executePath(*setup_.robot, path, opt);
+  // The controller reports each step before it acts; the state the motion ends in (at
+  // end_time, where the last vertex is reached) comes with the result.
+  if (samples.empty() || r.end_time > samples.back().t) {
+    samples.push_back({r.end_time, r.final_q, r.energy, 0.0});
+  }
+
+  // Sensing times along the reference: every sense_step of travel and every vertex.
+  const double sense_step = p().getDouble("sense_step");
+  std::vector<double> sense_times;
+  for (std::size_t k = 1; k < r.vertex_times.size() && k < path.size(); ++k) {
+    const double ta = r.vertex_times[k - 1], tb = r.vertex_times[k];
+    const double len = (path[k] - path[k - 1]).norm();
+    if (sense_step > 0 && len > sense_step) {
+      const int n = static_cast<int>(std::ceil(len / sense_step)) - 1;
+      for (int i = 1; i <= n; ++i) sense_times.push_back(ta + (tb - ta) * i / (n + 1));
+    }
+    sense_times.push_back(tb);
+  }
+  // Stream about 50 joint samples per simulated second.
+  const double sample_period = 0.02;
+  RobotMoved moved;
+  double stretch_ratio = 0.0;  // of the control steps since the last sensing
+  double last_sample_t = -1.0;
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    const bool last = i + 1 == samples.size();
+    q_ = s.q;
+    t_ = t0 + s.t;
+    energy_ = e0 + s.energy;
+    stretch_ratio = std::max(stretch_ratio, s.torque_ratio);
+    if (s.t - last_sample_t >= sample_period - 1e-12 || last) {
+      moved.t.push_back(t_);
+      moved.q.push_back(q_);
+      last_sample_t = s.t;
+    }
+    bool due = false;
+    while (next < sense_times.size() && sense_times[next] <= s.t + 1e-9) {
+      due = true;
+      ++next;
+    }
+    // An interrupted motion senses where it stopped.
+    if (last && stop) due = true;
+    if (!due) continue;
+    if (moved.t.empty() || moved.t.back() != t_) {
+      moved.t.push_back(t_);
+      moved.q.push_back(q_);
+    }
+    moved.step = step_;
+    emit(moved);
+    moved = RobotMoved{};
+    EnergySpent spent;
+    spent.step = step_;
+    spent.t = t_;
+    spent.energy = energy_;
+    spent.torque_ratio = stretch_ratio;
+    max_torque_ratio_ = std::max(max_torque_ratio_, stretch_ratio);
+    stretch_ratio = 0.0;
+    emit(spent);
+    // The prediction was made for the end of the path.
+    const bool at_end = next >= sense_times.size();
+    sense(at_end ? predicted_gain : 0.0);
+  }
+  return stop;
+}
+
+std::shared_ptr<MapValidityChecker> RunSession::checker() const {
+  auto c = std::make_shared<MapValidityChecker>(setup_.robot, setup_.scene->X_WB, map_.grid(), q_);
+  c->setMotionCertificates(setup_.motion_certificates);
+  return c;
+}
+
+int RunSession::threadCount() const {
+  return resolveThreads(setup_.threads);
+}
+
+std::vector<double> RunSession::predictGains(const std::vector<VecX>& qs) const {
+  std::vector<double> gains(qs.size(), 0.0);
+  const auto& grid = map_.grid();
+  parallelFor(qs.size(), [&](std::size_t i) {
+    gains[i] = predictor_.predict(grid, qs[i]);
+  });
+  return gains;
+}
+
+void RunSession::bind(EventSink& sink, const CancelToken* cancel) {
+  sink_ = &sink;
+  cancel_ = cancel;
+}
+
+std::optional<StopReason> RunSession::execute(PlanChosen plan) {
+  plan.step = step_;
+  emit(plan);
+  const std::optional<StopReason> stop = executeAndSense(plan.path, plan.predicted_gain);
+  ++completed_steps_;
+  target_ = plan.path.back();
+  return stop;
+}
+
+Finished RunSession::runIterations(const Iteration& iteration) {
+  const long long max_iterations = p().getInt("max_iterations");
+  sense(0.0);
+  for (step_ = 1; step_ <= max_iterations; ++step_) {
+    if (canceled()) return finish(StopReason::kCanceled);
+    const std::shared_ptr<const MapValidityChecker> root_checker = checker();
+    VecX q0;
+    if (!planningRoot(*root_checker, q0)) {
+      return finish(step_ == 1 ? StopReason::kNoValidStart : StopReason::kFailed,
+                    "the current configuration is in collision with the map");
+    }
+    if (std::optional<Finished> finished = iteration(root_checker, q0)) {
+      return *std::move(finished);
+    }
+  }
+  return finish(StopReason::kMaxIterations);
+}
+
+void RunSession::beginSingleStep() {
+  sense(0.0);
+  step_ = 1;
+}
+
+bool RunSession::planningRoot(const MapValidityChecker& checker, VecX& root) const {
+  if (checker.isValid(q_)) {
+    root = q_;
+    return true;
+  }
+  if (target_.size() == q_.size() && (target_ - q_).norm() <= 0.05 && checker.isValid(target_)) {
+    root = target_;
+    return true;
+  }
+  const VecX projected = q_.cwiseMax(robot().lowerLimits()).cwiseMin(robot().upperLimits());
+  if (checker.isValid(projected)) {
+    root = projected;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace tauex::session
