@@ -49,7 +49,7 @@ struct Fixture {
         (fs::temp_directory_path() / ("tauex-fuzz-http-" + std::to_string(::getpid()))).string();
     fs::remove_all(data_dir);
     store = std::make_unique<Store>(data_dir);
-    store->recover();
+    store->runs().recover();
     library = std::make_unique<SceneLibrary>(TAUEX_SOURCE_DIR "/scenes", *store);
     runs = std::make_unique<RunManager>(*store, *library, defaultAlgorithms(), 1);
     ApiConfig config;

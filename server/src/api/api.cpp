@@ -187,7 +187,7 @@ std::optional<HttpResponse> Api::handleFast(const HttpRequest& request) {
     return std::nullopt;
   }
   std::shared_ptr<const RunRecord> run =
-      runs_.store().cachedRun(std::string(target.substr(kPrefix.size())));
+      runs_.store().runs().cached(std::string(target.substr(kPrefix.size())));
   if (!run) return std::nullopt;
   return respond(request, [&] {
     requireToken(request);

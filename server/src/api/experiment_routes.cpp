@@ -43,7 +43,7 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
     const PageQuery q = pageQuery(ctx);
     const std::size_t limit = q.limit;
     const std::vector<ExperimentRecord> page =
-        experiments.store().experiments(limit + 1, q.before, q.status);
+        experiments.store().experiments().list(limit + 1, q.before, q.status);
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t i = 0; i < page.size() && i < limit; ++i) {
       list.push_back(experimentJson(page[i]));

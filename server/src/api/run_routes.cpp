@@ -24,7 +24,7 @@ void Api::addRunRoutes() {
   router_.add(V::get, base + "/runs", [this](const RequestContext& ctx) {
     const PageQuery q = pageQuery(ctx);
     const std::size_t limit = q.limit;
-    const std::vector<RunRecord> page = runs_.store().runs(
+    const std::vector<RunRecord> page = runs_.store().runs().list(
         limit + 1, q.before, q.status, ctx.queryOr("scene", ""), ctx.queryOr("algorithm", ""));
     nlohmann::json list = nlohmann::json::array();
     for (std::size_t i = 0; i < page.size() && i < limit; ++i) list.push_back(runJson(page[i]));
@@ -35,7 +35,7 @@ void Api::addRunRoutes() {
 
   router_.add(V::get, base + "/runs/{id}", [this](const RequestContext& ctx) {
     const std::string& id = ctx.param("id");
-    std::shared_ptr<const RunRecord> run = runs_.store().cachedRun(id);
+    std::shared_ptr<const RunRecord> run = runs_.store().runs().cached(id);
     if (!run) run = std::make_shared<const RunRecord>(runs_.get(id));
     return runResponse(run);
   });
@@ -54,13 +54,13 @@ void Api::addRunRoutes() {
     const RunRecord run = runs_.get(ctx.param("id"));
     if (wantsCsv(ctx)) {
       bool ok = false;
-      std::string csv = readWholeFile(runs_.store().runDir(run.id) + "/" + kTraceCsvFile, ok);
+      std::string csv = readWholeFile(runs_.store().runs().dir(run.id) + "/" + kTraceCsvFile, ok);
       if (!ok) {
         // A run recorded before trace.csv was written: its stored scan rows, same columns.
         std::ostringstream out;
         out.precision(10);
         out << kTraceCsvHeader << '\n';
-        for (const auto& r : runs_.store().trace(run.id)) {
+        for (const auto& r : runs_.store().runs().trace(run.id)) {
           out << "scan," << r.step << ',' << r.t << ',' << r.energy << ',' << r.explored << ','
               << r.unknown << ",,,,,\n";
         }
@@ -70,7 +70,7 @@ void Api::addRunRoutes() {
                         run.id + "-trace.csv");
     }
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& r : runs_.store().trace(run.id)) {
+    for (const auto& r : runs_.store().runs().trace(run.id)) {
       list.push_back({{"step", r.step},
                       {"t", r.t},
                       {"energy", r.energy},
@@ -83,7 +83,7 @@ void Api::addRunRoutes() {
 
   router_.add(V::get, base + "/runs/{id}/trajectory", [this](const RequestContext& ctx) {
     const RunRecord run = runs_.get(ctx.param("id"));
-    const auto samples = runs_.store().trajectory(run.id);
+    const auto samples = runs_.store().runs().trajectory(run.id);
     if (wantsCsv(ctx)) {
       const auto robot = library_.robot(run.robot);
       std::vector<std::string> names;
@@ -126,7 +126,7 @@ void Api::addRunRoutes() {
                       {{"format", "unknown format '" + format + "'"}});
     }
     bool ok = false;
-    std::string bytes = readWholeFile(runs_.store().runDir(run.id) + "/map." + format, ok);
+    std::string bytes = readWholeFile(runs_.store().runs().dir(run.id) + "/map." + format, ok);
     if (!ok) {
       throw HttpError(404, "map_not_available",
                       "run '" + run.id + "' has no ." + format + " map (yet)");

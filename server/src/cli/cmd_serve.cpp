@@ -260,8 +260,8 @@ int run(const std::vector<std::string>& argv) {
   slurm.poll = std::chrono::milliseconds(static_cast<long>(poll * 1000));
 
   server::Store store(args.option("data-dir", server::defaultDataDir()));
-  const std::vector<std::string> queued = store.recover();
-  const std::vector<std::string> queued_experiments = store.recoverExperiments();
+  const std::vector<std::string> queued = store.runs().recover();
+  const std::vector<std::string> queued_experiments = store.experiments().recover();
   server::SceneLibrary library(scenes_dir, store);
   server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs, run_cpus);
   server::ExperimentManager experiments(

@@ -1,16 +1,8 @@
 #include "jobs/engine_executor.hpp"
 
-#include <limits>
-
 #include "tauex/coverage/tsp.hpp"
 
 namespace tauex::server {
-
-namespace {
-double limitOrInfinity(double v) {
-  return v > 0 ? v : std::numeric_limits<double>::infinity();
-}
-}  // namespace
 
 nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
   if (outcome.coverage) {
@@ -57,20 +49,7 @@ nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
 }
 
 RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
-  session::RunSetup setup;
-  setup.robot = scenario.robot;
-  setup.scene = scenario.scene;
-  setup.request.kind = scenario.kind;
-  setup.request.robot = scenario.robot->id();
-  setup.request.scene = scenario.scene->id;
-  setup.request.algorithm = scenario.algorithm;
-  setup.request.params = scenario.params;
-  setup.request.budget.energy_max = limitOrInfinity(scenario.energy_max);
-  setup.request.budget.time_max = limitOrInfinity(scenario.time_max);
-  setup.request.seed = scenario.seed;
-  // Several runs may share the machine: each scores its tree on one thread.
-  setup.threads = 1;
-  const runs::RunOutcome outcome = runs::execute(setup, sink, &cancel, scenario.run_dir);
+  const runs::RunOutcome outcome = runs::execute(scenario.setup, sink, &cancel, scenario.run_dir);
 
   RunSummary summary;
   summary.stop_reason = stopReasonName(outcome.finished.reason);

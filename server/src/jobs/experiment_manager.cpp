@@ -108,7 +108,7 @@ ExperimentRecord ExperimentManager::create(const nlohmann::json& body) {
                           "); retry when one has finished")
           .withHeader("Retry-After", "60");
     }
-    store_.insertExperiment(record);
+    store_.experiments().insert(record);
     active_[record.id] = Active{std::make_shared<CancelToken>(), false};
   }
   enqueue(record);
@@ -130,7 +130,7 @@ void ExperimentManager::enqueue(const ExperimentRecord& record) {
 
 void ExperimentManager::resume(const std::vector<std::string>& ids) {
   for (const auto& id : ids) {
-    std::optional<ExperimentRecord> record = store_.experiment(id);
+    std::optional<ExperimentRecord> record = store_.experiments().get(id);
     if (!record || record->status != RunStatus::kQueued) continue;
     try {
       environment(studyDefinitionFromJson(record->definition, "definition"));
@@ -138,7 +138,7 @@ void ExperimentManager::resume(const std::vector<std::string>& ids) {
       record->status = RunStatus::kInterrupted;
       record->error = std::string("cannot resume after restart: ") + e.what();
       record->finished_at = nowRfc3339();
-      store_.updateExperiment(*record);
+      store_.experiments().update(*record);
       continue;
     }
     enqueue(*record);
@@ -193,16 +193,16 @@ void ExperimentManager::execute(ExperimentRecord record,
   try {
     record.status = RunStatus::kRunning;
     if (record.started_at.empty()) record.started_at = nowRfc3339();
-    store_.updateExperiment(record);
+    store_.experiments().update(record);
     const experiments::ExplorationStudyDefinition d =
         studyDefinitionFromJson(record.definition, "definition");
-    const std::string dir = store_.experimentDir(record.id);
+    const std::string dir = store_.experiments().dir(record.id);
     claimStudyDirectory(dir, d);
     const auto progress = [&](long done, long total) {
       if (done == record.done && total == record.total) return;
       record.done = done;
       record.total = total;
-      store_.updateExperiment(record);
+      store_.experiments().update(record);
     };
     if (slurm_) {
       for (const auto& name : d.scenes) {
@@ -232,7 +232,7 @@ void ExperimentManager::execute(ExperimentRecord record,
       if (slurm_) {
         // The array has ended: every run must be there, else say what the tasks ended as.
         const auto missing = experiments::missingRuns(d, dir);
-        const auto jobs = store_.experimentJobs(record.id);
+        const auto jobs = store_.experiments().jobs(record.id);
         TAUEX_CHECK(missing.empty(), ErrorCode::kInvalidArgument, "slurm",
                     std::to_string(missing.size()) + " of " + std::to_string(record.total) +
                         " runs are missing after Slurm job " +
@@ -252,7 +252,7 @@ void ExperimentManager::execute(ExperimentRecord record,
   }
   if (isTerminal(record.status)) record.finished_at = nowRfc3339();
   try {
-    store_.updateExperiment(record);
+    store_.experiments().update(record);
   } catch (const std::exception& e) {
     std::cerr << "tauex serve: experiment " << record.id << ": cannot record its end ("
               << runStatusName(record.status) << "): " << e.what() << "\n";
@@ -260,7 +260,7 @@ void ExperimentManager::execute(ExperimentRecord record,
 }
 
 ExperimentRecord ExperimentManager::get(const std::string& id) const {
-  std::optional<ExperimentRecord> e = store_.experiment(id);
+  std::optional<ExperimentRecord> e = store_.experiments().get(id);
   if (!e) throw experimentNotFound(id);
   return *e;
 }
@@ -279,7 +279,7 @@ ExperimentRecord ExperimentManager::cancel(const std::string& id) {
     // Not started yet: canceled now (the worker drops it when it comes to it).
     e.status = RunStatus::kCanceled;
     e.finished_at = nowRfc3339();
-    store_.updateExperiment(e);
+    store_.experiments().update(e);
   }
   return e;
 }
@@ -293,7 +293,7 @@ void ExperimentManager::remove(const std::string& id) {
         409, "experiment_active",
         "experiment '" + id + "' is " + runStatusName(e.status) + "; cancel it before deleting it");
   }
-  store_.deleteExperiment(id);
+  store_.experiments().remove(id);
 }
 
 std::string ExperimentManager::resultsDir(const std::string& id) const {
@@ -310,7 +310,7 @@ std::string ExperimentManager::resultsDir(const std::string& id) const {
                     "experiment '" + id + "' ended " + runStatusName(e.status) +
                         " and has no results" + (e.error.empty() ? "" : ": " + e.error));
   }
-  return store_.experimentDir(id);
+  return store_.experiments().dir(id);
 }
 
 std::size_t ExperimentManager::activeExperiments() const {

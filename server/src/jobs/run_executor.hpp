@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -12,24 +11,18 @@
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/core/params.hpp"
-#include "tauex/geometry/scene.hpp"
-#include "tauex/robot/robot_model.hpp"
+#include "tauex/session/run_setup.hpp"
 
 namespace tauex::server {
 
-/// Everything a run needs, validated: the robot and scene (shared, immutable), the
-/// algorithm's parameters checked against their ranges, the budget and the seed.
+/// Everything a run needs, validated: the engine's set-up (the robot and scene, shared and
+/// immutable; the request with the algorithm's parameters checked against their ranges, the
+/// budgets (infinity: none) and the seed), the run's id and where it may write files (octree
+/// snapshots: map.ot, map.bt).
 struct Scenario {
   std::string run_id;
-  std::string kind;  ///< exploration | coverage
-  std::shared_ptr<const robot::RobotModel> robot;
-  std::shared_ptr<const geometry::Scene> scene;
-  std::string algorithm;
-  ParamSet params;
-  double energy_max = 0.0;  ///< energy budget J_max (0: none)
-  double time_max = 0.0;    ///< time budget T_max [s] (0: none)
-  std::uint64_t seed = 0;
-  std::string run_dir;  ///< where the run may write files (octree snapshots: map.ot, map.bt)
+  session::RunSetup setup;
+  std::string run_dir;
 };
 
 /// What a run reports when it returns.

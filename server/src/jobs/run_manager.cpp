@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 
 #include "http/problem.hpp"
@@ -110,7 +111,7 @@ RunRecord RunManager::create(const nlohmann::json& body) {
                           std::to_string(max_runs_) + "); retry when one has finished")
           .withHeader("Retry-After", "5");
     }
-    store_.insertRun(run);
+    store_.runs().insert(run);
   }
   enqueue(run, buildScenario(run));
   return run;
@@ -123,18 +124,27 @@ Scenario RunManager::buildScenario(const RunRecord& record) const {
       "unknown algorithm '" + record.algorithm + "' (known: " + algorithms_.namesList() + ")");
   Scenario s;
   s.run_id = record.id;
-  s.kind = record.kind;
-  s.robot = library_.robot(record.robot);
+  RunRequest& request = s.setup.request;
+  request.kind = record.kind;
+  s.setup.robot = library_.robot(record.robot);
   const auto own = library_.scene(record.scene).scene;
-  s.scene = io::placeRobot(own, *s.robot, ErrorCode::kInvalidScenario, "robot",
-                           io::kPlacementMargin, library_.robot(own->robot).get());
-  s.algorithm = record.algorithm;
-  s.params = ParamSet(algorithm->params);
-  io::paramsFromJson(record.params, s.params, "params");
-  s.energy_max = record.energy_max;
-  s.time_max = record.time_max;
-  s.seed = record.seed;
-  s.run_dir = store_.runDir(record.id);
+  s.setup.scene = io::placeRobot(own, *s.setup.robot, ErrorCode::kInvalidScenario, "robot",
+                                 io::kPlacementMargin, library_.robot(own->robot).get());
+  request.robot = s.setup.robot->id();
+  request.scene = s.setup.scene->id;
+  request.algorithm = record.algorithm;
+  request.params = ParamSet(algorithm->params);
+  io::paramsFromJson(record.params, request.params, "params");
+  // The record's budgets are 0 for none.
+  const auto budget = [](double v) {
+    return v > 0 ? v : std::numeric_limits<double>::infinity();
+  };
+  request.budget.energy_max = budget(record.energy_max);
+  request.budget.time_max = budget(record.time_max);
+  request.seed = record.seed;
+  // Several runs may share the machine: each scores its tree on one thread.
+  s.setup.threads = 1;
+  s.run_dir = store_.runs().dir(record.id);
   return s;
 }
 
@@ -162,7 +172,7 @@ std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
   // A run that ended in an earlier process (or before its hub was dropped) shows the picture
   // its viewers last saw.
   if (isTerminal(record.status)) {
-    const std::string dir = store_.runDir(record.id);
+    const std::string dir = store_.runs().dir(record.id);
     std::error_code ec;
     if (std::filesystem::exists(dir + "/" + kPictureVoxels, ec)) {
       try {
@@ -197,7 +207,7 @@ void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
 
 void RunManager::resume(const std::vector<std::string>& run_ids) {
   for (const auto& id : run_ids) {
-    std::optional<RunRecord> record = store_.run(id);
+    std::optional<RunRecord> record = store_.runs().get(id);
     if (!record || record->status != RunStatus::kQueued) continue;
     try {
       enqueue(*record, buildScenario(*record));
@@ -206,7 +216,7 @@ void RunManager::resume(const std::vector<std::string>& run_ids) {
       record->stop_reason = stopReasonName(StopReason::kFailed);
       record->error = std::string("cannot resume after restart: ") + e.what();
       record->finished_at = nowRfc3339();
-      store_.updateRun(*record);
+      store_.runs().update(*record);
     }
   }
 }
@@ -228,7 +238,7 @@ class RecordingSink : public EventSink {
       row_.t = scan->t;
       row_.explored = scan->volumes.explored;
       row_.unknown = scan->volumes.unknown;
-      store_.appendTrace(record_.id, {row_});
+      store_.runs().appendTrace(record_.id, {row_});
       row_.torque_ratio = 0.0;
     } else if (const auto* energy = std::get_if<EnergySpent>(&event)) {
       row_.energy = energy->energy;
@@ -241,7 +251,7 @@ class RecordingSink : public EventSink {
         samples.emplace_back(i < moved->t.size() ? moved->t[i] : 0.0,
                              std::vector<double>(q.data(), q.data() + q.size()));
       }
-      store_.appendTrajectory(record_.id, samples);
+      store_.runs().appendTrajectory(record_.id, samples);
     }
     hub_.onEvent(event);
   }
@@ -301,7 +311,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
       }
     }
     try {
-      store_.updateRun(record);
+      store_.runs().update(record);
     } catch (const std::exception& e) {
       std::cerr << "tauex serve: run " << record.id << ": cannot record its end ("
                 << runStatusName(record.status) << "): " << e.what() << "\n";
@@ -324,7 +334,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
   try {
     record.status = RunStatus::kRunning;
     record.started_at = nowRfc3339();
-    store_.updateRun(record);
+    store_.runs().update(record);
     hub->publishStatus(record.status, record.progress);
     const AlgorithmEntry* algorithm = algorithms_.find(record.algorithm);
     TAUEX_CHECK(algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
@@ -359,7 +369,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
 }
 
 RunRecord RunManager::get(const std::string& id) const {
-  std::optional<RunRecord> r = store_.run(id);
+  std::optional<RunRecord> r = store_.runs().get(id);
   if (!r) throw runNotFound(id);
   return *r;
 }
@@ -383,7 +393,7 @@ void RunManager::remove(const std::string& id) {
         409, "run_active",
         "run '" + id + "' is " + runStatusName(r.status) + "; cancel it before deleting it");
   }
-  store_.deleteRun(id);
+  store_.runs().remove(id);
   std::lock_guard<std::mutex> lock(mutex_);
   hubs_.erase(id);
 }

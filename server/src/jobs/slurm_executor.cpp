@@ -198,7 +198,7 @@ std::string SlurmExecutor::submit(const std::string& id,
   const bool numeric = !job.empty() && job.find_first_not_of("0123456789") == std::string::npos;
   TAUEX_CHECK(r.status == 0 && numeric, ErrorCode::kIoError, "slurm",
               "sbatch failed (exit " + std::to_string(r.status) + "): " + r.output);
-  store_.setExperimentJobs(
+  store_.experiments().setJobs(
       id, {{"executor", "slurm"}, {"array_job", job}, {"shards", shards}, {"script", script}});
   return job;
 }
@@ -253,7 +253,7 @@ SlurmExecutor::Outcome SlurmExecutor::run(const std::string& id,
       progress(total - static_cast<long>(experiments::missingRuns(d, dir).size()), total);
     }
   };
-  const nlohmann::json jobs = store_.experimentJobs(id);
+  const nlohmann::json jobs = store_.experiments().jobs(id);
   std::string job = jobs.value("array_job", std::string());
   if (job.empty()) {
     if (cancel.canceled()) return detach && detach() ? Outcome::kDetached : Outcome::kCanceled;

@@ -1,13 +1,10 @@
-#include <filesystem>
+#include "storage/experiment_store.hpp"
 
-#include "storage/sqlite.hpp"
 #include "storage/store.hpp"
-
-// The experiment records of the store.
 
 namespace tauex::server {
 
-namespace fs = std::filesystem;
+using sqlite::execSql;
 using sqlite::Statement;
 using sqlite::statusColumn;
 
@@ -35,14 +32,28 @@ ExperimentRecord readExperiment(const Statement& s) {
 
 }  // namespace
 
-void Store::insertExperiment(ExperimentRecord& e) {
-  std::lock_guard<std::mutex> lock(mutex_);
+ExperimentStore::ExperimentStore(sqlite::Database& database) : database_(database) {
+  const auto c = database_.writer();
+  execSql(c.db,
+          "CREATE TABLE IF NOT EXISTS experiments (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL "
+          "UNIQUE, created_at TEXT NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, "
+          "label TEXT NOT NULL, definition TEXT NOT NULL, status TEXT NOT NULL, done INTEGER NOT "
+          "NULL, total INTEGER NOT NULL, error TEXT NOT NULL)");
+  execSql(c.db, "CREATE INDEX IF NOT EXISTS experiments_status ON experiments(status, ordinal)");
+  // Added with the Slurm executor: the scheduler jobs of an experiment.
+  execSql(c.db,
+          "CREATE TABLE IF NOT EXISTS experiment_jobs (experiment_id TEXT PRIMARY KEY REFERENCES "
+          "experiments(id) ON DELETE CASCADE, jobs TEXT NOT NULL)");
+}
+
+void ExperimentStore::insert(ExperimentRecord& e) {
+  const auto c = database_.writer();
   {
-    Statement next(db_, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM experiments");
+    Statement next(c.db, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM experiments");
     next.step();
     e.ordinal = next.integer(0);
   }
-  Statement s(db_,
+  Statement s(c.db,
               "INSERT INTO experiments (id, ordinal, created_at, started_at, finished_at, label, "
               "definition, status, done, total, error) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(1, e.id)
@@ -59,10 +70,10 @@ void Store::insertExperiment(ExperimentRecord& e) {
       .step();
 }
 
-void Store::updateExperiment(const ExperimentRecord& e) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  writeWithReserve([&] {
-    Statement s(db_,
+void ExperimentStore::update(const ExperimentRecord& e) {
+  const auto c = database_.writer();
+  database_.writeWithReserve([&] {
+    Statement s(c.db,
                 "UPDATE experiments SET started_at=?, finished_at=?, status=?, done=?, total=?, "
                 "error=? WHERE id=?");
     s.bind(1, e.started_at)
@@ -76,68 +87,63 @@ void Store::updateExperiment(const ExperimentRecord& e) {
   });
 }
 
-std::optional<ExperimentRecord> Store::experiment(const std::string& id) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
+std::optional<ExperimentRecord> ExperimentStore::get(const std::string& id) const {
+  const auto c = database_.reader();
   Statement s(
-      reader_,
-      (std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?").c_str());
+      c.db, (std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?").c_str());
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return readExperiment(s);
 }
 
-std::vector<ExperimentRecord> Store::experiments(std::size_t limit, std::int64_t before,
-                                                 const std::string& status) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
+std::vector<ExperimentRecord> ExperimentStore::list(std::size_t limit, std::int64_t before,
+                                                    const std::string& status) const {
+  const auto c = database_.reader();
   const std::string sql = std::string("SELECT ") + kExperimentColumns +
                           " FROM experiments WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR "
                           "status = ?2) ORDER BY ordinal DESC LIMIT ?3";
-  Statement s(reader_, sql.c_str());
+  Statement s(c.db, sql.c_str());
   s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
   std::vector<ExperimentRecord> out;
   while (s.step()) out.push_back(readExperiment(s));
   return out;
 }
 
-std::vector<std::string> Store::recoverExperiments() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement(db_, "UPDATE experiments SET status='queued' WHERE status='running'").step();
+std::vector<std::string> ExperimentStore::recover() {
+  const auto c = database_.writer();
+  Statement(c.db, "UPDATE experiments SET status='queued' WHERE status='running'").step();
   std::vector<std::string> queued;
-  Statement q(db_, "SELECT id FROM experiments WHERE status='queued' ORDER BY ordinal");
+  Statement q(c.db, "SELECT id FROM experiments WHERE status='queued' ORDER BY ordinal");
   while (q.step()) queued.push_back(q.text(0));
   return queued;
 }
 
-void Store::deleteExperiment(const std::string& id) {
+void ExperimentStore::remove(const std::string& id) {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    Statement(db_, "DELETE FROM experiments WHERE id=?").bind(1, id).step();
+    const auto c = database_.writer();
+    Statement(c.db, "DELETE FROM experiments WHERE id=?").bind(1, id).step();
   }
-  std::error_code ec;
-  fs::remove_all(fs::path(data_dir_) / "experiments" / id, ec);
+  database_.removeFolder("experiments", id);
 }
 
-void Store::setExperimentJobs(const std::string& id, const nlohmann::json& jobs) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Statement(db_, "INSERT OR REPLACE INTO experiment_jobs (experiment_id, jobs) VALUES (?, ?)")
+void ExperimentStore::setJobs(const std::string& id, const nlohmann::json& jobs) {
+  const auto c = database_.writer();
+  Statement(c.db, "INSERT OR REPLACE INTO experiment_jobs (experiment_id, jobs) VALUES (?, ?)")
       .bind(1, id)
       .bind(2, jobs.dump())
       .step();
 }
 
-nlohmann::json Store::experimentJobs(const std::string& id) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
-  Statement s(reader_, "SELECT jobs FROM experiment_jobs WHERE experiment_id=?");
+nlohmann::json ExperimentStore::jobs(const std::string& id) const {
+  const auto c = database_.reader();
+  Statement s(c.db, "SELECT jobs FROM experiment_jobs WHERE experiment_id=?");
   s.bind(1, id);
   if (!s.step()) return nlohmann::json::object();
   return nlohmann::json::parse(s.text(0));
 }
 
-std::string Store::experimentDir(const std::string& experiment_id) const {
-  const fs::path dir = fs::path(data_dir_) / "experiments" / experiment_id;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  return dir.string();
+std::string ExperimentStore::dir(const std::string& experiment_id) const {
+  return database_.folder("experiments", experiment_id);
 }
 
 }  // namespace tauex::server

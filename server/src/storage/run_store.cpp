@@ -1,13 +1,10 @@
-#include <filesystem>
+#include "storage/run_store.hpp"
 
-#include "storage/sqlite.hpp"
 #include "storage/store.hpp"
-
-// The run records of the store, with their traces and trajectories.
 
 namespace tauex::server {
 
-namespace fs = std::filesystem;
+using sqlite::execSql;
 using sqlite::Statement;
 using sqlite::statusColumn;
 using sqlite::Transaction;
@@ -44,14 +41,61 @@ RunRecord readRun(const Statement& s) {
 
 }  // namespace
 
-void Store::insertRun(RunRecord& run) {
-  std::lock_guard<std::mutex> lock(mutex_);
+RunStore::RunStore(sqlite::Database& database) : database_(database) {
+  const auto c = database_.writer();
+  execSql(c.db,
+          "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL UNIQUE, "
+          "created_at TEXT NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, "
+          "kind TEXT NOT NULL, robot TEXT NOT NULL, scene TEXT NOT NULL, algorithm TEXT NOT NULL, "
+          "params TEXT NOT NULL, energy_max REAL NOT NULL, time_max REAL NOT NULL, "
+          "seed TEXT NOT NULL, label TEXT NOT NULL, status TEXT NOT NULL, progress REAL NOT NULL, "
+          "stop_reason TEXT NOT NULL, metrics TEXT NOT NULL, error TEXT NOT NULL)");
+  execSql(c.db, "CREATE INDEX IF NOT EXISTS runs_status ON runs(status, ordinal)");
+  execSql(c.db,
+          "CREATE TABLE IF NOT EXISTS traces (run_id TEXT NOT NULL REFERENCES runs(id) ON DELETE "
+          "CASCADE, step INTEGER NOT NULL, t REAL NOT NULL, energy REAL NOT NULL, explored REAL "
+          "NOT NULL, unknown REAL NOT NULL)");
+  execSql(c.db, "CREATE INDEX IF NOT EXISTS traces_run ON traces(run_id)");
+  // Added with torque admissibility: older databases gain the column (0 for their rows).
+  bool has_torque_ratio = false;
+  Statement columns(c.db, "PRAGMA table_info(traces)");
+  while (columns.step()) has_torque_ratio |= columns.text(1) == "torque_ratio";
+  if (!has_torque_ratio) {
+    execSql(c.db, "ALTER TABLE traces ADD COLUMN torque_ratio REAL NOT NULL DEFAULT 0");
+  }
+  execSql(c.db,
+          "CREATE TABLE IF NOT EXISTS trajectories (run_id TEXT NOT NULL REFERENCES runs(id) ON "
+          "DELETE CASCADE, t REAL NOT NULL, q TEXT NOT NULL)");
+  execSql(c.db, "CREATE INDEX IF NOT EXISTS trajectories_run ON trajectories(run_id)");
+}
+
+std::string RunStore::dir(const std::string& run_id) const {
+  return database_.folder("runs", run_id);
+}
+
+std::vector<std::string> RunStore::recover() {
+  const auto c = database_.writer();
+  Statement mark(c.db,
+                 "UPDATE runs SET status='interrupted', stop_reason='server_restart', "
+                 "finished_at=? WHERE status='running'");
+  mark.bind(1, nowRfc3339()).step();
+  std::vector<std::string> queued;
+  Statement q(c.db, "SELECT id FROM runs WHERE status='queued' ORDER BY ordinal");
+  while (q.step()) queued.push_back(q.text(0));
+  std::lock_guard<std::mutex> cache_lock(cache_mutex_);
+  cache_.clear();
+  ++cache_generation_;
+  return queued;
+}
+
+void RunStore::insert(RunRecord& run) {
+  const auto c = database_.writer();
   {
-    Statement next(db_, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM runs");
+    Statement next(c.db, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM runs");
     next.step();
     run.ordinal = next.integer(0);
   }
-  Statement s(db_,
+  Statement s(c.db,
               "INSERT INTO runs (id, ordinal, created_at, started_at, finished_at, kind, robot, "
               "scene, algorithm, params, energy_max, time_max, seed, label, status, progress, "
               "stop_reason, metrics, error) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -75,18 +119,18 @@ void Store::insertRun(RunRecord& run) {
       .bind(18, run.metrics.dump())
       .bind(19, run.error)
       .step();
-  holdReserve();
+  database_.holdReserve();
   std::lock_guard<std::mutex> cache_lock(cache_mutex_);
   ++cache_generation_;
   if (cache_.size() >= kMaxCachedRuns) cache_.clear();
   cache_[run.id] = std::make_shared<const RunRecord>(run);
 }
 
-void Store::updateRun(const RunRecord& run) {
-  std::lock_guard<std::mutex> lock(mutex_);
+void RunStore::update(const RunRecord& run) {
+  const auto c = database_.writer();
   // A run's end must be recorded even on a full disk: the reserve is given up for it.
-  writeWithReserve([&] {
-    Statement s(db_,
+  database_.writeWithReserve([&] {
+    Statement s(c.db,
                 "UPDATE runs SET started_at=?, finished_at=?, status=?, progress=?, "
                 "stop_reason=?, metrics=?, error=? WHERE id=?");
     s.bind(1, run.started_at)
@@ -115,21 +159,21 @@ void Store::updateRun(const RunRecord& run) {
   it->second = std::move(updated);
 }
 
-std::shared_ptr<const RunRecord> Store::cachedRun(const std::string& id) const {
+std::shared_ptr<const RunRecord> RunStore::cached(const std::string& id) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   const auto it = cache_.find(id);
   return it == cache_.end() ? nullptr : it->second;
 }
 
-void Store::cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const {
+void RunStore::cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const {
   std::lock_guard<std::mutex> lock(cache_mutex_);
   if (generation != cache_generation_) return;
   if (cache_.size() >= kMaxCachedRuns) cache_.clear();
   cache_.emplace(record->id, std::move(record));
 }
 
-std::optional<RunRecord> Store::run(const std::string& id) const {
-  if (auto cached = cachedRun(id)) return *cached;
+std::optional<RunRecord> RunStore::get(const std::string& id) const {
+  if (auto hit = cached(id)) return *hit;
   std::uint64_t generation = 0;
   {
     std::lock_guard<std::mutex> lock(cache_mutex_);
@@ -137,8 +181,8 @@ std::optional<RunRecord> Store::run(const std::string& id) const {
   }
   std::shared_ptr<const RunRecord> record;
   {
-    std::lock_guard<std::mutex> lock(read_mutex_);
-    Statement s(reader_, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
+    const auto c = database_.reader();
+    Statement s(c.db, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
     s.bind(1, id);
     if (!s.step()) return std::nullopt;
     record = std::make_shared<const RunRecord>(readRun(s));
@@ -147,15 +191,15 @@ std::optional<RunRecord> Store::run(const std::string& id) const {
   return *record;
 }
 
-std::vector<RunRecord> Store::runs(std::size_t limit, std::int64_t before,
-                                   const std::string& status, const std::string& scene,
-                                   const std::string& algorithm) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
+std::vector<RunRecord> RunStore::list(std::size_t limit, std::int64_t before,
+                                      const std::string& status, const std::string& scene,
+                                      const std::string& algorithm) const {
+  const auto c = database_.reader();
   const std::string sql = std::string("SELECT ") + kRunColumns +
                           " FROM runs WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR status = ?2)"
                           " AND (?4 = '' OR scene = ?4) AND (?5 = '' OR algorithm = ?5)"
                           " ORDER BY ordinal DESC LIMIT ?3";
-  Statement s(reader_, sql.c_str());
+  Statement s(c.db, sql.c_str());
   s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
   s.bind(4, scene).bind(5, algorithm);
   std::vector<RunRecord> out;
@@ -163,27 +207,26 @@ std::vector<RunRecord> Store::runs(std::size_t limit, std::int64_t before,
   return out;
 }
 
-void Store::deleteRun(const std::string& id) {
+void RunStore::remove(const std::string& id) {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    Transaction transaction(db_);
-    Statement(db_, "DELETE FROM traces WHERE run_id=?").bind(1, id).step();
-    Statement(db_, "DELETE FROM trajectories WHERE run_id=?").bind(1, id).step();
-    Statement(db_, "DELETE FROM runs WHERE id=?").bind(1, id).step();
+    const auto c = database_.writer();
+    Transaction transaction(c.db);
+    Statement(c.db, "DELETE FROM traces WHERE run_id=?").bind(1, id).step();
+    Statement(c.db, "DELETE FROM trajectories WHERE run_id=?").bind(1, id).step();
+    Statement(c.db, "DELETE FROM runs WHERE id=?").bind(1, id).step();
     transaction.commit();
     std::lock_guard<std::mutex> cache_lock(cache_mutex_);
     ++cache_generation_;
     cache_.erase(id);
   }
-  std::error_code ec;
-  fs::remove_all(fs::path(data_dir_) / "runs" / id, ec);
+  database_.removeFolder("runs", id);
 }
 
-void Store::appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Transaction transaction(db_);
+void RunStore::appendTrace(const std::string& run_id, const std::vector<TraceRow>& rows) {
+  const auto c = database_.writer();
+  Transaction transaction(c.db);
   for (const auto& r : rows) {
-    Statement s(db_,
+    Statement s(c.db,
                 "INSERT INTO traces (run_id, step, t, energy, explored, unknown, torque_ratio) "
                 "VALUES (?,?,?,?,?,?,?)");
     s.bind(1, run_id)
@@ -198,9 +241,9 @@ void Store::appendTrace(const std::string& run_id, const std::vector<TraceRow>& 
   transaction.commit();
 }
 
-std::vector<TraceRow> Store::trace(const std::string& run_id) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
-  Statement s(reader_,
+std::vector<TraceRow> RunStore::trace(const std::string& run_id) const {
+  const auto c = database_.reader();
+  Statement s(c.db,
               "SELECT step, t, energy, explored, unknown, torque_ratio FROM traces WHERE run_id=? "
               "ORDER BY rowid");
   s.bind(1, run_id);
@@ -212,21 +255,21 @@ std::vector<TraceRow> Store::trace(const std::string& run_id) const {
   return out;
 }
 
-void Store::appendTrajectory(const std::string& run_id,
-                             const std::vector<std::pair<double, std::vector<double>>>& samples) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Transaction transaction(db_);
+void RunStore::appendTrajectory(
+    const std::string& run_id, const std::vector<std::pair<double, std::vector<double>>>& samples) {
+  const auto c = database_.writer();
+  Transaction transaction(c.db);
   for (const auto& [t, q] : samples) {
-    Statement s(db_, "INSERT INTO trajectories (run_id, t, q) VALUES (?,?,?)");
+    Statement s(c.db, "INSERT INTO trajectories (run_id, t, q) VALUES (?,?,?)");
     s.bind(1, run_id).bind(2, t).bind(3, nlohmann::json(q).dump()).step();
   }
   transaction.commit();
 }
 
-std::vector<std::pair<double, std::vector<double>>> Store::trajectory(
+std::vector<std::pair<double, std::vector<double>>> RunStore::trajectory(
     const std::string& run_id) const {
-  std::lock_guard<std::mutex> lock(read_mutex_);
-  Statement s(reader_, "SELECT t, q FROM trajectories WHERE run_id=? ORDER BY rowid");
+  const auto c = database_.reader();
+  Statement s(c.db, "SELECT t, q FROM trajectories WHERE run_id=? ORDER BY rowid");
   s.bind(1, run_id);
   std::vector<std::pair<double, std::vector<double>>> out;
   while (s.step()) {

@@ -1,14 +1,17 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <mutex>
 #include <string>
 
 #include <sqlite3.h>
 
 #include "tauex/core/events.hpp"
 
-// The small SQLite layer under the stores: errors that name a full disk, transactions that roll
-// back on failure, prepared statements.
+// The small SQLite layer under the stores: the database of a data directory with its two
+// connections, errors that name a full disk, transactions that roll back on failure, prepared
+// statements.
 
 namespace tauex::server::sqlite {
 
@@ -81,6 +84,51 @@ class Statement {
  private:
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
+};
+
+/// The database DATA_DIR/tauex.db (WAL, synchronous=FULL, foreign keys): one writing connection
+/// behind a mutex, so there is exactly one writer, and a read-only connection behind its own, so
+/// that with WAL reads never wait for a writer's commit (and its fsync) and see every commit made
+/// before they start. 1 MiB of the data directory is held in reserve and released to record a
+/// run's or an experiment's end when the disk is full.
+class Database {
+ public:
+  /// Opens (creating if needed) DATA_DIR/tauex.db and creates DATA_DIR.
+  /// \throws tauex::Error io_error when the directory or database cannot be opened.
+  explicit Database(const std::string& data_dir);
+  ~Database();
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+
+  /// A connection, locked for the holder's scope.
+  struct Connection {
+    std::unique_lock<std::mutex> lock;
+    sqlite3* db;
+  };
+  Connection writer() { return {std::unique_lock<std::mutex>(mutex_), db_}; }
+  Connection reader() const { return {std::unique_lock<std::mutex>(read_mutex_), reader_}; }
+
+  const std::string& dataDir() const { return data_dir_; }
+  /// DATA_DIR/FOLDER/ID, created on demand.
+  std::string folder(const std::string& folder, const std::string& id) const;
+  /// Removes DATA_DIR/FOLDER/ID and all it holds (nothing when it does not exist).
+  void removeFolder(const std::string& folder, const std::string& id) const;
+
+  /// With the writer held: takes DATA_DIR/.space-reserve (1 MiB) if it is not held; no space:
+  /// stays without.
+  void holdReserve();
+  /// With the writer held: runs `write`; when it fails because the disk is full, releases the
+  /// reserve and runs it once more, so that the end of a run or experiment is recorded on a full
+  /// disk.
+  void writeWithReserve(const std::function<void()>& write);
+
+ private:
+  std::string data_dir_;
+  bool reserve_held_ = false;  // guarded by mutex_ (after construction)
+  sqlite3* db_ = nullptr;
+  std::mutex mutex_;
+  sqlite3* reader_ = nullptr;  // read-only connection for the queries
+  mutable std::mutex read_mutex_;
 };
 
 /// A status column as stored; a value this server does not know (a newer server's) reads as

@@ -89,7 +89,7 @@ TEST_F(ExperimentManagerTest, NotFoundAndNotFinishedAreProblems) {
   queued.id = "q1";
   queued.created_at = nowRfc3339();
   queued.definition = studyDefinitionJson({});
-  store_.insertExperiment(queued);
+  store_.experiments().insert(queued);
   try {
     m.resultsDir("q1");
     ADD_FAILURE();
@@ -162,7 +162,7 @@ TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
               m.remove("nope");
             }),
             "404 experiment_not_found");
-  EXPECT_TRUE(store_.experiment(first.id).has_value());
+  EXPECT_TRUE(store_.experiments().get(first.id).has_value());
   // Canceled while queued: deleted at once, and the worker that comes to it later skips it.
   m.cancel(second.id);
   m.remove(second.id);
@@ -185,7 +185,7 @@ TEST_F(ExperimentManagerTest, OnlyAnEndedExperimentIsDeletedWithItsDirectory) {
               m.remove(first.id);
             }),
             "404 experiment_not_found");
-  EXPECT_TRUE(store_.experiments(10, 0, "").empty());
+  EXPECT_TRUE(store_.experiments().list(10, 0, "").empty());
 }
 
 TEST_F(ExperimentManagerTest, TooManyActiveExperimentsGet429) {
@@ -253,7 +253,7 @@ TEST_F(ExperimentManagerTest, AStoppedExperimentResumesWithTheSameResults) {
     return runs::makeExplorationRun(setup)->run(sink, cancel);
   };
   ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), counting, {});
-  const std::vector<std::string> queued = store_.recoverExperiments();
+  const std::vector<std::string> queued = store_.experiments().recover();
   ASSERT_EQ(queued, std::vector<std::string>{id});
   m.resume(queued);
   const ExperimentRecord e = waitUntilEnded(m, id);
@@ -278,18 +278,18 @@ TEST_F(ExperimentManagerTest, StoreRecoveryRequeuesRunningExperimentsAndKeepsFin
     e.status = status;
     e.definition = {{"x", id}};
     e.total = 4;
-    store_.insertExperiment(e);
+    store_.experiments().insert(e);
   }
-  EXPECT_EQ(store_.recoverExperiments(), (std::vector<std::string>{"b", "c"}));
-  EXPECT_EQ(store_.experiment("a")->status, RunStatus::kSucceeded);
-  EXPECT_EQ(store_.experiment("b")->status, RunStatus::kQueued);
-  EXPECT_EQ(store_.experiment("d")->definition, (nlohmann::json{{"x", "d"}}));
+  EXPECT_EQ(store_.experiments().recover(), (std::vector<std::string>{"b", "c"}));
+  EXPECT_EQ(store_.experiments().get("a")->status, RunStatus::kSucceeded);
+  EXPECT_EQ(store_.experiments().get("b")->status, RunStatus::kQueued);
+  EXPECT_EQ(store_.experiments().get("d")->definition, (nlohmann::json{{"x", "d"}}));
   // Newest first, paged by ordinal, filtered by status.
-  const auto page = store_.experiments(2, 0, "");
+  const auto page = store_.experiments().list(2, 0, "");
   ASSERT_EQ(page.size(), 2u);
   EXPECT_EQ(page[0].id, "d");
-  EXPECT_EQ(store_.experiments(10, page[1].ordinal, "").size(), 2u);
-  EXPECT_EQ(store_.experiments(10, 0, "queued").size(), 2u);
+  EXPECT_EQ(store_.experiments().list(10, page[1].ordinal, "").size(), 2u);
+  EXPECT_EQ(store_.experiments().list(10, 0, "queued").size(), 2u);
   // A definition that can no longer be read is interrupted on resume, not lost.
   ExperimentManager m(store_, library_, runs::explorationRunAlgorithms(), {}, {});
   m.resume({"b"});

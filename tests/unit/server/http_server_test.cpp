@@ -28,8 +28,8 @@ using tcp = net::ip::tcp;
 class ScriptedExecutor : public RunExecutor {
  public:
   RunSummary run(const Scenario& s, EventSink& sink, CancelToken& cancel) override {
-    const long long steps = s.params.getInt("steps");
-    const long long delay_ms = s.params.getInt("step_delay_ms");
+    const long long steps = s.setup.request.params.getInt("steps");
+    const long long delay_ms = s.setup.request.params.getInt("step_delay_ms");
     RunSummary summary;
     double energy = 0.0;
     for (long long k = 0; k < steps; ++k) {
@@ -493,7 +493,7 @@ TEST_F(ServerFixture, StatusPollsFromMemoryEqualTheGeneralRoute) {
   const std::string id = startRun(3, 0);
   waitForEnd(id);
   const std::string target = "/api/v1/runs/" + id;
-  ASSERT_NE(store_->cachedRun(id), nullptr);
+  ASSERT_NE(store_->runs().cached(id), nullptr);
   for (const http::verb method : {http::verb::get, http::verb::head}) {
     HttpRequest req{method, target, 11};
     const std::optional<HttpResponse> fast = api_->handleFast(req);

@@ -95,17 +95,17 @@ TEST(SlurmExecutor, StoreKeepsTheJobsOfAnExperimentUntilItIsDeleted) {
   ExperimentRecord e;
   e.id = "e1";
   e.created_at = nowRfc3339();
-  store.insertExperiment(e);
-  EXPECT_EQ(store.experimentJobs("e1"), nlohmann::json::object());
-  store.setExperimentJobs("e1", {{"executor", "slurm"}, {"array_job", "41"}});
-  store.setExperimentJobs("e1", {{"executor", "slurm"}, {"array_job", "42"}});
-  EXPECT_EQ(store.experimentJobs("e1").at("array_job"), "42");
+  store.experiments().insert(e);
+  EXPECT_EQ(store.experiments().jobs("e1"), nlohmann::json::object());
+  store.experiments().setJobs("e1", {{"executor", "slurm"}, {"array_job", "41"}});
+  store.experiments().setJobs("e1", {{"executor", "slurm"}, {"array_job", "42"}});
+  EXPECT_EQ(store.experiments().jobs("e1").at("array_job"), "42");
   {
     Store reopened(dir.str());
-    EXPECT_EQ(reopened.experimentJobs("e1").at("array_job"), "42");
+    EXPECT_EQ(reopened.experiments().jobs("e1").at("array_job"), "42");
   }
-  store.deleteExperiment("e1");
-  EXPECT_EQ(store.experimentJobs("e1"), nlohmann::json::object());
+  store.experiments().remove("e1");
+  EXPECT_EQ(store.experiments().jobs("e1"), nlohmann::json::object());
 }
 
 }  // namespace
