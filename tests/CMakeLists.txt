@@ -79,6 +79,10 @@ tauex_add_unit_test(session_map_validity_test
   SOURCES unit/session/map_validity_checker_test.cpp
   LIBS tauex::session tauex::io)
 
+tauex_add_unit_test(session_run_session_test
+  SOURCES unit/session/run_session_test.cpp
+  LIBS tauex::exploration tauex::io)
+
 tauex_add_unit_test(exploration_explorer_test
   SOURCES unit/exploration/explorer_test.cpp
   LIBS tauex::exploration tauex::io)

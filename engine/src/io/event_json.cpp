@@ -74,22 +74,10 @@ struct Encoder {
   }
 };
 
-struct Namer {
-  const char* operator()(const ScanApplied&) const { return "scan_applied"; }
-  const char* operator()(const RobotMoved&) const { return "robot_moved"; }
-  const char* operator()(const EnergySpent&) const { return "energy_spent"; }
-  const char* operator()(const PlanChosen&) const { return "plan_chosen"; }
-  const char* operator()(const Finished&) const { return "finished"; }
-};
-
 }  // namespace
 
 json eventToJson(const Event& event, bool include_voxels) {
   return std::visit(Encoder{include_voxels}, event);
-}
-
-const char* eventTypeName(const Event& event) {
-  return std::visit(Namer{}, event);
 }
 
 }  // namespace tauex::io

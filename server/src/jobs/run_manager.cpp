@@ -431,11 +431,6 @@ void RunManager::evictIdleHubsLocked() {
   }
 }
 
-std::size_t RunManager::cachedHubs() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return hubs_.size();
-}
-
 std::size_t RunManager::activeRuns() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return active_.size();

@@ -52,8 +52,6 @@ class RunManager {
   ///         finished run cannot be read.
   std::shared_ptr<RunHub> hub(const std::string& id);
 
-  /// Hubs held in memory: those of active runs and at most kMaxIdleHubs others (LRU).
-  std::size_t cachedHubs() const;
   static constexpr std::size_t kMaxIdleHubs = 64;
 
   const AlgorithmRegistry& algorithms() const { return algorithms_; }

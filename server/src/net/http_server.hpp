@@ -67,8 +67,6 @@ class HttpServer {
   bool hostAllowed(std::string_view host) const;
   /// Open connections, HTTP and streams.
   std::size_t connections() const { return connections_.load(); }
-  /// The effective cap on connections (max_connections, below the descriptor limit).
-  std::size_t maxConnections() const { return max_connections_; }
 
   /// Counts a connection while it lives.
   class ConnectionSlot {

@@ -12,9 +12,6 @@ namespace tauex::io {
 /// energy_spent carries "torque_ratio", finished "max_torque_ratio" and "scans".
 nlohmann::json eventToJson(const Event& event, bool include_voxels = true);
 
-/// The stable type name of an event, as in eventToJson's "type".
-const char* eventTypeName(const Event& event);
-
 /// {"unknown": .., "free": .., "occupied": .., "explored": ..} [m³]
 nlohmann::json toJson(const MapVolumes& v);
 

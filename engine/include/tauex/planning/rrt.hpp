@@ -32,8 +32,6 @@ class TreePlanner : public Planner {
   GrowStatus grow(const VecX& root, Rng& rng, const CancelToken* cancel = nullptr);
 
   const SearchTree& tree() const { return tree_; }
-  /// Tree nodes inside the goal region after solve.
-  const std::vector<int>& goalNodes() const { return goal_nodes_; }
   /// The goal node of least cumulative cost, or -1.
   int bestGoalNode() const;
 

@@ -28,7 +28,6 @@ class SceneValidityChecker final : public ValidityChecker {
 
   /// Number of states checked by isValid and isMotionValid since construction or the last reset.
   std::uint64_t stateChecks() const { return checks_.load(std::memory_order_relaxed); }
-  void resetStateChecks() { checks_.store(0, std::memory_order_relaxed); }
 
  private:
   geometry::SceneCollision collision_;

@@ -34,7 +34,6 @@ class SimbodyModel {
   SimTK::MultibodySystem& system() { return system_; }
   SimTK::SimbodyMatterSubsystem& matter() { return matter_; }
   SimTK::GeneralForceSubsystem& forces() { return forces_; }
-  const SimTK::Force::Gravity& gravityForce() const { return gravity_; }
   /// The Pin mobilizer of planning coordinate k.
   const SimTK::MobilizedBody& pin(int k) const { return pins_[static_cast<std::size_t>(k)]; }
 
