@@ -218,7 +218,7 @@ export function stopReasonText(reason) {
 }
 
 /** Terminal run states. */
-export const kTerminal = new Set(['succeeded', 'failed', 'canceled', 'cancelled', 'interrupted']);
+export const kTerminal = new Set(['succeeded', 'failed', 'canceled', 'interrupted']);
 
 /** GET /runs/{id}/trace ({run_id, samples: [{step, t, energy, explored_m3, unknown_m3}]}) as columns {t, energy, explored, unknown, step}. */
 export function trace(body) {

@@ -200,3 +200,9 @@ test('the voxel list of the server', () => {
   assert.deepEqual([...m.frame.keys], [1, 2, 3, 4, 5, 6]);
   assert.deepEqual([...m.frame.states], [2, 1]);
 });
+
+test('the terminal run states are run statuses of the contract', () => {
+  const statuses = schemaAt('#/components/schemas/RunStatus').enum;
+  for (const s of shapes.kTerminal) assert.ok(statuses.includes(s), `${s} is no RunStatus (${statuses.join(', ')})`);
+  assert.deepEqual([...shapes.kTerminal].sort(), statuses.filter((s) => s !== 'queued' && s !== 'running').sort());
+});
