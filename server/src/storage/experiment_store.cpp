@@ -48,11 +48,7 @@ ExperimentStore::ExperimentStore(sqlite::Database& database) : database_(databas
 
 void ExperimentStore::insert(ExperimentRecord& e) {
   const auto c = database_.writer();
-  {
-    Statement next(c.db, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM experiments");
-    next.step();
-    e.ordinal = next.integer(0);
-  }
+  e.ordinal = sqlite::nextOrdinal(c.db, "experiments");
   Statement s(c.db,
               "INSERT INTO experiments (id, ordinal, created_at, started_at, finished_at, label, "
               "definition, status, done, total, error) VALUES (?,?,?,?,?,?,?,?,?,?,?)");

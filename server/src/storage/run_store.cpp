@@ -90,11 +90,7 @@ std::vector<std::string> RunStore::recover() {
 
 void RunStore::insert(RunRecord& run) {
   const auto c = database_.writer();
-  {
-    Statement next(c.db, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM runs");
-    next.step();
-    run.ordinal = next.integer(0);
-  }
+  run.ordinal = sqlite::nextOrdinal(c.db, "runs");
   Statement s(c.db,
               "INSERT INTO runs (id, ordinal, created_at, started_at, finished_at, kind, robot, "
               "scene, algorithm, params, energy_max, time_max, seed, label, status, progress, "

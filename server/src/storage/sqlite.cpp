@@ -42,6 +42,12 @@ void execSql(sqlite3* db, const char* sql) {
   if (rc != SQLITE_OK) throwDatabaseError(db, rc);
 }
 
+std::int64_t nextOrdinal(sqlite3* db, const std::string& table) {
+  Statement next(db, ("SELECT COALESCE(MAX(ordinal), 0) + 1 FROM " + table).c_str());
+  next.step();
+  return next.integer(0);
+}
+
 Database::Database(const std::string& data_dir) : data_dir_(data_dir) {
   std::error_code ec;
   fs::create_directories(data_dir_, ec);

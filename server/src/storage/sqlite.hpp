@@ -131,6 +131,10 @@ class Database {
   mutable std::mutex read_mutex_;
 };
 
+/// The ordinal the next row of `table` gets: one more than its largest (1 for an empty table),
+/// so that ordinals give the creation order. Call with the writer held.
+std::int64_t nextOrdinal(sqlite3* db, const std::string& table);
+
 /// A status column as stored; a value this server does not know (a newer server's) reads as
 /// interrupted, which no code path resumes or overwrites.
 inline RunStatus statusColumn(const std::string& text) {

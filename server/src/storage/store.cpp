@@ -36,11 +36,11 @@ Store::Store(const std::string& data_dir)
 
 void Store::putUpload(const char* table, const std::string& id, const nlohmann::json& upload) {
   const auto c = database_.writer();
-  const std::string t(table);
-  const std::string sql = "INSERT INTO " + t + " (id, ordinal, upload, created_at) VALUES (?, " +
-                          "(SELECT COALESCE(MAX(ordinal), 0) + 1 FROM " + t + "), ?, ?)";
+  const std::string sql =
+      "INSERT INTO " + std::string(table) + " (id, ordinal, upload, created_at) VALUES (?,?,?,?)";
   Statement s(c.db, sql.c_str());
-  s.bind(1, id).bind(2, upload.dump()).bind(3, nowRfc3339()).step();
+  s.bind(1, id).bind(2, sqlite::nextOrdinal(c.db, table)).bind(3, upload.dump());
+  s.bind(4, nowRfc3339()).step();
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> Store::uploads(const char* table) const {
