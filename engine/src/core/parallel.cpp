@@ -1,5 +1,7 @@
 #include "tauex/core/parallel.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -128,6 +130,23 @@ class Pool {
 int resolveThreads(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
   return std::clamp(threads, 1, 64);
+}
+
+void WorkerThreads::start(const std::string& name, std::size_t count,
+                          const std::function<void(std::size_t)>& body) {
+  for (std::size_t i = 0; i < count; ++i) {
+    threads_.emplace_back([body, i, os_name = (name + "-" + std::to_string(i)).substr(0, 15)] {
+      pthread_setname_np(pthread_self(), os_name.c_str());
+      body(i);
+    });
+  }
+}
+
+void WorkerThreads::join() {
+  for (auto& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
 }
 
 namespace detail {

@@ -412,6 +412,21 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
+// Runs `ioc` until it is stopped or out of work. A handler that throws ends run(); the thread
+// logs it and serves on.
+void runLogged(net::io_context& ioc, const char* thread) {
+  for (;;) {
+    try {
+      ioc.run();
+      return;
+    } catch (const std::exception& e) {
+      std::cerr << "tauex serve: " << thread << ": " << e.what() << "\n";
+    } catch (...) {
+      std::cerr << "tauex serve: " << thread << ": unknown exception\n";
+    }
+  }
+}
+
 }  // namespace
 
 HttpServer::HttpServer(ServerConfig config, Api& api)
@@ -419,7 +434,8 @@ HttpServer::HttpServer(ServerConfig config, Api& api)
       api_(api),
       access_log_(config_.access_log),
       ioc_(static_cast<int>(std::max<std::size_t>(1, config_.io_threads))),
-      handlers_(std::max<std::size_t>(1, config_.handler_threads)),
+      handlers_(static_cast<int>(std::max<std::size_t>(1, config_.handler_threads))),
+      handlers_work_(handlers_.get_executor()),
       acceptor_(net::make_strand(ioc_)),
       accept_timer_(acceptor_.get_executor()) {
   if (config_.allowed_hosts.empty()) config_.allowed_hosts = defaultAllowedHosts(config_.bind);
@@ -470,21 +486,13 @@ std::uint16_t HttpServer::start() {
                   ec.message());
   const std::uint16_t port = acceptor_.local_endpoint().port();
   accept();
-  for (std::size_t i = 0; i < std::max<std::size_t>(1, config_.io_threads); ++i) {
-    threads_.emplace_back([this] {
-      // A handler that throws ends run(); the thread logs it and serves on.
-      for (;;) {
-        try {
-          ioc_.run();
-          return;
-        } catch (const std::exception& e) {
-          std::cerr << "tauex serve: I/O thread: " << e.what() << "\n";
-        } catch (...) {
-          std::cerr << "tauex serve: I/O thread: unknown exception\n";
-        }
-      }
-    });
-  }
+  io_threads_.start("tauex-io", std::max<std::size_t>(1, config_.io_threads), [this](std::size_t) {
+    runLogged(ioc_, "I/O thread");
+  });
+  handler_threads_.start("tauex-handler", std::max<std::size_t>(1, config_.handler_threads),
+                         [this](std::size_t) {
+                           runLogged(handlers_, "request thread");
+                         });
   return port;
 }
 
@@ -528,11 +536,10 @@ void HttpServer::stop() {
   });
   // Plans answer from their own workers through the I/O threads: finish them first.
   api_.stopPlans();
-  handlers_.join();
+  handlers_work_.reset();
+  handler_threads_.join();
   ioc_.stop();
-  for (auto& t : threads_) {
-    if (t.joinable()) t.join();
-  }
+  io_threads_.join();
 }
 
 int HttpServer::waitForSignal() {

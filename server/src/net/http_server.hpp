@@ -5,16 +5,16 @@
 #include <cstdint>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <boost/asio/thread_pool.hpp>
 
 #include "api/api.hpp"
 #include "net/access_log.hpp"
+#include "tauex/core/parallel.hpp"
 
 namespace tauex::server {
 
@@ -61,7 +61,7 @@ class HttpServer {
 
   const ServerConfig& config() const { return config_; }
   Api& api() { return api_; }
-  boost::asio::thread_pool& handlers() { return handlers_; }
+  boost::asio::io_context& handlers() { return handlers_; }
   AccessLog& accessLog() { return access_log_; }
   /// Whether a request with this Host header may be answered (the allow-list; no Host: yes).
   bool hostAllowed(std::string_view host) const;
@@ -92,10 +92,12 @@ class HttpServer {
   std::size_t max_connections_ = 0;
   AccessLog access_log_;
   boost::asio::io_context ioc_;
-  boost::asio::thread_pool handlers_;
+  boost::asio::io_context handlers_;  ///< request handlers, run by handler_threads_
+  /// Keeps handlers_ running while idle; reset on stop() so that its threads finish the queue.
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> handlers_work_;
   boost::asio::ip::tcp::acceptor acceptor_;
   boost::asio::steady_timer accept_timer_;  ///< backoff when out of descriptors
-  std::vector<std::thread> threads_;
+  WorkerThreads io_threads_, handler_threads_;
   std::atomic<bool> stopped_{false};
 };
 

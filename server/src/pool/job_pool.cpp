@@ -8,16 +8,13 @@ namespace tauex::server {
 
 JobPool::JobPool(std::size_t workers) : JobPool(workers, {}) {}
 
-JobPool::JobPool(std::size_t workers, std::vector<int> cpus) {
-  threads_.reserve(workers);
-  for (std::size_t i = 0; i < workers; ++i)
-    threads_.emplace_back([this, cpus] {
-      if (!pinCurrentThread(cpus)) {
-        std::cerr << "tauex serve: could not restrict a worker to its CPUs; it runs anywhere\n";
-      }
-      work();
-    });
-}
+JobPool::JobPool(std::size_t workers, std::vector<int> cpus)
+    : threads_("tauex-job", workers, [this, cpus](std::size_t) {
+        if (!pinCurrentThread(cpus)) {
+          std::cerr << "tauex serve: could not restrict a worker to its CPUs; it runs anywhere\n";
+        }
+        work();
+      }) {}
 
 JobPool::~JobPool() {
   stop();
@@ -38,9 +35,7 @@ void JobPool::stop() {
     stopping_ = true;
   }
   cv_.notify_all();
-  for (auto& t : threads_) {
-    if (t.joinable()) t.join();
-  }
+  threads_.join();
 }
 
 void JobPool::work() {

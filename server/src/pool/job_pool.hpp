@@ -4,8 +4,9 @@
 #include <deque>
 #include <functional>
 #include <mutex>
-#include <thread>
 #include <vector>
+
+#include "tauex/core/parallel.hpp"
 
 namespace tauex::server {
 
@@ -25,7 +26,6 @@ class JobPool {
   void submit(std::function<void()> job);
   /// Lets queued and running jobs finish, then joins the workers. Idempotent.
   void stop();
-  std::size_t workers() const { return threads_.size(); }
 
  private:
   void work();
@@ -34,7 +34,7 @@ class JobPool {
   std::condition_variable cv_;
   std::deque<std::function<void()>> jobs_;
   bool stopping_ = false;
-  std::vector<std::thread> threads_;
+  WorkerThreads threads_;  ///< last: its threads use the members above
 };
 
 }  // namespace tauex::server

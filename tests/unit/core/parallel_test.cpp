@@ -1,8 +1,11 @@
 #include "tauex/core/parallel.hpp"
 
+#include <pthread.h>
+
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -100,6 +103,29 @@ TEST(ParallelFor, ResolvesThreadCounts) {
   EXPECT_EQ(resolveThreads(1000), 64);
   EXPECT_GE(resolveThreads(0), 1);
   EXPECT_EQ(resolveThreads(-2), resolveThreads(0));
+}
+
+TEST(WorkerThreads, RunsTheBodyOncePerIndexUnderItsNameAndJoins) {
+  std::vector<std::atomic<int>> hits(3);
+  std::vector<std::string> names(3);
+  WorkerThreads threads("tauex-test", 2, [&](std::size_t i) {
+    ++hits[i];
+    char name[16] = {};
+    pthread_getname_np(pthread_self(), name, sizeof name);
+    names[i] = name;
+  });
+  threads.start("tauex-test-long-name", 1, [&](std::size_t i) {
+    ++hits[2 + i];
+    char name[16] = {};
+    pthread_getname_np(pthread_self(), name, sizeof name);
+    names[2 + i] = name;
+  });
+  EXPECT_EQ(threads.size(), 3u);
+  threads.join();
+  threads.join();
+  EXPECT_EQ(threads.size(), 0u);
+  for (const auto& h : hits) EXPECT_EQ(h.load(), 1);
+  EXPECT_EQ(names, (std::vector<std::string>{"tauex-test-0", "tauex-test-1", "tauex-test-long"}));
 }
 
 }  // namespace

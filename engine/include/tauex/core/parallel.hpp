@@ -1,7 +1,11 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <string>
+#include <thread>
 #include <type_traits>
+#include <vector>
 
 namespace tauex {
 
@@ -21,6 +25,33 @@ int resolveThreads(int threads);
 /// \param grain indices per chunk (0 is taken as 1)
 template <typename F>
 void parallelFor(std::size_t n, int threads, F&& body, std::size_t grain = 1);
+
+/// Long-lived threads (a server's I/O threads and job workers): besides parallelFor's pool, the
+/// only threads tauex starts. Thread i of a start() runs body(i) and carries the OS name
+/// "<name>-<i>" (cut to 15 characters; shown by top -H, gdb and /proc/<pid>/task/*/comm).
+class WorkerThreads {
+ public:
+  WorkerThreads() = default;
+  WorkerThreads(const std::string& name, std::size_t count,
+                const std::function<void(std::size_t)>& body) {
+    start(name, count, body);
+  }
+  /// Joins the threads.
+  ~WorkerThreads() { join(); }
+  WorkerThreads(const WorkerThreads&) = delete;
+  WorkerThreads& operator=(const WorkerThreads&) = delete;
+
+  /// Starts `count` more threads; thread i runs body(i) for i in [0, count).
+  void start(const std::string& name, std::size_t count,
+             const std::function<void(std::size_t)>& body);
+  /// Waits until every thread's body has returned. Idempotent; not from one of the threads.
+  void join();
+  /// Threads started and not yet joined.
+  std::size_t size() const { return threads_.size(); }
+
+ private:
+  std::vector<std::thread> threads_;
+};
 
 namespace detail {
 
