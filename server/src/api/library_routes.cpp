@@ -5,6 +5,7 @@
 #include "http/multipart.hpp"
 #include "tauex/io/json_reader.hpp"
 #include "tauex/io/robot_io.hpp"
+#include "tauex/io/run_request_io.hpp"
 #include "tauex/io/scene_io.hpp"
 
 // The library's resources: /robots, /scenes and /algorithms.
@@ -127,7 +128,7 @@ void Api::addLibraryRoutes() {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& a : runs_.algorithms().entries()) {
       nlohmann::json params = nlohmann::json::array();
-      for (const auto& p : a.params) params.push_back(paramSpecJson(p));
+      for (const auto& p : a.params) params.push_back(io::toJson(p));
       list.push_back(
           {{"name", a.name}, {"kind", a.kind}, {"summary", a.summary}, {"params", params}});
     }

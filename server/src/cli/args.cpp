@@ -21,7 +21,7 @@ Args::Args(const std::vector<std::string>& argv, const std::set<std::string>& va
         inline_value = name.substr(eq + 1);
         name = name.substr(0, eq);
       }
-      if (flags.count(name) > 0 && !inline_value) {
+      if ((flags.count(name) > 0 || name == "help") && !inline_value) {
         flags_.insert(name);
       } else if (value_options.count(name) > 0) {
         if (inline_value) {
@@ -48,6 +48,28 @@ std::optional<std::string> Args::option(const std::string& name) const {
 
 std::string Args::option(const std::string& name, const std::string& fallback) const {
   return option(name).value_or(fallback);
+}
+
+bool Args::help(const char* usage) const {
+  if (flag("help")) std::cout << usage;
+  return flag("help");
+}
+
+std::string Args::required(const std::string& name) const {
+  const auto v = option(name);
+  TAUEX_CHECK(v.has_value(), ErrorCode::kInvalidArgument, "--" + name, "is required");
+  return *v;
+}
+
+long long Args::integer(const std::string& name, long long fallback, long long min,
+                        long long max) const {
+  const auto v = number(name);
+  if (!v) return fallback;
+  TAUEX_CHECK(
+      *v >= static_cast<double>(min) && *v <= static_cast<double>(max) && *v == std::floor(*v),
+      ErrorCode::kInvalidArgument, "--" + name,
+      "must be an integer from " + std::to_string(min) + " to " + std::to_string(max));
+  return static_cast<long long>(*v);
 }
 
 std::optional<double> Args::number(const std::string& name) const {

@@ -11,8 +11,8 @@
 namespace tauex::cli {
 
 /// Command-line arguments of one subcommand: positionals in order, `--name value` options and
-/// `--flag` switches. Declared options are the only ones accepted, so a typo is an error that
-/// names the option.
+/// `--flag` switches. Declared options (and --help) are the only ones accepted, so a typo is an
+/// error that names the option.
 class Args {
  public:
   /// \param argv the arguments after the subcommand name.
@@ -24,16 +24,27 @@ class Args {
 
   const std::vector<std::string>& positionals() const { return positionals_; }
   bool flag(const std::string& name) const { return flags_.count(name) > 0; }
+  /// Whether --help was given; then prints `usage` on stdout.
+  bool help(const char* usage) const;
   std::optional<std::string> option(const std::string& name) const;
   std::string option(const std::string& name, const std::string& fallback) const;
+  /// An option that must be given. \throws tauex::Error invalid_argument when it is not.
+  std::string required(const std::string& name) const;
   /// A numeric option; throws naming the option if it is not a number.
   std::optional<double> number(const std::string& name) const;
+  /// An integer option in [min, max], `fallback` when absent; throws naming the option if it is
+  /// not such an integer.
+  long long integer(const std::string& name, long long fallback, long long min,
+                    long long max) const;
 
  private:
   std::vector<std::string> positionals_;
   std::set<std::string> flags_;
   std::map<std::string, std::string> options_;
 };
+
+/// The largest --seed (the doubles of Args::number hold every integer up to it).
+constexpr long long kMaxSeed = 1LL << 53;
 
 /// Parses "a,b,c" into finite numbers; `where` names the option in errors.
 /// \throws tauex::Error (invalid_argument) for an item that is not a finite number.

@@ -36,11 +36,8 @@ whether the motion stays within the robot's torque limits.
 
 int run(const std::vector<std::string>& argv) {
   const Args args(argv, {"robot", "path", "speed", "duration", "control-rate", "scenes-dir"},
-                  {"json", "help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+                  {"json"});
+  if (args.help(kUsage)) return 0;
   const auto robot_id = args.option("robot");
   const auto path_file = args.option("path");
   TAUEX_CHECK(robot_id.has_value(), ErrorCode::kInvalidArgument, "--robot", "required");

@@ -80,12 +80,9 @@ std::vector<double> parseList(const std::string& text, const std::string& where)
   return values;
 }
 
+// A positive integer option.
 long positiveInteger(const Args& args, const std::string& name, long fallback) {
-  const auto v = args.number(name);
-  if (!v) return fallback;
-  TAUEX_CHECK(*v >= 1 && *v == std::floor(*v) && *v < 1e12, ErrorCode::kInvalidArgument,
-              "--" + name, "must be a positive integer");
-  return static_cast<long>(*v);
+  return static_cast<long>(args.integer(name, fallback, 1, 999999999999));
 }
 
 // --dynamics simbody|fast: the plant of the chapter-3 experiments' executions.
@@ -99,7 +96,7 @@ cost::ExecutionOptions::Dynamics plantOption(const Args& args) {
 
 // --ista-m M and --ista-dt S: ISTA's samples per edge and time step (an edge lasts (m−1)Δt).
 void istaOptions(const Args& args, int& samples, double& dt) {
-  if (args.number("ista-m")) samples = static_cast<int>(positiveInteger(args, "ista-m", samples));
+  samples = static_cast<int>(positiveInteger(args, "ista-m", samples));
   if (auto v = args.number("ista-dt")) {
     TAUEX_CHECK(std::isfinite(*v) && *v > 0.0, ErrorCode::kInvalidArgument, "ista-dt",
                 "must be a positive time step [s]");
@@ -499,11 +496,8 @@ int runExperiment(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"out", "paths", "instances", "iterations", "seed", "threads", "speeds",
                    "max-speed", "scenes-dir", "scene", "robot", "ista-m", "ista-dt", "dynamics"},
-                  {"quiet", "help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+                  {"quiet"});
+  if (args.help(kUsage)) return 0;
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
               "expected one experiment name: ista-quality, energy-table, illustrations, "
               "exploration or merge, first (see tauex experiment --help)");
@@ -513,16 +507,10 @@ int runExperiment(const std::vector<std::string>& argv) {
               "unknown experiment '" + name +
                   "' (ista-quality, energy-table, illustrations, exploration, merge; the name "
                   "comes first)");
-  const auto out_dir = args.option("out");
-  TAUEX_CHECK(out_dir.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
-  const std::filesystem::path out(*out_dir);
+  const std::filesystem::path out(args.required("out"));
   std::filesystem::create_directories(out);
-  const double seed_value = args.number("seed").value_or(1.0);
-  TAUEX_CHECK(seed_value >= 0 && seed_value == std::floor(seed_value), ErrorCode::kInvalidArgument,
-              "--seed", "must be a non-negative integer");
-  const auto seed = static_cast<std::uint64_t>(seed_value);
-  const int threads =
-      args.number("threads") ? static_cast<int>(positiveInteger(args, "threads", 1)) : 0;
+  const auto seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, kMaxSeed));
+  const int threads = static_cast<int>(positiveInteger(args, "threads", 0));
 
   const io::Catalog catalog = loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir()));
   const io::SceneEntry& entry = catalog.scene(args.option("scene", "four_spheres"));

@@ -50,11 +50,8 @@ int run(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"scene", "robot", "start", "goal", "planner", "cost", "iterations", "seed",
                    "step", "goal-radius", "time-limit", "speed", "scenes-dir"},
-                  {"json", "help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+                  {"json"});
+  if (args.help(kUsage)) return 0;
   TAUEX_CHECK(args.positionals().empty(), ErrorCode::kInvalidArgument, "plan",
               "unexpected argument '" + (args.positionals().empty() ? "" : args.positionals()[0]) +
                   "' (see tauex plan --help)");
@@ -76,11 +73,8 @@ int run(const std::vector<std::string>& argv) {
   if (auto v = args.number("time-limit")) params.setNumber("time_limit", *v, "--time-limit");
   const double speed = args.number("speed").value_or(0.8);
   TAUEX_CHECK(speed > 0, ErrorCode::kInvalidArgument, "--speed", "must be positive [rad/s]");
-  const double seed_value = args.number("seed").value_or(1.0);
-  TAUEX_CHECK(seed_value >= 0 && seed_value == std::floor(seed_value), ErrorCode::kInvalidArgument,
-              "--seed", "must be a non-negative integer");
   query.speed = speed;
-  query.seed = static_cast<std::uint64_t>(seed_value);
+  query.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, kMaxSeed));
   if (auto text = args.option("start")) {
     query.start = parseConfiguration(*text, model->dof(), "--start");
   }

@@ -83,11 +83,8 @@ int validate(const std::vector<std::string>& files, bool json) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"scenes-dir"}, {"json", "help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Args args(argv, {"scenes-dir"}, {"json"});
+  if (args.help(kUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(!pos.empty(), ErrorCode::kInvalidArgument, "robots",
               "expected 'list', 'show ID', 'validate FILE ...' or 'holding ID' (see tauex robots "

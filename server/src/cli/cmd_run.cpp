@@ -63,23 +63,16 @@ void listAlgorithms() {
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "threads", "scenes-dir"},
-                  {"help", "help-algorithms", "quiet", "json"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Args args(argv, {"out", "threads", "scenes-dir"}, {"help-algorithms", "quiet", "json"});
+  if (args.help(kUsage)) return 0;
   if (args.flag("help-algorithms")) {
     listAlgorithms();
     return 0;
   }
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "run",
               "expected one scenario file (see tauex run --help)");
-  const auto out = args.option("out");
-  TAUEX_CHECK(out.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
-  const int threads = static_cast<int>(args.number("threads").value_or(0));
-  TAUEX_CHECK(threads >= 0 && threads <= 256, ErrorCode::kInvalidArgument, "--threads",
-              "must be in [0, 256]");
+  const std::string out = args.required("out");
+  const int threads = static_cast<int>(args.integer("threads", 0, 0, 256));
 
   const io::Catalog catalog = loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir()));
   const std::string file = args.positionals()[0];
@@ -88,8 +81,8 @@ int run(const std::vector<std::string>& argv) {
   });
 
   std::error_code ec;
-  fs::create_directories(*out, ec);
-  TAUEX_CHECK(!ec, ErrorCode::kIoError, *out, "cannot create directory: " + ec.message());
+  fs::create_directories(out, ec);
+  TAUEX_CHECK(!ec, ErrorCode::kIoError, out, "cannot create directory: " + ec.message());
   const bool json = args.flag("json");
 
   session::RunSetup setup;
@@ -100,7 +93,7 @@ int run(const std::vector<std::string>& argv) {
   setup.request = request;
   setup.threads = threads;
 
-  RunRecorder recorder(*out, setup.robot->dof());
+  RunRecorder recorder(out, setup.robot->dof());
   const bool exploring = request.kind == "exploration";
   const long long max_steps =
       request.params.has("max_iterations") ? request.params.getInt("max_iterations") : 1;
@@ -118,7 +111,7 @@ int run(const std::vector<std::string>& argv) {
     bar.update(static_cast<long>(std::min(1.0, frac) * 1000));
   });
   const runs::RunOutcome outcome =
-      runs::execute(setup, recorder, nullptr, exploring ? *out : std::string());
+      runs::execute(setup, recorder, nullptr, exploring ? out : std::string());
   bar.finish();
 
   const Finished& fin = outcome.finished;
@@ -134,7 +127,7 @@ int run(const std::vector<std::string>& argv) {
                   {"request", io::runRequestToJson(request)},
                   {"label", request.label}});
   if (!fin.message.empty()) summary["message"] = fin.message;
-  io::writeTextFile(*out + "/summary.json", summary.dump(2) + "\n");
+  io::writeTextFile(out + "/summary.json", summary.dump(2) + "\n");
   const int code = outcome.status == RunStatus::kFailed ? 1 : 0;
   if (json) {
     std::cout << summary.dump(2) << "\n";
@@ -166,7 +159,7 @@ int run(const std::vector<std::string>& argv) {
                                              : " (within limits)")
               << "\n";
   }
-  std::cout << "written to    " << *out << "\n";
+  std::cout << "written to    " << out << "\n";
   return code;
 }
 

@@ -223,11 +223,8 @@ int explorable(const io::Catalog& catalog, const std::string& id, const Args& ar
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"scenes-dir", "robot", "samples", "resolution"}, {"json", "help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Args args(argv, {"scenes-dir", "robot", "samples", "resolution"}, {"json"});
+  if (args.help(kUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(!pos.empty(), ErrorCode::kInvalidArgument, "scenes",
               "expected 'list', 'show ID' or 'validate [FILE|DIR ...]' (see tauex scenes --help)");

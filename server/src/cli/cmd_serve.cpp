@@ -173,61 +173,46 @@ std::string serverToken(const Args& args) {
   return env != nullptr ? std::string(env) : std::string();
 }
 
-std::size_t positive(const Args& args, const std::string& name, double fallback, double max) {
-  const double v = args.number(name).value_or(fallback);
-  TAUEX_CHECK(v >= 1 && v <= max && v == static_cast<double>(static_cast<long long>(v)),
-              ErrorCode::kInvalidArgument, "--" + name,
-              "must be an integer from 1 to " + std::to_string(static_cast<long long>(max)));
-  return static_cast<std::size_t>(v);
-}
-
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, kValueOptions, {"help", "no-access-log"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Args args(argv, kValueOptions, {"no-access-log"});
+  if (args.help(kUsage)) return 0;
   TAUEX_CHECK(
       args.positionals().empty(), ErrorCode::kInvalidArgument, "serve",
       "unexpected argument '" + (args.positionals().empty() ? "" : args.positionals()[0]) + "'");
   server::ServerConfig config;
   config.bind = args.option("bind", "127.0.0.1");
-  const double port = args.number("port").value_or(8080);
-  TAUEX_CHECK(port >= 0 && port <= 65535 && port == static_cast<double>(static_cast<int>(port)),
-              ErrorCode::kInvalidArgument, "--port", "must be an integer from 0 to 65535");
-  config.port = static_cast<std::uint16_t>(port);
-  config.io_threads = positive(args, "threads", 2, 64);
+  config.port = static_cast<std::uint16_t>(args.integer("port", 8080, 0, 65535));
+  config.io_threads = args.integer("threads", 2, 1, 64);
   config.handler_threads = config.io_threads;
-  config.max_body = positive(args, "max-body", 1 << 20, 1 << 30);
-  config.max_scene_body = positive(args, "max-scene-body", 16 << 20, 1 << 30);
-  config.max_header = positive(args, "max-header", 8192, 1 << 20);
-  config.idle_timeout = std::chrono::seconds(positive(args, "idle-timeout", 30, 3600));
-  config.handshake_timeout = std::chrono::seconds(positive(args, "handshake-timeout", 10, 3600));
-  config.stream_queue_frames = positive(args, "stream-queue", 1024, 1 << 20);
-  config.drain_timeout = std::chrono::seconds(positive(args, "drain-timeout", 5, 3600));
+  config.max_body = args.integer("max-body", 1 << 20, 1, 1 << 30);
+  config.max_scene_body = args.integer("max-scene-body", 16 << 20, 1, 1 << 30);
+  config.max_header = args.integer("max-header", 8192, 1, 1 << 20);
+  config.idle_timeout = std::chrono::seconds(args.integer("idle-timeout", 30, 1, 3600));
+  config.handshake_timeout = std::chrono::seconds(args.integer("handshake-timeout", 10, 1, 3600));
+  config.stream_queue_frames = args.integer("stream-queue", 1024, 1, 1 << 20);
+  config.drain_timeout = std::chrono::seconds(args.integer("drain-timeout", 5, 1, 3600));
   if (auto origin = args.option("allow-origin")) config.allowed_origins.push_back(*origin);
   if (auto hosts = args.option("allowed-hosts")) {
     config.allowed_hosts = splitList(*hosts);
     TAUEX_CHECK(!config.allowed_hosts.empty(), ErrorCode::kInvalidArgument, "--allowed-hosts",
                 "names no host");
   }
-  config.max_connections = positive(args, "max-connections", 4096, 1 << 20);
-  config.max_viewers = positive(args, "max-viewers", 64, 1 << 20);
+  config.max_connections = args.integer("max-connections", 4096, 1, 1 << 20);
+  config.max_viewers = args.integer("max-viewers", 64, 1, 1 << 20);
   config.access_log = args.flag("no-access-log") ? "" : args.option("access-log", "-");
-  const std::size_t max_runs = positive(args, "max-runs", 2, 256);
+  const std::size_t max_runs = args.integer("max-runs", 2, 1, 256);
 
   server::ApiConfig api_config;
   api_config.token = serverToken(args);
   api_config.web_dir = args.option("web-dir", server::defaultWebDir());
   api_config.openapi_file = server::defaultOpenapiFile();
   api_config.build_type = server::buildType();
-  api_config.max_plan_iterations =
-      static_cast<long long>(positive(args, "max-plan-iterations", 20000, 1e7));
-  api_config.max_plans = positive(args, "max-plans", 4, 256);
+  api_config.max_plan_iterations = args.integer("max-plan-iterations", 20000, 1, 10000000);
+  api_config.max_plans = args.integer("max-plans", 4, 1, 256);
 
   server::ExperimentLimits experiment_limits;
-  experiment_limits.max_runs = positive(args, "max-experiment-runs", 2000, 1e6);
-  experiment_limits.max_active = positive(args, "max-experiments", 8, 1024);
+  experiment_limits.max_runs = args.integer("max-experiment-runs", 2000, 1, 1000000);
+  experiment_limits.max_active = args.integer("max-experiments", 8, 1, 1024);
 
   std::vector<int> run_cpus, io_cpus;
   if (auto list = args.option("run-cpus")) run_cpus = server::parseCpuList(*list, "--run-cpus");
@@ -244,13 +229,13 @@ int run(const std::vector<std::string>& argv) {
   const std::string scenes_dir = args.option("scenes-dir", io::Catalog::defaultDir());
   server::SlurmOptions slurm;
   slurm.partition = args.option("slurm-partition", "");
-  slurm.shards = static_cast<int>(positive(args, "slurm-shards", 4, 100000));
+  slurm.shards = static_cast<int>(args.integer("slurm-shards", 4, 1, 100000));
   slurm.time_limit = args.option("slurm-time", "01:00:00");
   TAUEX_CHECK(!slurm.time_limit.empty() &&
                   slurm.time_limit.find_first_not_of("0123456789:-") == std::string::npos,
               ErrorCode::kInvalidArgument, "--slurm-time",
               "must be a Slurm time limit such as 30, 01:00:00 or 1-00:00:00");
-  slurm.cpus_per_task = static_cast<int>(positive(args, "slurm-cpus-per-task", 1, 256));
+  slurm.cpus_per_task = static_cast<int>(args.integer("slurm-cpus-per-task", 1, 1, 256));
   slurm.sbatch_args = server::splitSbatchArgs(args.option("slurm-sbatch-args", ""));
   slurm.tauex = args.option("slurm-tauex", "");
   slurm.scenes_dir = scenes_dir;

@@ -211,15 +211,11 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"out", "algorithms", "scenes", "seeds", "budgets", "energy-unit", "params",
                    "jobs", "shard", "scenes-dir", "robot", "explorable-samples"},
-                  {"quiet", "help"});
-  if (args.flag("help")) {
-    std::cout << kExplorationStudyUsage;
-    return 0;
-  }
+                  {"quiet"});
+  if (args.help(kExplorationStudyUsage)) return 0;
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
               "exploration takes no further arguments (see tauex experiment --help)");
-  const auto out = args.option("out");
-  TAUEX_CHECK(out.has_value(), ErrorCode::kInvalidArgument, "--out", "is required");
+  const std::string out = args.required("out");
 
   // Algorithm 5, its variants, the baselines and COV (from the coverage module).
   const std::vector<AlgorithmInfo> available = runs::explorationRunAlgorithms();
@@ -227,12 +223,8 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   const experiments::ExplorationStudyDefinition d = definitionFromArgs(args, available, catalog);
   const experiments::StudyShard shard =
       experiments::parseShard(args.option("shard", "0/1"), "--shard");
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (auto j = args.number("jobs")) {
-    TAUEX_CHECK(*j >= 1 && *j <= 256 && *j == std::floor(*j), ErrorCode::kInvalidArgument, "--jobs",
-                "must be an integer in [1, 256]");
-    jobs = static_cast<int>(*j);
-  }
+  const int jobs = static_cast<int>(
+      args.integer("jobs", std::max(1u, std::thread::hardware_concurrency()), 1, 256));
 
   experiments::StudyEnvironment env;
   env.algorithms = available;
@@ -250,7 +242,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
     return runs::execute(setup, sink, cancel).finished;
   };
 
-  const fs::path dir(*out);
+  const fs::path dir(out);
   server::claimStudyDirectory(dir.string(), d);
   const long shard_runs = static_cast<long>(experiments::shardRuns(d, shard).size());
   std::cerr << "exploration study: " << d.algorithms.size() << " algorithms x " << d.scenes.size()
@@ -278,11 +270,8 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
 }
 
 int runStudyMergeCommand(const std::vector<std::string>& argv) {
-  const Args args(argv, {}, {"help", "quiet"});
-  if (args.flag("help")) {
-    std::cout << kExplorationStudyUsage;
-    return 0;
-  }
+  const Args args(argv, {}, {"quiet"});
+  if (args.help(kExplorationStudyUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(pos.size() >= 3, ErrorCode::kInvalidArgument, "merge",
               "expected OUT and at least one shard directory: tauex experiment merge OUT DIR...");
@@ -305,17 +294,12 @@ int runStudyShardsCommand(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"shards", "algorithms", "scenes", "seeds", "budgets", "energy-unit", "params",
                    "measured", "scenes-dir", "robot", "explorable-samples"},
-                  {"help"});
-  if (args.flag("help")) {
-    std::cout << kExplorationStudyUsage;
-    return 0;
-  }
+                  {});
+  if (args.help(kExplorationStudyUsage)) return 0;
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
               "shards takes no further arguments (see tauex experiment exploration --help)");
-  const auto n = args.number("shards");
-  TAUEX_CHECK(n.has_value() && *n >= 1 && *n <= 100000 && *n == std::floor(*n),
-              ErrorCode::kInvalidArgument, "--shards", "must be an integer in [1, 100000]");
-  const int count = static_cast<int>(*n);
+  const int count = static_cast<int>(args.integer("shards", 0, 1, 100000));
+  TAUEX_CHECK(count >= 1, ErrorCode::kInvalidArgument, "--shards", "is required");
   const experiments::ExplorationStudyDefinition d =
       definitionFromArgs(args, runs::explorationRunAlgorithms(),
                          loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir())));

@@ -65,11 +65,8 @@ void writeText(const std::string& path, const std::string& text) {
 }  // namespace
 
 int runStudyReportCommand(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "csv", "alpha", "scene-as"}, {"help"});
-  if (args.flag("help")) {
-    std::cout << kUsage;
-    return 0;
-  }
+  const Args args(argv, {"out", "csv", "alpha", "scene-as"}, {});
+  if (args.help(kUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(pos.size() >= 2, ErrorCode::kInvalidArgument, "report",
               "expected at least one study directory: tauex experiment report DIR[=LABEL]...");

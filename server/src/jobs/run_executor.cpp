@@ -3,7 +3,6 @@
 #include <cassert>
 
 #include "jobs/engine_executor.hpp"
-#include "tauex/io/run_request_io.hpp"
 
 namespace tauex::server {
 
@@ -38,10 +37,6 @@ AlgorithmRegistry defaultAlgorithms() {
   // module; other executors (e.g. for tests) add their own entries.
   addEngineAlgorithms(registry);
   return registry;
-}
-
-nlohmann::json paramSpecJson(const ParamSpec& spec) {
-  return io::toJson(spec);
 }
 
 }  // namespace tauex::server

@@ -71,7 +71,4 @@ class AlgorithmRegistry {
 /// The server's algorithms: every exploration and coverage algorithm the engine provides.
 AlgorithmRegistry defaultAlgorithms();
 
-/// A parameter declaration as JSON {name, type, default, min, max, choices, unit, doc}.
-nlohmann::json paramSpecJson(const ParamSpec& spec);
-
 }  // namespace tauex::server
