@@ -116,10 +116,4 @@ std::vector<VecX> loadPath(const std::string& file) {
   return pathFromJson(parseJson(text, file), file);
 }
 
-nlohmann::json pathToJson(const std::vector<VecX>& path) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (const VecX& q : path) rows.push_back(std::vector<double>(q.data(), q.data() + q.size()));
-  return rows;
-}
-
 }  // namespace tauex::io

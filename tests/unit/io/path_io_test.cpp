@@ -14,7 +14,6 @@ TEST(PathIoTest, ReadsBothJsonForms) {
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(a[1][1], -3.0);
   EXPECT_TRUE(testing::matricesNear(a[0], b[0], 0.0));
-  EXPECT_EQ(pathFromJson(pathToJson(a)).size(), 2u);
 }
 
 TEST(PathIoTest, JsonErrorsNameTheElement) {

@@ -26,7 +26,4 @@ std::vector<VecX> pathFromCsv(const std::string& text, const std::string& where 
 ///         with the file name.
 std::vector<VecX> loadPath(const std::string& file);
 
-/// The path as JSON, an array of arrays.
-nlohmann::json pathToJson(const std::vector<VecX>& path);
-
 }  // namespace tauex::io
