@@ -207,17 +207,6 @@ ExperimentRequest experimentRequestFromJson(const nlohmann::json& body,
   }
   if (!unit_given && !d.scenes.empty()) d.energy_unit = default_energy_unit(d);
   experiments::validateStudy(d, available);
-  const double runs = static_cast<double>(d.algorithms.size()) *
-                      static_cast<double>(d.scenes.size()) * static_cast<double>(d.seeds.size());
-  if (runs > static_cast<double>(max_runs)) {
-    throw HttpError(
-        422, "too_many_experiment_runs",
-        std::to_string(d.algorithms.size()) + " algorithms x " + std::to_string(d.scenes.size()) +
-            " scenes x " + std::to_string(d.seeds.size()) + " seeds = " +
-            std::to_string(static_cast<long long>(runs)) + " runs; this server runs at most " +
-            std::to_string(max_runs) + " per experiment (--max-experiment-runs)",
-        {{"seeds", "fewer seeds, scenes or algorithms"}});
-  }
   return req;
 }
 

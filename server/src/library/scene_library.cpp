@@ -88,6 +88,28 @@ class UploadDir {
   fs::path dir_;
 };
 
+// The document of an upload of a `kind` ("scene" or "robot"): the upload itself, or its `kind`
+// member when the upload wraps it with 'files' and 'files_base64', which are written to `dir`.
+const nlohmann::json& uploadDocument(const nlohmann::json& upload, const std::string& kind,
+                                     ErrorCode code, const UploadDir& dir) {
+  const bool wrapped = upload.is_object() && upload.contains(kind);
+  const nlohmann::json& doc = wrapped ? upload.at(kind) : upload;
+  TAUEX_CHECK(doc.is_object(), code, wrapped ? kind : "", "a " + kind + " must be a JSON object");
+  if (doc.contains("id") && doc.at("id").is_string()) {
+    TAUEX_CHECK(safeId(doc.at("id").get<std::string>()), code, "id",
+                "must be 1 to 64 letters, digits, '_' or '-'");
+  }
+  if (!wrapped) return doc;
+  for (const auto& [key, value] : upload.items()) {
+    TAUEX_CHECK(
+        key == kind || key == "files" || key == "files_base64", code, key,
+        "unknown key (an upload has '" + kind + "' and optionally 'files', 'files_base64')");
+  }
+  if (upload.contains("files_base64")) dir.write(upload.at("files_base64"), code, "files_base64");
+  if (upload.contains("files")) dir.write(upload.at("files"), code);
+  return doc;
+}
+
 bool hasRobot(const io::Catalog& catalog, const std::string& id) {
   const auto robots = catalog.robots();
   return std::any_of(robots.begin(), robots.end(), [&](const auto& r) {
@@ -170,14 +192,10 @@ std::optional<geometry::SceneVolumes> SceneLibrary::volumes(const std::string& i
 }
 
 geometry::Scene SceneLibrary::parseUpload(const nlohmann::json& upload) const {
-  const bool wrapped = upload.is_object() && upload.contains("scene");
-  const nlohmann::json& doc = wrapped ? upload.at("scene") : upload;
-  TAUEX_CHECK(doc.is_object(), ErrorCode::kInvalidScene, wrapped ? "scene" : "",
-              "a scene must be a JSON object");
-  if (doc.contains("id") && doc.at("id").is_string()) {
-    TAUEX_CHECK(safeId(doc.at("id").get<std::string>()), ErrorCode::kInvalidScene, "id",
-                "must be 1 to 64 letters, digits, '_' or '-'");
-  }
+  // Mesh files are written to a private directory, read, and removed: the scene keeps its
+  // meshes in memory, and the stored upload rebuilds them after a restart.
+  const UploadDir dir(store_.dataDir());
+  const nlohmann::json& doc = uploadDocument(upload, "scene", ErrorCode::kInvalidScene, dir);
   // An upload's meshes are its own files: a mesh path that is absolute or climbs out with ".."
   // would make the server read a file of its machine.
   if (doc.contains("obstacles") && doc.at("obstacles").is_array()) {
@@ -190,20 +208,6 @@ geometry::Scene SceneLibrary::parseUpload(const nlohmann::json& upload) const {
                   "an uploaded mesh is a relative path of letters, digits, '_', '-', '.' "
                   "(its text under 'files')");
     }
-  }
-  // Mesh files are written to a private directory, read, and removed: the scene keeps its
-  // meshes in memory, and the stored upload rebuilds them after a restart.
-  const UploadDir dir(store_.dataDir());
-  if (wrapped) {
-    for (const auto& [key, value] : upload.items()) {
-      TAUEX_CHECK(key == "scene" || key == "files" || key == "files_base64",
-                  ErrorCode::kInvalidScene, key,
-                  "unknown key (an upload has 'scene' and optionally 'files', 'files_base64')");
-    }
-    if (upload.contains("files_base64")) {
-      dir.write(upload.at("files_base64"), ErrorCode::kInvalidScene, "files_base64");
-    }
-    if (upload.contains("files")) dir.write(upload.at("files"), ErrorCode::kInvalidScene);
   }
   return io::sceneFromJson(doc, dir.path().string());
 }
@@ -252,28 +256,10 @@ std::string SceneLibrary::addUpload(const nlohmann::json& body) {
   return id;
 }
 
-}  // namespace tauex::server
-
-namespace tauex::server {
-
 robot::RobotModel SceneLibrary::parseRobotUpload(const nlohmann::json& upload) const {
   constexpr auto kBad = ErrorCode::kInvalidRobot;
-  const bool wrapped = upload.is_object() && upload.contains("robot");
-  const nlohmann::json& doc = wrapped ? upload.at("robot") : upload;
-  TAUEX_CHECK(doc.is_object(), kBad, wrapped ? "robot" : "", "a robot must be a JSON object");
-  if (doc.contains("id") && doc.at("id").is_string()) {
-    TAUEX_CHECK(safeId(doc.at("id").get<std::string>()), kBad, "id",
-                "must be 1 to 64 letters, digits, '_' or '-'");
-  }
   const UploadDir dir(store_.dataDir());
-  if (wrapped) {
-    for (const auto& [key, value] : upload.items()) {
-      TAUEX_CHECK(key == "robot" || key == "files" || key == "files_base64", kBad, key,
-                  "unknown key (an upload has 'robot' and optionally 'files', 'files_base64')");
-    }
-    if (upload.contains("files")) dir.write(upload.at("files"), kBad);
-    if (upload.contains("files_base64")) dir.write(upload.at("files_base64"), kBad, "files_base64");
-  }
+  const nlohmann::json& doc = uploadDocument(upload, "robot", kBad, dir);
   if (!io::isUrdfWrapper(doc)) return io::robotFromJson(doc);
   // The URDF and its meshes are the upload's own files: no absolute paths, no "..".
   const nlohmann::json& urdf = doc.at("urdf");

@@ -52,17 +52,8 @@ void ExperimentStore::insert(ExperimentRecord& e) {
   Statement s(c.db,
               "INSERT INTO experiments (id, ordinal, created_at, started_at, finished_at, label, "
               "definition, status, done, total, error) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
-  s.bind(1, e.id)
-      .bind(2, e.ordinal)
-      .bind(3, e.created_at)
-      .bind(4, e.started_at)
-      .bind(5, e.finished_at)
-      .bind(6, e.label)
-      .bind(7, e.definition.dump())
-      .bind(8, runStatusName(e.status))
-      .bind(9, e.done)
-      .bind(10, e.total)
-      .bind(11, e.error)
+  s.bindAll(e.id, e.ordinal, e.created_at, e.started_at, e.finished_at, e.label,
+            e.definition.dump(), runStatusName(e.status), e.done, e.total, e.error)
       .step();
 }
 
@@ -72,13 +63,7 @@ void ExperimentStore::update(const ExperimentRecord& e) {
     Statement s(c.db,
                 "UPDATE experiments SET started_at=?, finished_at=?, status=?, done=?, total=?, "
                 "error=? WHERE id=?");
-    s.bind(1, e.started_at)
-        .bind(2, e.finished_at)
-        .bind(3, runStatusName(e.status))
-        .bind(4, e.done)
-        .bind(5, e.total)
-        .bind(6, e.error)
-        .bind(7, e.id)
+    s.bindAll(e.started_at, e.finished_at, runStatusName(e.status), e.done, e.total, e.error, e.id)
         .step();
   });
 }
@@ -125,8 +110,7 @@ void ExperimentStore::remove(const std::string& id) {
 void ExperimentStore::setJobs(const std::string& id, const nlohmann::json& jobs) {
   const auto c = database_.writer();
   Statement(c.db, "INSERT OR REPLACE INTO experiment_jobs (experiment_id, jobs) VALUES (?, ?)")
-      .bind(1, id)
-      .bind(2, jobs.dump())
+      .bindAll(id, jobs.dump())
       .step();
 }
 

@@ -95,25 +95,10 @@ void RunStore::insert(RunRecord& run) {
               "INSERT INTO runs (id, ordinal, created_at, started_at, finished_at, kind, robot, "
               "scene, algorithm, params, energy_max, time_max, seed, label, status, progress, "
               "stop_reason, metrics, error) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  s.bind(1, run.id)
-      .bind(2, run.ordinal)
-      .bind(3, run.created_at)
-      .bind(4, run.started_at)
-      .bind(5, run.finished_at)
-      .bind(6, run.kind)
-      .bind(7, run.robot)
-      .bind(8, run.scene)
-      .bind(9, run.algorithm)
-      .bind(10, run.params.dump())
-      .bind(11, run.energy_max)
-      .bind(12, run.time_max)
-      .bind(13, std::to_string(run.seed))
-      .bind(14, run.label)
-      .bind(15, runStatusName(run.status))
-      .bind(16, run.progress)
-      .bind(17, run.stop_reason)
-      .bind(18, run.metrics.dump())
-      .bind(19, run.error)
+  s.bindAll(run.id, run.ordinal, run.created_at, run.started_at, run.finished_at, run.kind,
+            run.robot, run.scene, run.algorithm, run.params.dump(), run.energy_max, run.time_max,
+            std::to_string(run.seed), run.label, runStatusName(run.status), run.progress,
+            run.stop_reason, run.metrics.dump(), run.error)
       .step();
   database_.holdReserve();
   std::lock_guard<std::mutex> cache_lock(cache_mutex_);
@@ -129,14 +114,8 @@ void RunStore::update(const RunRecord& run) {
     Statement s(c.db,
                 "UPDATE runs SET started_at=?, finished_at=?, status=?, progress=?, "
                 "stop_reason=?, metrics=?, error=? WHERE id=?");
-    s.bind(1, run.started_at)
-        .bind(2, run.finished_at)
-        .bind(3, runStatusName(run.status))
-        .bind(4, run.progress)
-        .bind(5, run.stop_reason)
-        .bind(6, run.metrics.dump())
-        .bind(7, run.error)
-        .bind(8, run.id)
+    s.bindAll(run.started_at, run.finished_at, runStatusName(run.status), run.progress,
+              run.stop_reason, run.metrics.dump(), run.error, run.id)
         .step();
   });
   // The columns above are the only ones a run's life changes; the cached rest stays.
@@ -225,13 +204,8 @@ void RunStore::appendTrace(const std::string& run_id, const std::vector<TraceRow
     Statement s(c.db,
                 "INSERT INTO traces (run_id, step, t, energy, explored, unknown, torque_ratio) "
                 "VALUES (?,?,?,?,?,?,?)");
-    s.bind(1, run_id)
-        .bind(2, static_cast<std::int64_t>(r.step))
-        .bind(3, r.t)
-        .bind(4, r.energy)
-        .bind(5, r.explored)
-        .bind(6, r.unknown)
-        .bind(7, r.torque_ratio)
+    s.bindAll(run_id, static_cast<std::int64_t>(r.step), r.t, r.energy, r.explored, r.unknown,
+              r.torque_ratio)
         .step();
   }
   transaction.commit();
@@ -257,7 +231,7 @@ void RunStore::appendTrajectory(
   Transaction transaction(c.db);
   for (const auto& [t, q] : samples) {
     Statement s(c.db, "INSERT INTO trajectories (run_id, t, q) VALUES (?,?,?)");
-    s.bind(1, run_id).bind(2, t).bind(3, nlohmann::json(q).dump()).step();
+    s.bindAll(run_id, t, nlohmann::json(q).dump()).step();
   }
   transaction.commit();
 }

@@ -67,6 +67,13 @@ class Statement {
     sqlite3_bind_int64(stmt_, i, v);
     return *this;
   }
+  /// Binds `values` to the parameters 1, 2, … in order.
+  template <typename... Values>
+  Statement& bindAll(const Values&... values) {
+    int i = 0;
+    (bind(++i, values), ...);
+    return *this;
+  }
   /// true while rows come; throws on error.
   bool step() {
     const int rc = sqlite3_step(stmt_);

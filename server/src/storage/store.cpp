@@ -39,8 +39,7 @@ void Store::putUpload(const char* table, const std::string& id, const nlohmann::
   const std::string sql =
       "INSERT INTO " + std::string(table) + " (id, ordinal, upload, created_at) VALUES (?,?,?,?)";
   Statement s(c.db, sql.c_str());
-  s.bind(1, id).bind(2, sqlite::nextOrdinal(c.db, table)).bind(3, upload.dump());
-  s.bind(4, nowRfc3339()).step();
+  s.bindAll(id, sqlite::nextOrdinal(c.db, table), upload.dump(), nowRfc3339()).step();
 }
 
 std::vector<std::pair<std::string, nlohmann::json>> Store::uploads(const char* table) const {
