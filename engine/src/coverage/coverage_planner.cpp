@@ -127,17 +127,6 @@ std::vector<VecX> treePath(const planning::SearchTree& t, int a, int b) {
 
 }  // namespace
 
-std::vector<ElementId> pathCoverage(const CoverageFunction& f, const std::vector<VecX>& path) {
-  std::vector<ElementId> all;
-  for (const VecX& q : path) {
-    const auto c = f.covered(q);
-    all.insert(all.end(), c.begin(), c.end());
-  }
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
-  return all;
-}
-
 CoverageResult coverRrt(const CoverageProblem& p, const CoverageSettings& s, Rng& rng,
                         const CancelToken* cancel) {
   const double t0 = nowS();

@@ -173,13 +173,4 @@ const Handler& Router::match(http::verb method, const std::string& path,
       .withHeader("Allow", allow);
 }
 
-bool Router::matchesPath(const std::string& path) const {
-  const std::vector<std::string> segments = split(path);
-  std::map<std::string, std::string> unused;
-  for (const auto& r : routes_) {
-    if (matchSegments(r, segments, unused)) return true;
-  }
-  return false;
-}
-
 }  // namespace tauex::server

@@ -68,9 +68,6 @@ class Router {
   const Handler& match(http::verb method, const std::string& path,
                        std::map<std::string, std::string>& params) const;
 
-  /// True when some route's pattern matches `path` (any method).
-  bool matchesPath(const std::string& path) const;
-
  private:
   struct Route {
     http::verb method;

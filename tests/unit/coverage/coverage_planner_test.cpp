@@ -11,6 +11,7 @@
 #include "tauex/coverage/coverage_run.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
+#include "testing/coverage_helpers.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::coverage {
@@ -67,7 +68,7 @@ void expectValidCoveragePath(const Fixture& fx, const CoverageSettings& s,
     EXPECT_LE((r.path[k] - r.path[k - 1]).norm(), s.step + 1e-9) << "edge " << k;
     EXPECT_TRUE(fx.fine->isMotionValid(r.path[k - 1], r.path[k])) << "edge " << k;
   }
-  const auto covered = pathCoverage(*fx.problem.coverage, r.path);
+  const auto covered = testing::pathCoverage(*fx.problem.coverage, r.path);
   std::vector<ElementId> in;
   std::set_intersection(covered.begin(), covered.end(), fx.problem.coverable.begin(),
                         fx.problem.coverable.end(), std::back_inserter(in));

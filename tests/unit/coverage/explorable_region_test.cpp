@@ -11,6 +11,7 @@
 #include "tauex/io/catalog.hpp"
 #include "tauex/planning/scene_validity_checker.hpp"
 #include "tauex/sensor/scene_ray_caster.hpp"
+#include "testing/coverage_helpers.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -72,7 +73,7 @@ TEST(ExplorableRegion, IsTheUnionOfWhatValidSamplesSeeInFreeSpace) {
   for (const VecX& q : r.samples) EXPECT_TRUE(s.checker.isValid(q));
 
   // Recomputed independently: the union of F over the samples, intersected with the free cells.
-  const std::vector<ElementId> seen = pathCoverage(s.f, r.samples);
+  const std::vector<ElementId> seen = testing::pathCoverage(s.f, r.samples);
   const std::vector<ElementId> free = freeCells(*s.goal, *s.scene);
   std::vector<ElementId> expected;
   std::set_intersection(seen.begin(), seen.end(), free.begin(), free.end(),
@@ -142,7 +143,7 @@ TEST(ExplorableRegion, CoverageRunsCoverTheExplorableGoal) {
   EXPECT_NEAR(r.goal_volume, static_cast<double>(region.cells.size()) * 0.04 * 0.04 * 0.04, 1e-9);
   EXPECT_GE(r.result.covered_fraction, 0.6 - 1e-12);
   // The path's configurations see that much of the explorable region, recomputed here.
-  const std::vector<ElementId> seen = pathCoverage(s.f, r.result.path);
+  const std::vector<ElementId> seen = testing::pathCoverage(s.f, r.result.path);
   std::vector<ElementId> in;
   std::set_intersection(seen.begin(), seen.end(), region.cells.begin(), region.cells.end(),
                         std::back_inserter(in));

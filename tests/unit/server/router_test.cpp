@@ -65,8 +65,6 @@ TEST(Router, UnknownPathIs404) {
     EXPECT_EQ(e.problem().status, 404);
     EXPECT_EQ(e.problem().code, "not_found");
   }
-  EXPECT_FALSE(r.matchesPath("/api/v2/runs"));
-  EXPECT_TRUE(r.matchesPath("/api/v1/runs/zz/trace"));
 }
 
 TEST(Router, WrongMethodIs405WithAllow) {

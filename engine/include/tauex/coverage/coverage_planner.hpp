@@ -86,7 +86,4 @@ CoverageResult coverRrt(const CoverageProblem& problem, const CoverageSettings& 
 CoverageResult coverOptimal(const CoverageProblem& problem, const CoverageSettings& settings,
                             Rng& rng, const CancelToken* cancel = nullptr);
 
-/// Goal cells covered by the configurations of `path`: the union of F(q) over them, ascending.
-std::vector<ElementId> pathCoverage(const CoverageFunction& f, const std::vector<VecX>& path);
-
 }  // namespace tauex::coverage
