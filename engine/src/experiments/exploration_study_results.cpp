@@ -89,12 +89,9 @@ std::string figureSvg(const StudyResults& r, const StudyFigure& f) {
     mean.marker_radius = 2.0;
     for (const auto& p : c.points) {
       if (p.budget > f.max_budget) break;
-      mean.x.push_back(p.budget);
-      mean.y.push_back(p.volume.mean);
-      lo.x.push_back(p.budget);
-      lo.y.push_back(p.volume.mean - p.volume.ci95);
-      hi.x.push_back(p.budget);
-      hi.y.push_back(p.volume.mean + p.volume.ci95);
+      mean.add(p.budget, p.volume.mean);
+      lo.add(p.budget, p.volume.mean - p.volume.ci95);
+      hi.add(p.budget, p.volume.mean + p.volume.ci95);
       n_min = std::min(n_min, p.volume.n);
       n_max = std::max(n_max, p.volume.n);
     }
@@ -124,6 +121,15 @@ std::string figureSvg(const StudyResults& r, const StudyFigure& f) {
 
 }  // namespace
 
+std::vector<const StudyRunTrace*> runsOf(const StudyResults& results, const std::string& algorithm,
+                                         const std::string& scene) {
+  std::vector<const StudyRunTrace*> cell;
+  for (const auto& t : results.runs) {
+    if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
+  }
+  return cell;
+}
+
 StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
                             const std::vector<StudyRunTrace>& traces,
                             const std::map<std::string, StudyExplorable>& explorable) {
@@ -149,10 +155,7 @@ StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
   for (const auto& scene : d.scenes) {
     double reference = 0.0;
     for (const auto& algorithm : d.algorithms) {
-      std::vector<const StudyRunTrace*> cell;
-      for (const auto& t : r.runs) {
-        if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
-      }
+      const std::vector<const StudyRunTrace*> cell = runsOf(r, algorithm, scene);
       StudyCurve c;
       c.algorithm = algorithm;
       c.scene = scene;
@@ -179,10 +182,7 @@ StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
   for (const auto& scene : d.scenes) {
     const double reference = r.reference_volume[scene];
     for (const auto& algorithm : d.algorithms) {
-      std::vector<const StudyRunTrace*> cell;
-      for (const auto& t : r.runs) {
-        if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
-      }
+      const std::vector<const StudyRunTrace*> cell = runsOf(r, algorithm, scene);
       std::set<double> breaks = {0.0};
       for (const auto* t : cell) {
         for (std::size_t i = 0; i < t->points.size(); ++i) {

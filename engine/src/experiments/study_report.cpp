@@ -70,7 +70,7 @@ class StudyView {
   std::vector<double> volumesAt(const std::string& algorithm, const std::string& scene,
                                 double budget) const {
     std::vector<double> v;
-    for (const auto* t : runs(algorithm, scene)) {
+    for (const auto* t : runsOf(r_, algorithm, scene)) {
       v.push_back(exploredAt(*t, budget * r_.definition.energy_unit));
     }
     return v;
@@ -85,7 +85,7 @@ class StudyView {
       if (b <= range + 1e-12) grid.push_back(b);
     }
     std::vector<double> v;
-    for (const auto* t : runs(algorithm, scene)) {
+    for (const auto* t : runsOf(r_, algorithm, scene)) {
       if (grid.size() < 2) {
         v.push_back(grid.empty() ? 0.0 : exploredAt(*t, grid.front() * unit));
         continue;
@@ -101,15 +101,6 @@ class StudyView {
   }
 
  private:
-  std::vector<const StudyRunTrace*> runs(const std::string& algorithm,
-                                         const std::string& scene) const {
-    std::vector<const StudyRunTrace*> cell;
-    for (const auto& t : r_.runs) {
-      if (t.key.algorithm == algorithm && t.key.scene == scene) cell.push_back(&t);
-    }
-    return cell;
-  }
-
   const StudyResults& r_;
   const std::map<std::string, std::string>& scene_as_;
 };

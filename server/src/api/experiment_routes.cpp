@@ -41,16 +41,9 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
 
   router.add(V::get, base, [&experiments](const RequestContext& ctx) {
     const PageQuery q = pageQuery(ctx);
-    const std::size_t limit = q.limit;
     const std::vector<ExperimentRecord> page =
-        experiments.store().experiments().list(limit + 1, q.before, q.status);
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t i = 0; i < page.size() && i < limit; ++i) {
-      list.push_back(experimentJson(page[i]));
-    }
-    nlohmann::json next = nullptr;
-    if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
-    return jsonResponse(http::status::ok, {{"experiments", list}, {"next_cursor", next}});
+        experiments.store().experiments().list(q.limit + 1, q.before, q.status);
+    return jsonResponse(http::status::ok, pageJson("experiments", page, q.limit, experimentJson));
   });
 
   router.add(V::get, base + "/{id}", [&experiments](const RequestContext& ctx) {

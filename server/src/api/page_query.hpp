@@ -2,6 +2,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "http/router.hpp"
 
@@ -18,5 +21,17 @@ struct PageQuery {
 
 /// \throws HttpError 400 invalid_request naming `limit`, `cursor` or `status`.
 PageQuery pageQuery(const RequestContext& ctx);
+
+/// The body of a list page {KEY: [...], next_cursor}: the first `limit` of `records` (read with
+/// limit + 1, so that one more tells that a next page exists) rendered by `to_json`.
+template <typename Record, typename ToJson>
+nlohmann::json pageJson(const char* key, const std::vector<Record>& records, std::size_t limit,
+                        ToJson to_json) {
+  nlohmann::json list = nlohmann::json::array();
+  for (std::size_t i = 0; i < records.size() && i < limit; ++i) list.push_back(to_json(records[i]));
+  nlohmann::json next = nullptr;
+  if (records.size() > limit) next = std::to_string(records[limit - 1].ordinal);
+  return {{key, list}, {"next_cursor", next}};
+}
 
 }  // namespace tauex::server

@@ -23,14 +23,9 @@ void Api::addRunRoutes() {
 
   router_.add(V::get, base + "/runs", [this](const RequestContext& ctx) {
     const PageQuery q = pageQuery(ctx);
-    const std::size_t limit = q.limit;
     const std::vector<RunRecord> page = runs_.store().runs().list(
-        limit + 1, q.before, q.status, ctx.queryOr("scene", ""), ctx.queryOr("algorithm", ""));
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t i = 0; i < page.size() && i < limit; ++i) list.push_back(runJson(page[i]));
-    nlohmann::json next = nullptr;
-    if (page.size() > limit) next = std::to_string(page[limit - 1].ordinal);
-    return jsonResponse(http::status::ok, {{"runs", list}, {"next_cursor", next}});
+        q.limit + 1, q.before, q.status, ctx.queryOr("scene", ""), ctx.queryOr("algorithm", ""));
+    return jsonResponse(http::status::ok, pageJson("runs", page, q.limit, runJson));
   });
 
   router_.add(V::get, base + "/runs/{id}", [this](const RequestContext& ctx) {

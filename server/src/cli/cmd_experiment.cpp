@@ -176,12 +176,9 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
     csv << csvNumber(row.speed) << ',' << csvNumber(row.rho_ista) << ',' << csvNumber(row.rho_ed)
         << ',' << csvNumber(row.rho_ista_static) << ',' << csvNumber(row.admissible_fraction) << ','
         << row.paths << '\n';
-    s_ista.x.push_back(row.speed);
-    s_ista.y.push_back(row.rho_ista);
-    s_ed.x.push_back(row.speed);
-    s_ed.y.push_back(row.rho_ed);
-    s_static.x.push_back(row.speed);
-    s_static.y.push_back(row.rho_ista_static);
+    s_ista.add(row.speed, row.rho_ista);
+    s_ed.add(row.speed, row.rho_ed);
+    s_static.add(row.speed, row.rho_ista_static);
     t.addRow({fixed(row.speed, 2), fixed(row.rho_ista, 4), fixed(row.rho_ed, 4),
               fixed(row.rho_ista_static, 4), fixed(row.admissible_fraction, 3),
               std::to_string(row.paths)});
@@ -276,10 +273,8 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
         << csvNumber(row.p_value) << ',' << row.instances << '\n';
     t.addRow({fixed(row.speed, 2), fixed(row.energy_tau, 2), fixed(row.energy_d, 2),
               fixed(row.saving_pct, 1), fixed(row.p_value, 4), std::to_string(row.instances)});
-    e_tau.x.push_back(row.speed);
-    e_tau.y.push_back(row.energy_tau);
-    e_d.x.push_back(row.speed);
-    e_d.y.push_back(row.energy_d);
+    e_tau.add(row.speed, row.energy_tau);
+    e_d.add(row.speed, row.energy_d);
   }
   nlohmann::json runtime = nlohmann::json::array();
   std::ostringstream rcsv;
@@ -296,8 +291,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
          << ',' << csvNumber(row.ratio) << ',' << row.instances << '\n';
     rt.addRow({std::to_string(row.iterations), fixed(row.time_tau_s, 4), fixed(row.time_d_s, 4),
                fixed(row.ratio, 3)});
-    ratio.x.push_back(static_cast<double>(row.iterations));
-    ratio.y.push_back(row.ratio);
+    ratio.add(static_cast<double>(row.iterations), row.ratio);
   }
   // Per instance and planner: the path's ED, ISTA, ISTA's static part and true energies; and
   // their means over the instances both planners solved, to see what tau-RRT* traded.
@@ -421,10 +415,7 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
       blocked.style = experiments::PlotSeries::Style::kScatter;
       blocked.color = "#bbbbbb";
       blocked.marker_radius = 2.5;
-      for (const auto& b : sc.blocked) {
-        blocked.x.push_back(b[0]);
-        blocked.y.push_back(b[1]);
-      }
+      for (const auto& b : sc.blocked) blocked.add(b[0], b[1]);
       if (!blocked.x.empty()) {
         blocked.label = "collision";
         series.push_back(blocked);
@@ -445,10 +436,7 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
         experiments::PlotSeries path = experiments::makeSeries(run.planner + " path");
         path.color = tau ? "#08519c" : "#a50f15";
         path.width = 2.5;
-        for (const auto& q : run.path) {
-          path.x.push_back(q[0]);
-          path.y.push_back(q[1]);
-        }
+        for (const auto& q : run.path) path.add(q[0], q[1]);
         series.push_back(path);
         notes.push_back(run.planner + ": " +
                         (run.found ? "energy " + fixed(run.energy, 2) + " N²·m²·s at " +

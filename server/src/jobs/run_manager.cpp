@@ -29,37 +29,36 @@ std::string newRunId() {
   return id;
 }
 
+nlohmann::json requestJson(const RunRecord& run) {
+  nlohmann::json budget = nlohmann::json::object();
+  if (run.energy_max > 0) budget["energy_max"] = run.energy_max;
+  if (run.time_max > 0) budget["time_max"] = run.time_max;
+  return {{"kind", run.kind},           {"robot", run.robot},   {"scene", run.scene},
+          {"algorithm", run.algorithm}, {"params", run.params}, {"budget", budget},
+          {"seed", run.seed},           {"label", run.label}};
+}
+
 nlohmann::json runJson(const RunRecord& run) {
   const auto optional = [](const std::string& s) {
     return s.empty() ? nlohmann::json() : nlohmann::json(s);
   };
-  // The budget as the request gives it: a limit that is not set is absent.
-  nlohmann::json budget = nlohmann::json::object();
-  if (run.energy_max > 0) budget["energy_max"] = run.energy_max;
-  if (run.time_max > 0) budget["time_max"] = run.time_max;
-  return {{"id", run.id},
-          {"kind", run.kind},
-          {"robot", run.robot},
-          {"scene", run.scene},
-          {"algorithm", run.algorithm},
-          {"params", run.params},
-          {"budget", budget},
-          {"seed", run.seed},
-          {"label", run.label},
-          {"status", runStatusName(run.status)},
-          {"progress", run.progress},
-          {"stop_reason", optional(run.stop_reason)},
-          {"metrics", run.metrics},
-          {"error", optional(run.error)},
-          {"created_at", run.created_at},
-          {"started_at", optional(run.started_at)},
-          {"finished_at", optional(run.finished_at)},
-          {"links",
-           {{"self", "/api/v1/runs/" + run.id},
-            {"stream", "/api/v1/runs/" + run.id + "/stream"},
-            {"trace", "/api/v1/runs/" + run.id + "/trace"},
-            {"trajectory", "/api/v1/runs/" + run.id + "/trajectory"},
-            {"map", "/api/v1/runs/" + run.id + "/map"}}}};
+  nlohmann::json j = requestJson(run);
+  j.update({{"id", run.id},
+            {"status", runStatusName(run.status)},
+            {"progress", run.progress},
+            {"stop_reason", optional(run.stop_reason)},
+            {"metrics", run.metrics},
+            {"error", optional(run.error)},
+            {"created_at", run.created_at},
+            {"started_at", optional(run.started_at)},
+            {"finished_at", optional(run.finished_at)},
+            {"links",
+             {{"self", "/api/v1/runs/" + run.id},
+              {"stream", "/api/v1/runs/" + run.id + "/stream"},
+              {"trace", "/api/v1/runs/" + run.id + "/trace"},
+              {"trajectory", "/api/v1/runs/" + run.id + "/trajectory"},
+              {"map", "/api/v1/runs/" + run.id + "/map"}}}});
+  return j;
 }
 
 namespace {
@@ -118,30 +117,13 @@ RunRecord RunManager::create(const nlohmann::json& body) {
 }
 
 Scenario RunManager::buildScenario(const RunRecord& record) const {
-  const AlgorithmEntry* algorithm = algorithms_.find(record.algorithm);
-  TAUEX_CHECK(
-      algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
-      "unknown algorithm '" + record.algorithm + "' (known: " + algorithms_.namesList() + ")");
   Scenario s;
   s.run_id = record.id;
-  RunRequest& request = s.setup.request;
-  request.kind = record.kind;
+  s.setup.request = library_.runRequest(requestJson(record), algorithms_.infos());
   s.setup.robot = library_.robot(record.robot);
   const auto own = library_.scene(record.scene).scene;
   s.setup.scene = io::placeRobot(own, *s.setup.robot, ErrorCode::kInvalidScenario, "robot",
                                  io::kPlacementMargin, library_.robot(own->robot).get());
-  request.robot = s.setup.robot->id();
-  request.scene = s.setup.scene->id;
-  request.algorithm = record.algorithm;
-  request.params = ParamSet(algorithm->params);
-  io::paramsFromJson(record.params, request.params, "params");
-  // The record's budgets are 0 for none.
-  const auto budget = [](double v) {
-    return v > 0 ? v : std::numeric_limits<double>::infinity();
-  };
-  request.budget.energy_max = budget(record.energy_max);
-  request.budget.time_max = budget(record.time_max);
-  request.seed = record.seed;
   // Several runs may share the machine: each scores its tree on one thread.
   s.setup.threads = 1;
   s.run_dir = store_.runs().dir(record.id);

@@ -52,6 +52,10 @@ struct StudyResults {
   double run_wall_time_s = 0.0;            ///< sum of the runs' wall times (a timing field)
 };
 
+/// The runs of one algorithm in one scene, in study order.
+std::vector<const StudyRunTrace*> runsOf(const StudyResults& results, const std::string& algorithm,
+                                         const std::string& scene);
+
 /// Aggregates the traces of every run of the study.
 /// \throws tauex::Error (invalid_argument) if a run is missing or duplicated.
 StudyResults aggregateStudy(const ExplorationStudyDefinition& definition,

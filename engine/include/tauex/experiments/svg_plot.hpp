@@ -19,6 +19,12 @@ struct PlotSeries {
   std::string color;           ///< SVG colour; empty → the next colour of the default palette
   double width = 2.0;          ///< stroke width [px]
   double marker_radius = 3.0;  ///< radius of the markers [px]
+
+  /// Appends the point (x, y).
+  void add(double px, double py) {
+    x.push_back(px);
+    y.push_back(py);
+  }
 };
 
 /// A series with the given label, data and style (defaults for the rest).
