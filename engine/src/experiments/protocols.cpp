@@ -117,7 +117,6 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
               "max_speed", "must be at least 0.2 rad/s");
   auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
   const PathScorer scorer(model, options.ista_samples, options.ista_dt);
-  const std::shared_ptr<const cost::EdgeCost>& ed = scorer.ed;
   planning::PlannerSettings settings;
   settings.step = options.step;
   settings.iterations = options.rrt_iterations;
@@ -141,7 +140,7 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
           ++attempts[static_cast<std::size_t>(i)];
           const VecX start = sampleValid(*model, valid, rng);
           const VecX goal = sampleValid(*model, valid, rng);
-          auto planner = planning::makePlanner("rrt", checker, ed, model->lowerLimits(),
+          auto planner = planning::makePlanner("rrt", checker, scorer.ed, model->lowerLimits(),
                                                model->upperLimits(), settings);
           Rng plan_rng = rng.split(1);
           planning::PlanResult r = planner->solve(start, goal, plan_rng);
@@ -158,12 +157,8 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
   IstaQualityResult result;
   result.paths.resize(static_cast<std::size_t>(n));
   for (long i = 0; i < n; ++i) {
-    auto& p = result.paths[static_cast<std::size_t>(i)];
-    const PathScores scores = scorer.score(paths[static_cast<std::size_t>(i)]);
-    p.ed = scores.ed;
-    p.ista = scores.ista;
-    p.ista_static = scores.ista_static;
-    p.vertices = scores.vertices;
+    static_cast<PathScores&>(result.paths[static_cast<std::size_t>(i)]) =
+        scorer.score(paths[static_cast<std::size_t>(i)]);
     result.attempts += attempts[static_cast<std::size_t>(i)];
   }
 
@@ -223,8 +218,6 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
 
   auto checker = std::make_shared<planning::SceneValidityChecker>(model, scene);
   const PathScorer scorer(model, options.ista_samples, options.ista_dt);
-  const std::shared_ptr<const cost::EdgeCost>& ed = scorer.ed;
-  const std::shared_ptr<const cost::EdgeCost>& ista = scorer.ista;
   planning::PlannerSettings settings;
   settings.step = options.step;
   settings.iterations = options.iterations;
@@ -268,8 +261,8 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
             energies[k] = trueEnergy(*model, res.path, options.speeds[k], options.dynamics);
           }
         };
-        plan(ista, inst.found_tau, inst.scores_tau, inst.energy_tau, inst.time_tau_s);
-        plan(ed, inst.found_d, inst.scores_d, inst.energy_d, inst.time_d_s);
+        plan(scorer.ista, inst.found_tau, inst.scores_tau, inst.energy_tau, inst.time_tau_s);
+        plan(scorer.ed, inst.found_d, inst.scores_d, inst.energy_d, inst.time_d_s);
       },
       [&](long done) {
         if (progress) progress("plan and simulate", done, n);

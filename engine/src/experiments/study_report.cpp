@@ -114,6 +114,11 @@ struct Comparison {
   bool holds(double alpha) const { return mean_better > mean_worse && p_holm < alpha; }
 };
 
+// Reproduced when all `n` hold, partly when some do.
+Verdict verdictOf(int held, int n) {
+  return held == n ? Verdict::kReproduced : held > 0 ? Verdict::kPartly : Verdict::kNotReproduced;
+}
+
 void correct(std::vector<Comparison>& family) {
   std::vector<double> p;
   for (const auto& c : family) p.push_back(c.test.p_value);
@@ -149,9 +154,7 @@ ClaimOutcome familyOutcome(std::vector<Comparison> family, double alpha) {
     e << c.scene << " " << c.better << " " << fixed(c.mean_better, 3) << " vs " << c.worse << " "
       << fixed(c.mean_worse, 3) << " m³ (p_holm " << pText(c.p_holm) << ")";
   }
-  o.verdict = held == static_cast<int>(family.size()) ? Verdict::kReproduced
-              : held > 0                              ? Verdict::kPartly
-                                                      : Verdict::kNotReproduced;
+  o.verdict = verdictOf(held, static_cast<int>(family.size()));
   o.evidence = std::to_string(held) + "/" + std::to_string(family.size()) + " hold: " + e.str();
   return o;
 }
@@ -236,9 +239,7 @@ ClaimOutcome smallestInE3(const StudyView& v, double alpha) {
     held += c.holds(alpha);
     worst_ratio = std::max(worst_ratio, c.mean_worse / c.mean_better);
   }
-  o.verdict = held == static_cast<int>(family.size()) ? Verdict::kReproduced
-              : held > 0                              ? Verdict::kPartly
-                                                      : Verdict::kNotReproduced;
+  o.verdict = verdictOf(held, static_cast<int>(family.size()));
   o.evidence = std::to_string(held) + "/" + std::to_string(family.size()) +
                " comparisons (each algorithm, " + e3 + " against " + e1 + " and " + e2 + ", at " +
                fixed(v.maxBudget(), 1) + " units) smaller and significant; largest " + e3 + "/" +
@@ -313,9 +314,7 @@ ClaimOutcome convergence(const StudyView& v) {
         << " % at " << fixed(flattest.last, 3) << " m³)";
     }
   }
-  o.verdict = converged == static_cast<int>(d.scenes.size()) ? Verdict::kReproduced
-              : converged > 0                                ? Verdict::kPartly
-                                                             : Verdict::kNotReproduced;
+  o.verdict = verdictOf(converged, static_cast<int>(d.scenes.size()));
   o.evidence = e.str();
   return o;
 }
@@ -415,9 +414,7 @@ ClaimOutcome aheadOfBaselines(const StudyView& v, const std::vector<Significance
     e << s.scene << " " << s.algorithm << " "
       << (s.found ? "from " + fixed(s.budget, 1) + " units" : std::string("never"));
   }
-  o.verdict = held == total ? Verdict::kReproduced
-              : held > 0    ? Verdict::kPartly
-                            : Verdict::kNotReproduced;
+  o.verdict = verdictOf(held, total);
   o.evidence = std::to_string(held) + "/" + std::to_string(total) +
                " significantly behind EXP-τ-RRT* from the first half of the axis on: " + e.str();
   return o;

@@ -51,16 +51,21 @@ struct IstaQualityRow {
   long paths = 0;                  ///< admissible paths the ρ are computed over
 };
 
-/// Per path: its ED [rad], ISTA [N²·m²·s] and true energy per simulated speed [N²·m²·s]
-/// (NaN where inadmissible or not simulated), vertex count.
-struct IstaQualityPath {
+/// A planned path scored by ED [rad], ISTA and ISTA's static part [N²·m²·s] (zero: no path).
+struct PathScores {
   double ed = 0;
   double ista = 0;
-  /// ISTA's static part: the same samples with q̇ = q̈ = 0, Σ |g(q(t_i))|² Δt [N²·m²·s]; the
-  /// rest of ISTA comes from the accelerations of edges that last a fixed (m−1)Δt.
+  /// ISTA's static part (IstaCost::staticEdgeCost summed over the edges): the same samples with
+  /// q̇ = q̈ = 0, Σ |g(q(t_i))|² Δt; the rest of ISTA comes from the accelerations of edges that
+  /// last a fixed (m−1)Δt.
   double ista_static = 0;
-  std::vector<double> energy;
   std::size_t vertices = 0;
+};
+
+/// Per path: its scores and true energy per simulated speed [N²·m²·s] (NaN where inadmissible
+/// or not simulated).
+struct IstaQualityPath : PathScores {
+  std::vector<double> energy;
 };
 
 struct IstaQualityResult {
@@ -113,14 +118,6 @@ struct RuntimeRow {
   double time_d_s = 0;    ///< the same for d-RRT* [s]
   double ratio = 0;       ///< time_tau_s / time_d_s
   long instances = 0;
-};
-
-/// A planned path scored by ED [rad], ISTA and ISTA's static part [N²·m²·s] (zero: no path).
-struct PathScores {
-  double ed = 0;
-  double ista = 0;
-  double ista_static = 0;  ///< IstaCost::staticEdgeCost summed over the edges
-  std::size_t vertices = 0;
 };
 
 /// Per instance: found flags, the two paths' scores and true energies per speed (NaN if not
