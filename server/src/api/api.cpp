@@ -95,17 +95,7 @@ bool Api::authorized(const HttpRequest& request) const {
 
 bool Api::authorizedSubprotocol(const std::string& protocols, std::string& echo) const {
   echo.clear();
-  std::vector<std::string> items;
-  std::string item;
-  for (std::size_t i = 0; i <= protocols.size(); ++i) {
-    const char c = i < protocols.size() ? protocols[i] : ',';
-    if (c == ',') {
-      if (!item.empty()) items.push_back(item);
-      item.clear();
-    } else if (c != ' ' && c != '\t') {
-      item.push_back(c);
-    }
-  }
+  const std::vector<std::string> items = commaList(protocols);
   for (std::size_t i = 0; i + 1 < items.size(); ++i) {
     if (items[i] == "bearer" && secretsEqual(items[i + 1], config_.token)) {
       echo = "bearer";

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cli/args.hpp"
 #include "cli/output.hpp"
@@ -129,16 +130,16 @@ int validate(const std::vector<std::string>& targets, const std::string& scenes_
   // Robots first, so scenes can be checked against robots given alongside them.
   io::Catalog catalog = loadCatalog(scenes_dir);
   struct Outcome {
-    std::string file, kind, code, where, message;
+    std::string file, kind;
+    std::optional<Error> error;
   };
   std::vector<Outcome> outcomes;
   std::vector<std::pair<fs::path, nlohmann::json>> scenes;
   for (const auto& f : files) {
-    Outcome o{f.string(), "", "", "", ""};
+    Outcome o{f.string(), "robot", std::nullopt};
     try {
       const nlohmann::json j = io::readJsonFile(f.string());
       if (j.is_object() && (j.contains("joints") || io::isUrdfWrapper(j))) {
-        o.kind = "robot";
         catalog.addRobot(io::withFileContext(f.string(), [&] {
           return io::isUrdfWrapper(j) ? io::robotFromUrdfFile(j, f.string()) : io::robotFromJson(j);
         }));
@@ -147,15 +148,12 @@ int validate(const std::vector<std::string>& targets, const std::string& scenes_
         scenes.emplace_back(f, j);
       }
     } catch (const Error& e) {
-      o.kind = "robot";
-      o.code = e.codeName();
-      o.where = e.where();
-      o.message = e.detail();
+      o.error = e;
       outcomes.push_back(o);
     }
   }
   for (const auto& [f, j] : scenes) {
-    Outcome o{f.string(), "scene", "", "", ""};
+    Outcome o{f.string(), "scene", std::nullopt};
     try {
       io::withFileContext(f.string(), [&] {
         const std::string dir = f.parent_path().empty() ? "." : f.parent_path().string();
@@ -164,25 +162,24 @@ int validate(const std::vector<std::string>& targets, const std::string& scenes_
         return 0;
       });
     } catch (const Error& e) {
-      o.code = e.codeName();
-      o.where = e.where();
-      o.message = e.detail();
+      o.error = e;
     }
     outcomes.push_back(o);
   }
   int failures = 0;
   nlohmann::json out = nlohmann::json::array();
   for (const auto& o : outcomes) {
-    const bool ok = o.code.empty();
-    failures += ok ? 0 : 1;
+    const std::optional<Error>& e = o.error;
+    failures += e ? 1 : 0;
     if (json) {
-      nlohmann::json r = {{"file", o.file}, {"kind", o.kind}, {"valid", ok}};
-      if (!ok) r["error"] = {{"code", o.code}, {"where", o.where}, {"message", o.message}};
+      nlohmann::json r = {{"file", o.file}, {"kind", o.kind}, {"valid", !e}};
+      if (e)
+        r["error"] = {{"code", e->codeName()}, {"where", e->where()}, {"message", e->detail()}};
       out.push_back(r);
-    } else if (ok) {
+    } else if (!e) {
       std::cout << "ok    " << o.kind << "  " << o.file << "\n";
     } else {
-      std::cerr << "FAIL  " << o.where << ": " << o.message << " [" << o.code << "]\n";
+      std::cerr << "FAIL  " << e->where() << ": " << e->detail() << " [" << e->codeName() << "]\n";
     }
   }
   if (json) std::cout << out.dump(2) << "\n";

@@ -135,21 +135,6 @@ const std::set<std::string> kValueOptions = {"bind",
                                              "slurm-tauex",
                                              "slurm-poll"};
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  for (std::size_t i = 0; i <= text.size(); ++i) {
-    const char c = i < text.size() ? text[i] : ',';
-    if (c == ',') {
-      if (!item.empty()) out.push_back(item);
-      item.clear();
-    } else if (c != ' ') {
-      item.push_back(c);
-    }
-  }
-  return out;
-}
-
 /// The token: --token-file's first line, else --token, else $TAUEX_TOKEN, else none.
 std::string serverToken(const Args& args) {
   const auto file = args.option("token-file");
@@ -193,7 +178,7 @@ int run(const std::vector<std::string>& argv) {
   config.drain_timeout = std::chrono::seconds(args.integer("drain-timeout", 5, 1, 3600));
   if (auto origin = args.option("allow-origin")) config.allowed_origins.push_back(*origin);
   if (auto hosts = args.option("allowed-hosts")) {
-    config.allowed_hosts = splitList(*hosts);
+    config.allowed_hosts = server::commaList(*hosts);
     TAUEX_CHECK(!config.allowed_hosts.empty(), ErrorCode::kInvalidArgument, "--allowed-hosts",
                 "names no host");
   }

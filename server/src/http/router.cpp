@@ -122,6 +122,21 @@ void Router::add(http::verb method, const std::string& pattern, Handler handler)
   routes_.push_back({method, split(pattern), std::move(handler)});
 }
 
+std::vector<std::string> commaList(std::string_view text) {
+  std::vector<std::string> items;
+  std::string item;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ',';
+    if (c == ',') {
+      if (!item.empty()) items.push_back(item);
+      item.clear();
+    } else if (c != ' ' && c != '\t') {
+      item.push_back(c);
+    }
+  }
+  return items;
+}
+
 std::vector<std::string> Router::split(const std::string& path) {
   std::vector<std::string> out;
   std::size_t start = 0;

@@ -45,6 +45,9 @@ inline std::string_view toStd(boost::beast::string_view s) {
 void parseTarget(std::string_view target, std::string& path,
                  std::map<std::string, std::string>& query);
 
+/// The items of a comma-separated list ("a, b,c"), spaces and tabs removed, empty items dropped.
+std::vector<std::string> commaList(std::string_view text);
+
 /// The path of a request target as parseTarget gives it, or "" when it is malformed.
 std::string routePath(std::string_view target);
 
