@@ -310,9 +310,9 @@ void Api::addRoutes() {
   });
 
   router_.add(V::get, base + "/openapi.yaml", [this](const RequestContext&) {
-    bool ok = false;
-    std::string text = readWholeFile(config_.openapi_file, ok);
-    if (!ok) throw Error(ErrorCode::kIoError, config_.openapi_file, "cannot read the contract");
+    std::string text;
+    if (!readFile(config_.openapi_file, text))
+      throw Error(ErrorCode::kIoError, config_.openapi_file, "cannot read the contract");
     return textResponse(http::status::ok, std::move(text), "application/yaml");
   });
 

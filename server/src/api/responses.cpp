@@ -41,12 +41,4 @@ bool wantsCsv(const RequestContext& ctx) {
   return accept.find("text/csv") != std::string::npos || ctx.queryOr("format", "") == "csv";
 }
 
-std::string readWholeFile(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace tauex::server

@@ -28,7 +28,4 @@ nlohmann::json jsonBody(const RequestContext& ctx);
 /// Whether the client asks for CSV (Accept: text/csv, or ?format=csv).
 bool wantsCsv(const RequestContext& ctx);
 
-/// The bytes of the file at `path`; ok tells whether it could be read.
-std::string readWholeFile(const std::string& path, bool& ok);
-
 }  // namespace tauex::server

@@ -3,6 +3,7 @@
 #include "api/api.hpp"
 #include "api/page_query.hpp"
 #include "api/responses.hpp"
+#include "http/static_files.hpp"
 #include "storage/run_csv.hpp"
 
 // The run resources: /runs and everything under /runs/{id}.
@@ -48,9 +49,8 @@ void Api::addRunRoutes() {
   router_.add(V::get, base + "/runs/{id}/trace", [this](const RequestContext& ctx) {
     const RunRecord run = runs_.get(ctx.param("id"));
     if (wantsCsv(ctx)) {
-      bool ok = false;
-      std::string csv = readWholeFile(runs_.store().runs().dir(run.id) + "/" + kTraceCsvFile, ok);
-      if (!ok) {
+      std::string csv;
+      if (!readFile(runs_.store().runs().dir(run.id) + "/" + kTraceCsvFile, csv)) {
         // A run recorded before trace.csv was written: its stored scan rows, same columns.
         std::ostringstream out;
         out.precision(10);
@@ -120,9 +120,8 @@ void Api::addRunRoutes() {
       throw HttpError(400, "invalid_request", "format must be bt, ot or voxels",
                       {{"format", "unknown format '" + format + "'"}});
     }
-    bool ok = false;
-    std::string bytes = readWholeFile(runs_.store().runs().dir(run.id) + "/map." + format, ok);
-    if (!ok) {
+    std::string bytes;
+    if (!readFile(runs_.store().runs().dir(run.id) + "/map." + format, bytes)) {
       throw HttpError(404, "map_not_available",
                       "run '" + run.id + "' has no ." + format + " map (yet)");
     }

@@ -61,12 +61,9 @@ std::string statusTitle(int status) {
     case 400: return "Bad Request";
     case 401: return "Unauthorized";
     case 403: return "Forbidden";
-    case 408: return "Request Timeout";
     case 404: return "Not Found";
     case 405: return "Method Not Allowed";
-    case 406: return "Not Acceptable";
     case 409: return "Conflict";
-    case 411: return "Length Required";
     case 413: return "Content Too Large";
     case 415: return "Unsupported Media Type";
     case 422: return "Unprocessable Content";

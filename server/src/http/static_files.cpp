@@ -79,6 +79,15 @@ std::string contentTypeFor(std::string_view file_name) {
   return "application/octet-stream";
 }
 
+bool readFile(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  out = ss.str();
+  return true;
+}
+
 namespace {
 
 constexpr const char* kNoClientPage = R"(<!doctype html>
@@ -94,15 +103,6 @@ npm run build</code>) and reload this page.</p>
 <a href="/api/v1/scenes">/api/v1/scenes</a>, <a href="/api/v1/robots">/api/v1/robots</a>.</p>
 </body></html>
 )";
-
-bool readFile(const fs::path& p, std::string& out) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
-}
 
 bool isInside(const fs::path& root, const fs::path& p) {
   std::error_code ec;
@@ -142,7 +142,7 @@ StaticFile resolveStatic(const std::string& web_dir, std::string_view target) {
     if (has_extension) return out;
     file = index;
   }
-  if (!isInside(root, file) || !readFile(file, out.body)) {
+  if (!isInside(root, file) || !readFile(file.string(), out.body)) {
     out.body.clear();
     return out;
   }

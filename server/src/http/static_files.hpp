@@ -16,6 +16,9 @@ std::optional<std::string> staticRelativePath(std::string_view target);
 /// The Content-Type for a file name by its extension ("application/octet-stream" if unknown).
 std::string contentTypeFor(std::string_view file_name);
 
+/// Reads the file at `path` into `out`. \return false when it cannot be opened.
+bool readFile(const std::string& path, std::string& out);
+
 /// A file to send for a static request.
 struct StaticFile {
   int status = 404;  ///< 200, or 404 when there is nothing to send
