@@ -268,10 +268,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (ec) return failRead(ec);
     HttpRequest req = parser_->release();
     if (websocket::is_upgrade(req)) {
-      // Nothing thrown on the upgrade path (a damaged stored picture, a database error) may
-      // reach the I/O thread: it becomes the problem answer of this request.
+      // Nothing thrown on the upgrade path (a refusal, a damaged stored picture, a database
+      // error) may reach the I/O thread: it becomes the problem answer of this request.
       try {
-        return upgrade(std::move(req));
+        return upgrade(req);
+      } catch (const HttpError& e) {
+        return write(Api::problemResponse(e.problem(), req));
       } catch (const std::exception& e) {
         std::cerr << "tauex serve: stream upgrade " << target_ << ": " << e.what() << "\n";
         return problemAndClose(500, "internal_error",
@@ -298,56 +300,41 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     });
   }
 
-  void upgrade(HttpRequest req) {
+  // Opens the stream of /api/v1/runs/{id}/stream. \throws HttpError when it is refused.
+  void upgrade(HttpRequest& req) {
     Api& api = server_.api();
-    const auto refuse = [&](int status, const std::string& code, const std::string& detail) {
-      HttpResponse res = Api::problemResponse(HttpError(status, code, detail).problem(), req);
-      write(std::move(res));
-    };
     std::string path;
     std::map<std::string, std::string> query;
-    try {
-      parseTarget(toStd(req.target()), path, query);
-    } catch (const HttpError& e) {
-      return write(Api::problemResponse(e.problem(), req));
-    }
+    parseTarget(toStd(req.target()), path, query);
     const std::string prefix = "/api/v1/runs/";
     const std::string suffix = "/stream";
     if (path.size() <= prefix.size() + suffix.size() || path.rfind(prefix, 0) != 0 ||
         path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) {
-      return refuse(404, "not_found", "WebSocket streams live at /api/v1/runs/{id}/stream");
+      throw HttpError(404, "not_found", "WebSocket streams live at /api/v1/runs/{id}/stream");
     }
     const std::string id = path.substr(prefix.size(), path.size() - prefix.size() - suffix.size());
-    if (id.find('/') != std::string::npos) return refuse(404, "not_found", "no stream at " + path);
+    if (id.find('/') != std::string::npos)
+      throw HttpError(404, "not_found", "no stream at " + path);
     const std::string origin(req[http::field::origin]);
     const std::string host(req[http::field::host]);
     if (!originAllowed(origin, host, config_.allowed_origins)) {
-      return refuse(403, "forbidden_origin", "streams cannot be opened from origin " + origin);
+      throw HttpError(403, "forbidden_origin", "streams cannot be opened from origin " + origin);
     }
     std::string echo;
     const std::string protocols(req[http::field::sec_websocket_protocol]);
     if (api.tokenRequired() && !api.authorized(req) &&
         !api.authorizedSubprotocol(protocols, echo)) {
-      return refuse(401, "unauthorized",
-                    "streams need the token: 'Authorization: Bearer <token>' or the "
-                    "subprotocols 'bearer, <token>'");
+      throw HttpError(401, "unauthorized",
+                      "streams need the token: 'Authorization: Bearer <token>' or the "
+                      "subprotocols 'bearer, <token>'");
     }
-    std::shared_ptr<RunHub> hub;
-    try {
-      hub = api.runs().hub(id);
-    } catch (const HttpError& e) {
-      return write(Api::problemResponse(e.problem(), req));
-    }
+    std::shared_ptr<RunHub> hub = api.runs().hub(id);
     std::unique_ptr<RunHub::ViewerSeat> seat = hub->takeSeat(config_.max_viewers);
     if (seat == nullptr) {
-      HttpResponse res = Api::problemResponse(
-          HttpError(429, "too_many_viewers",
-                    "run '" + id + "' has " + std::to_string(config_.max_viewers) +
-                        " viewers, as many as it takes (--max-viewers); retry later")
-              .withHeader("Retry-After", "5")
-              .problem(),
-          req);
-      return write(std::move(res));
+      throw HttpError(429, "too_many_viewers",
+                      "run '" + id + "' has " + std::to_string(config_.max_viewers) +
+                          " viewers, as many as it takes (--max-viewers); retry later")
+          .withHeader("Retry-After", "5");
     }
     server_.accessLog().write(peer_, method_, target_, 101, 0,
                               std::chrono::steady_clock::now() - started_);
