@@ -22,8 +22,10 @@ struct Explorer::Impl {
       : s(std::move(setup)), algorithm(explorationAlgorithm(s.setup().request.algorithm)) {
     if (algorithm.variant) {
       const session::RunSetup& st = s.setup();
-      planner = std::make_unique<const ViewPlanner>(st.robot, st.scene->X_WB, st.request.algorithm,
-                                                    st.request.params, st.threads);
+      auto p = std::make_unique<ViewPlanner>(st.robot, st.scene->X_WB, st.request.algorithm,
+                                             st.request.params, st.threads);
+      p->setOcclusionBound(st.occlusion_bound);
+      planner = std::move(p);
     }
   }
 

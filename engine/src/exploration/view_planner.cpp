@@ -142,8 +142,8 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
   thread_local robot::ArmPose root_pose;
   robot::poseArm(*robot_, X_WB_, tree.node(0).q, root_pose);
   const sensor::UnknownBlocks blocks(grid, kBoundBlock, root_pose.X_WS.translation());
-  // The gain a node of cost c needs to reach utility u (slightly under it: stopping a bound
-  // early only means ray casting the node).
+  // The gain a node of cost c needs to reach utility u and to exceed min_gain, slightly under
+  // it: a node whose gain lies below cannot win nor tie.
   const auto neededGain = [&](double u, double c) {
     double v = u;
     if (utility_) v = alpha_ > 0.0 ? std::pow(u * std::pow(c, 1.0 - alpha_), 1.0 / alpha_) : 0.0;
@@ -166,10 +166,13 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
           thread_local robot::ArmPose pose;
           robot::poseArm(*robot_, X_WB_, tree.node(static_cast<int>(i)).q, pose);
           what[k] = kBounded;
-          const double c = costOf(i);
-          const double vb =
-              widened(predictor_.upperBound(blocks, pose.X_WS, neededGain(u_floor, c)));
-          if (vb <= min_gain_ || utilityOf(vb, c) < u_floor) return;
+          // A bound below the needed gain (a bound stopped early is not) rules the node out.
+          const double needed = neededGain(u_floor, costOf(i));
+          if (widened(predictor_.upperBound(blocks, pose.X_WS, needed)) < needed) return;
+          if (occlusion_bound_ &&
+              widened(predictor_.occlusionBound(grid, blocks, pose.X_WS, needed)) < needed) {
+            return;
+          }
           what[k] = kPredicted;
           gains[i] = predictor_.predict(grid, pose.X_WS, pose.capsules);
         },

@@ -59,15 +59,21 @@ void UnknownBlocks::flagBlocks(const map::DenseGrid& grid, int block) {
   unknown_.assign(static_cast<std::size_t>(size_[0]) * static_cast<std::size_t>(size_[1]) *
                       static_cast<std::size_t>(size_[2]),
                   0);
+  contents_.assign(unknown_.size(), 0);
   for (int z = 0; z < cells_[2]; ++z) {
     for (int y = 0; y < cells_[1]; ++y) {
       const int row = grid.linear(0, y, z);
       const int brow = size_[0] * (y / block + size_[1] * (z / block));
       for (int x = 0; x < cells_[0]; ++x) {
         const int li = row + x;
-        if (grid.state(li) != VoxelState::kUnknown) continue;
+        const auto b = static_cast<std::size_t>(brow + x / block);
+        const VoxelState s = grid.state(li);
+        contents_[b] |= s == VoxelState::kUnknown    ? kHoldsUnknown
+                        : s == VoxelState::kOccupied ? kHoldsOccupied
+                                                     : kHoldsFree;
+        if (s != VoxelState::kUnknown) continue;
         if (seeded_ && component_[static_cast<std::size_t>(li)] == 0) continue;
-        unknown_[static_cast<std::size_t>(brow + x / block)] = 1;
+        unknown_[b] = 1;
         ++count_;
       }
     }

@@ -35,24 +35,71 @@ GainOptions stridedGainOptions(const robot::SensorSpec& sensor, int stride) {
   return o;
 }
 
+namespace {
+
+double cubeDiff(double z_in, double z_out) {
+  return z_out * z_out * z_out - z_in * z_in * z_in;
+}
+
+// Marches the pattern's rays from the sensor at X_WS to `max_range` through `blocks`, a few
+// rays at a time (map::traverseGridRays), calling f(d, linear, z_in, z_out) for each block of a
+// ray of direction d (W), which returns false to stop that ray; stops before the next few rays
+// once sum ≥ enough_sum.
+template <typename F>
+void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& blocks, const Pose& X_WS,
+                 double max_range, const double& sum, double enough_sum, F&& f) {
+  constexpr int kLanes = 8;
+  const std::size_t rays = directions.size();
+  Vec3 d[kLanes];
+  for (std::size_t r = 0; r < rays && sum < enough_sum; r += kLanes) {
+    const int count = static_cast<int>(std::min<std::size_t>(kLanes, rays - r));
+    for (int k = 0; k < count; ++k) d[k] = X_WS.linear() * directions[r + k];
+    map::traverseGridRays<kLanes>(
+        blocks.origin(), blocks.resolution(), blocks.size(), X_WS.translation(), d, count,
+        max_range, [&](int k, int li, double z_in, double z_out) {
+          return f(r + static_cast<std::size_t>(k), d[k], li, z_in, z_out);
+        });
+  }
+}
+
+}  // namespace
+
 double GainPredictor::upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
                                  double enough) const {
-  const Vec3 o = X_WS.translation();
-  if (!blocks.reachable(o)) return patternBound();
+  if (!blocks.reachable(X_WS.translation())) return patternBound();
   if (blocks.empty()) return 0.0;
-  const double max_range = model_->sensor().max_range;
   const double scale = pattern_.pixel_area / 3.0;
-  const double enough_sum = enough / scale;
   double sum = 0.0;
-  for (const Vec3& dir_S : pattern_.directions) {
-    const Vec3 d = X_WS.linear() * dir_S;
-    map::traverseGrid(blocks.origin(), blocks.resolution(), blocks.size(), o, d, 0.0, max_range,
-                      [&](int li, double z_in, double z_out) {
-                        if (blocks.unknown(li)) sum += z_out * z_out * z_out - z_in * z_in * z_in;
-                        return true;
-                      });
-    if (sum >= enough_sum) break;
-  }
+  marchBlocks(pattern_.directions, blocks, X_WS, model_->sensor().max_range, sum, enough / scale,
+              [&](std::size_t, const Vec3&, int li, double z_in, double z_out) {
+                if (blocks.unknown(li)) sum += cubeDiff(z_in, z_out);
+                return true;
+              });
+  return scale * sum;
+}
+
+double GainPredictor::occlusionBound(const map::DenseGrid& grid, const UnknownBlocks& blocks,
+                                     const Pose& X_WS, double enough) const {
+  const Vec3 o = X_WS.translation();
+  const double scale = pattern_.pixel_area / 3.0;
+  double sum = 0.0;
+  marchBlocks(pattern_.directions, blocks, X_WS, model_->sensor().max_range, sum, enough / scale,
+              [&](std::size_t, const Vec3& d, int bi, double b_in, double b_out) {
+                const std::uint8_t c = blocks.contents(bi);
+                if ((c & (UnknownBlocks::kHoldsUnknown | UnknownBlocks::kHoldsOccupied)) == 0) {
+                  return true;
+                }
+                if (c == UnknownBlocks::kHoldsUnknown) {
+                  sum += cubeDiff(b_in, b_out);
+                  return true;
+                }
+                return grid.traverse(o, d, b_in, b_out, [&](int li, double z_in, double z_out) {
+                  const VoxelState s = grid.state(li);
+                  if (s == VoxelState::kOccupied) return z_out - z_in <= kThroughOccupied;
+                  if (s == VoxelState::kUnknown) sum += cubeDiff(z_in, z_out);
+                  return true;
+                });
+              });
   return scale * sum;
 }
 
@@ -91,7 +138,7 @@ double GainPredictor::predict(const map::DenseGrid& grid, const Pose& X_WS,
     grid.traverse(o, d, 0.0, z_end, [&](int li, double z_in, double z_out) {
       const VoxelState s = grid.state(li);
       if (s == VoxelState::kOccupied) return false;
-      if (s == VoxelState::kUnknown) sum += z_out * z_out * z_out - z_in * z_in * z_in;
+      if (s == VoxelState::kUnknown) sum += cubeDiff(z_in, z_out);
       return true;
     });
   }

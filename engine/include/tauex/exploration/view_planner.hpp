@@ -67,8 +67,9 @@ struct ViewChoice {
 /// choice does not depend on the thread count. With the parameter prune_gain (default on) the
 /// search is pruned exactly: nodes are visited in decreasing order of the utility that the largest
 /// possible gain (GainPredictor::patternBound) would give them, in fixed batches; a node is ray
-/// cast only if neither that bound nor its coarse bound (GainPredictor::upperBound over
-/// UnknownBlocks) makes it lose to the best utility found so far, and the search stops at the first
+/// cast only if neither that bound, nor its coarse bound (GainPredictor::upperBound over
+/// UnknownBlocks), nor its occlusion-aware bound (GainPredictor::occlusionBound) makes it lose to
+/// the best utility found so far, and the search stops at the first
 /// batch that the first bound rules out. The pruned nodes cannot be the maximum (nor tie with it),
 /// so the chosen node, its path, gain, cost and utility are those of the full search. Immutable;
 /// choose() may run concurrently on different grids and Rngs.
@@ -96,6 +97,10 @@ class ViewPlanner {
 
   /// Whether choose() prunes the gain search (parameter prune_gain).
   bool prunes() const { return prune_; }
+  /// Whether the pruned search also rules nodes out by GainPredictor::occlusionBound before ray
+  /// casting them (default on; exact either way, so no result depends on it).
+  void setOcclusionBound(bool on) { occlusion_bound_ = on; }
+  bool occlusionBound() const { return occlusion_bound_; }
 
   const sensor::GainPredictor& predictor() const { return predictor_; }
   const std::shared_ptr<const cost::EdgeCost>& edgeCost() const { return edge_cost_; }
@@ -124,6 +129,7 @@ class ViewPlanner {
   bool utility_;         ///< U = v^α c^(α−1), else v alone
   double alpha_, epsilon_, min_gain_;
   bool prune_;
+  bool occlusion_bound_ = true;
   planning::PlannerSettings settings_;
   sensor::GainPredictor predictor_;
   std::shared_ptr<const cost::EdgeCost> edge_cost_;

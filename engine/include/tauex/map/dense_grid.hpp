@@ -29,6 +29,14 @@ template <typename F>
 bool traverseGrid(const Vec3& origin, double resolution, const std::array<int, 3>& size,
                   const Vec3& o, const Vec3& d, double t0, double t1, F&& f);
 
+/// traverseGrid for up to N rays o + t·d[k] (k < count ≤ N) at once, t in [0, t1], their steps
+/// interleaved so that the processor overlaps them: calls f(k, linear, t_in, t_out) for every
+/// cell of ray k, in order along each ray (the same cells and depths as traverseGrid), until f
+/// returns false for that ray, it leaves the grid or reaches t1.
+template <int N, typename F>
+void traverseGridRays(const Vec3& origin, double resolution, const std::array<int, 3>& size,
+                      const Vec3& o, const Vec3* d, int count, double t1, F&& f);
+
 /// A dense mirror of the map over the workspace box: one state byte per finest octree cell,
 /// for O(1) read-only queries (state lookup, DDA ray marching, the blocked view used for
 /// collision). Cell (x, y, z) is the octree cell with key key_min + (x, y, z); it spans
@@ -114,57 +122,113 @@ class DenseGrid {
   std::array<double, 3> volume_{};
 };
 
+namespace detail {
+
+/// One ray's Amanatides–Woo march (traverseGrid): the current cell and the depths at which the
+/// ray leaves it along each axis.
+struct GridMarch {
+  int li = 0;                 ///< linear index of the current cell
+  int stride[3] = {0, 0, 0};  ///< change of li per step along each axis
+  int left[3] = {0, 0, 0};    ///< steps along each axis before the ray leaves the grid
+  double t_next[3] = {0, 0, 0};
+  double t_delta[3] = {0, 0, 0};
+  double t_in = 0.0, t1 = 0.0;  ///< entry depth into the current cell; end of the ray
+
+  /// Clips [t0, t1] to the grid box and enters the first cell; false if nothing is left.
+  bool start(const Vec3& origin, double resolution, const std::array<int, 3>& size, const Vec3& o,
+             const Vec3& d, double t0, double t_end) {
+    const Vec3 hi = origin + resolution * Vec3(size[0], size[1], size[2]);
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] == 0.0) {
+        if (o[a] < origin[a] || o[a] >= hi[a]) return false;
+        continue;
+      }
+      double ta = (origin[a] - o[a]) / d[a];
+      double tb = (hi[a] - o[a]) / d[a];
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t_end = std::min(t_end, tb);
+    }
+    if (!(t0 < t_end)) return false;
+    const Vec3 p = o + t0 * d;
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+      const int n = size[static_cast<std::size_t>(a)];
+      c[a] = static_cast<int>(std::floor((p[a] - origin[a]) / resolution));
+      c[a] = std::min(std::max(c[a], 0), n - 1);
+      const int unit = a == 0 ? 1 : a == 1 ? size[0] : size[0] * size[1];
+      if (d[a] > 0) {
+        stride[a] = unit;
+        left[a] = n - 1 - c[a];
+        t_next[a] = (origin[a] + (c[a] + 1) * resolution - o[a]) / d[a];
+        t_delta[a] = resolution / d[a];
+      } else if (d[a] < 0) {
+        stride[a] = -unit;
+        left[a] = c[a];
+        t_next[a] = (origin[a] + c[a] * resolution - o[a]) / d[a];
+        t_delta[a] = -resolution / d[a];
+      } else {  // never stepped: its t_next stays infinite
+        t_next[a] = std::numeric_limits<double>::infinity();
+        t_delta[a] = t_next[a];
+      }
+    }
+    li = c[0] + size[0] * (c[1] + size[1] * c[2]);
+    t_in = t0;
+    t1 = t_end;
+    return true;
+  }
+  /// The axis along which the ray leaves the current cell (ties to the higher axis).
+  int axis() const {
+    const int a = t_next[0] < t_next[1] ? 0 : 1;
+    return t_next[a] < t_next[2] ? a : 2;
+  }
+  /// The depth at which the ray leaves the current cell along `axis`.
+  double tOut(int a) const { return std::min(t_next[a], t1); }
+  /// Moves into the next cell along `axis`; false if the ray ends or leaves the grid instead.
+  bool advance(int a, double t_out) {
+    if (t_out >= t1 || left[a]-- == 0) return false;
+    li += stride[a];
+    t_in = t_out;
+    t_next[a] += t_delta[a];
+    return true;
+  }
+};
+
+}  // namespace detail
+
 template <typename F>
 bool traverseGrid(const Vec3& origin, double resolution, const std::array<int, 3>& size,
                   const Vec3& o, const Vec3& d, double t0, double t1, F&& f) {
-  // Clip [t0, t1] to the grid box.
-  const Vec3 hi = origin + resolution * Vec3(size[0], size[1], size[2]);
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0.0) {
-      if (o[a] < origin[a] || o[a] >= hi[a]) return true;
-      continue;
-    }
-    double ta = (origin[a] - o[a]) / d[a];
-    double tb = (hi[a] - o[a]) / d[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  if (!(t0 < t1)) return true;
-  const Vec3 p = o + t0 * d;
-  int c[3];
-  int step[3];
-  double t_next[3];
-  double t_delta[3];
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    c[a] = static_cast<int>(std::floor((p[a] - origin[a]) / resolution));
-    c[a] = std::min(std::max(c[a], 0), size[static_cast<std::size_t>(a)] - 1);
-    if (d[a] > 0) {
-      step[a] = 1;
-      t_next[a] = (origin[a] + (c[a] + 1) * resolution - o[a]) / d[a];
-      t_delta[a] = resolution / d[a];
-    } else if (d[a] < 0) {
-      step[a] = -1;
-      t_next[a] = (origin[a] + c[a] * resolution - o[a]) / d[a];
-      t_delta[a] = -resolution / d[a];
-    } else {
-      step[a] = 0;
-      t_next[a] = kInf;
-      t_delta[a] = kInf;
-    }
-  }
-  double t_in = t0;
+  detail::GridMarch m;
+  if (!m.start(origin, resolution, size, o, d, t0, t1)) return true;
   while (true) {
-    const int axis =
-        t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
-    const double t_out = std::min(t_next[axis], t1);
-    if (!f(c[0] + size[0] * (c[1] + size[1] * c[2]), t_in, t_out)) return false;
-    if (t_out >= t1) return true;
-    c[axis] += step[axis];
-    if (c[axis] < 0 || c[axis] >= size[static_cast<std::size_t>(axis)]) return true;
-    t_in = t_out;
-    t_next[axis] += t_delta[axis];
+    const int a = m.axis();
+    const double t_out = m.tOut(a);
+    if (!f(m.li, m.t_in, t_out)) return false;
+    if (!m.advance(a, t_out)) return true;
+  }
+}
+
+template <int N, typename F>
+void traverseGridRays(const Vec3& origin, double resolution, const std::array<int, 3>& size,
+                      const Vec3& o, const Vec3* d, int count, double t1, F&& f) {
+  detail::GridMarch m[N];
+  bool alive[N];
+  int live = 0;
+  for (int k = 0; k < N; ++k) {
+    alive[k] = k < count && m[k].start(origin, resolution, size, o, d[k], 0.0, t1);
+    live += alive[k] ? 1 : 0;
+  }
+  while (live > 0) {
+    for (int k = 0; k < N; ++k) {
+      if (!alive[k]) continue;
+      const int a = m[k].axis();
+      const double t_out = m[k].tOut(a);
+      if (!f(k, m[k].li, m[k].t_in, t_out) || !m[k].advance(a, t_out)) {
+        alive[k] = false;
+        --live;
+      }
+    }
   }
 }
 

@@ -39,6 +39,10 @@ class UnknownBlocks {
   const std::array<int, 3>& size() const { return size_; }
   /// Whether block `linear` (x + size[0]·(y + size[1]·z)) holds a counted unknown cell.
   bool unknown(int linear) const { return unknown_[static_cast<std::size_t>(linear)] != 0; }
+  /// What block `linear` holds, of all its cells inside the grid (seed or not): a bitwise or of
+  /// kHoldsUnknown, kHoldsOccupied and kHoldsFree (0 for a block beyond the grid).
+  std::uint8_t contents(int linear) const { return contents_[static_cast<std::size_t>(linear)]; }
+  static constexpr std::uint8_t kHoldsUnknown = 1, kHoldsOccupied = 2, kHoldsFree = 4;
   /// Whether no unknown cell counts.
   bool empty() const { return count_ == 0; }
   /// Whether the bound applies to a sensor at o_W [m, W]: o_W lies inside the grid, in the seed's
@@ -56,6 +60,7 @@ class UnknownBlocks {
   std::array<int, 3> cells_{};
   std::array<int, 3> size_{};
   std::vector<std::uint8_t> unknown_;
+  std::vector<std::uint8_t> contents_;
   std::vector<std::uint8_t> component_;  ///< per cell, 1 in the seed's component (seeded only)
   bool seeded_ = false;
   long count_ = 0;

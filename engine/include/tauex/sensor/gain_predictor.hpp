@@ -67,6 +67,21 @@ class GainPredictor {
   double upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
                     double enough = std::numeric_limits<double>::infinity()) const;
 
+  /// A tighter upper bound of predict(grid, X_WS, capsules) for any capsules, from `blocks` built
+  /// on `grid`: the same rays marched to max range, each stopped at the first occupied cell it
+  /// passes through by more than kThroughOccupied (predict's rays, which stop at the first
+  /// occupied cell they touch, pass through that one too), every unknown cell before it adding
+  /// its depth interval. Blocks that hold only free cells are crossed, and blocks that hold only
+  /// unknown cells counted, a block at a time; the cells of the others are marched one by one.
+  /// So it is predict() without the robot's own links, up to rounding (well below 1e-9
+  /// relative), and costs less than predict() wherever known free space or unexplored space
+  /// spans whole blocks. Occupied cells that a ray only grazes (corners and edges, where the two
+  /// marches may round differently) do not stop it, so the bound holds however they round.
+  /// \param enough as for upperBound()
+  double occlusionBound(const map::DenseGrid& grid, const UnknownBlocks& blocks, const Pose& X_WS,
+                        double enough = std::numeric_limits<double>::infinity()) const;
+  /// The depth a ray must travel inside an occupied cell for occlusionBound() to stop it [m].
+  static constexpr double kThroughOccupied = 1e-9;
   /// The largest value predict() can return, every ray crossing unknown space up to max range:
   /// rays · pixel_area · max_range³ / 3 [m³] (the frustum volume).
   double patternBound() const;

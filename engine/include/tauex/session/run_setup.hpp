@@ -22,6 +22,9 @@ struct RunSetup {
   /// Motion checks prove runs of states free at once (MapValidityChecker::isMotionValid);
   /// off: every state checked one by one. The result does not depend on it.
   bool motion_certificates = true;
+  /// Algorithm 5's pruned gain search also rules nodes out by an occlusion-aware gain bound
+  /// (exploration::ViewPlanner::setOcclusionBound). The result does not depend on it.
+  bool occlusion_bound = true;
 };
 
 /// An exploration run of any algorithm (Algorithm 5 and its variants, the baselines, COV): each
