@@ -2,6 +2,7 @@
 // through OctoMap's own insertPointCloud / castRay + computeRayKeys; one iteration of
 // Algorithm 5 (K = 3000 tree + utility of every node) and a whole E1 run to its natural stop.
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <variant>
@@ -310,8 +311,10 @@ const IterationStart& midRun() {
 // E1 from `start` (first: firstIteration, mid_run: midRun): grow τ-RRT* in the map's free space
 // and score the nodes (predicted gain + ISTA path cost) — the same ViewPlanner::choose the
 // Explorer calls. Arguments: threads, prune_gain (0: every node ray cast, 1: the exact
-// pruned search) and motion certificates (0: every state of a motion checked, 1: runs of states
-// proved free at once; the map snapshot is then made outside the timed choice). Counters: the
+// pruned search), motion certificates (0: every state of a motion checked, 1: runs of states
+// proved free at once; the map snapshot is then made outside the timed choice) and the bounds
+// of the pruned search (0: the coarse bound alone, one ray at a time; 1: and the
+// occlusion-aware bound; 2: both, 8 rays marched at once). Counters: the
 // wall-clock split in ms (map snapshot for collision checking, tree growth, gain search, best path)
 // and the process CPU time of tree growth and gain search, averaged over the iterations; the tree
 // size, the nodes whose coarse bound was marched and the nodes ray cast (the pruning rate is
@@ -321,8 +324,10 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   const IterationStart& at = start();
   ParamSet params = defaults("exp_tau_rrt_star");
   params.setNumber("prune_gain", static_cast<double>(state.range(1)));
-  const exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star", params,
-                                         static_cast<int>(state.range(0)));
+  exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star", params,
+                                   static_cast<int>(state.range(0)));
+  planner.setOcclusionBound(state.range(3) >= 1);
+  sensor::GainPredictor::setInterleavedRays(state.range(3) == 2);
   exploration::ViewTimings sum;
   exploration::ViewChoice choice;
   for (auto _ : state) {
@@ -351,13 +356,18 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   state.counters["best_gain_m3"] = choice.predicted_gain;
   state.counters["explored_m3"] = at.explored;
   state.counters["threads"] = planner.threads();
+  sensor::GainPredictor::setInterleavedRays(true);
 }
 
-// 1 and 2 threads, pruning off and on, certificates off and on, 3 timed iterations each, wall
-// and process CPU time.
+// Every optimisation off, then each one added in turn (pruning, certificates, the
+// occlusion-aware bound, interleaved rays), on 1 thread, and all on 2; 3 timed iterations each,
+// wall and process CPU time.
 void iterationCases(benchmark::internal::Benchmark* b) {
-  b->ArgsProduct({{1, 2}, {0, 1}, {0, 1}})
-      ->ArgNames({"threads", "prune", "certify"})
+  for (const auto& args : std::vector<std::vector<std::int64_t>>{
+           {1, 0, 0, 0}, {1, 1, 0, 0}, {1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 2}, {2, 1, 1, 2}}) {
+    b->Args(args);
+  }
+  b->ArgNames({"threads", "prune", "certify", "bounds"})
       ->Iterations(3)
       ->UseRealTime()
       ->MeasureProcessCPUTime()
@@ -433,15 +443,17 @@ BENCHMARK(BM_CovRunE3)
 
 // A whole E1 run of exp_tau_rrt_star to its natural stop (seed 1, defaults, no budget) with
 // every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
-// certificates), the fast plant and pruning but no certificates (arg 1) or every optimisation
-// on (arg 2: fast, pruned, certified motions), on 1 or 2 threads: wall time (real_time), CPU
+// certificates, the coarse gain bound alone, one ray at a time), then each added in turn: the
+// fast plant and pruning (1), motion certificates (2), the occlusion-aware gain bound (3) and
+// interleaved rays (4: every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
 // time of the process, the outcome, and the peak resident memory of the process (run one case
 // alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
 // peak).
 void BM_ExplorationRunE1(benchmark::State& state) {
   const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
-  const bool optimised = state.range(0) != 0;
-  const bool certified = state.range(0) == 2;
+  const std::int64_t level = state.range(0);
+  const bool optimised = level >= 1;
+  sensor::GainPredictor::setInterleavedRays(level >= 4);
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -449,10 +461,12 @@ void BM_ExplorationRunE1(benchmark::State& state) {
     setup.request.params.setString("dynamics", optimised ? "fast" : "simbody");
     setup.request.params.setNumber("prune_gain", optimised ? 1 : 0);
     setup.threads = static_cast<int>(state.range(1));
-    setup.motion_certificates = certified;
+    setup.motion_certificates = level >= 2;
+    setup.occlusion_bound = level >= 3;
     exploration::Explorer explorer(setup);
     fin = explorer.run(sink);
   }
+  sensor::GainPredictor::setInterleavedRays(true);
   state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);
@@ -463,7 +477,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_ExplorationRunE1)
-    ->ArgsProduct({{0, 1, 2}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
     ->ArgNames({"optimised", "threads"})
     ->Iterations(1)
     ->UseRealTime()

@@ -1,6 +1,7 @@
 #include "tauex/sensor/gain_predictor.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <string>
 
@@ -41,28 +42,43 @@ double cubeDiff(double z_in, double z_out) {
   return z_out * z_out * z_out - z_in * z_in * z_in;
 }
 
-// Marches the pattern's rays from the sensor at X_WS to `max_range` through `blocks`, a few
-// rays at a time (map::traverseGridRays), calling f(d, linear, z_in, z_out) for each block of a
-// ray of direction d (W), which returns false to stop that ray; stops before the next few rays
-// once sum ≥ enough_sum.
+// GainPredictor::setInterleavedRays.
+std::atomic<bool> g_interleaved{true};
+
+// Marches `directions` (sensor frame) from the sensor at X_WS to `max_range` through `blocks`,
+// 8 rays at a time (map::traverseGridRays) or one by one, calling f(d, linear, z_in, z_out) for
+// each block of a ray of direction d (W), which returns false to stop that ray; stops before
+// the next rays once sum ≥ enough_sum.
 template <typename F>
 void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& blocks, const Pose& X_WS,
                  double max_range, const double& sum, double enough_sum, F&& f) {
   constexpr int kLanes = 8;
+  const int lanes = g_interleaved.load(std::memory_order_relaxed) ? kLanes : 1;
   const std::size_t rays = directions.size();
   Vec3 d[kLanes];
-  for (std::size_t r = 0; r < rays && sum < enough_sum; r += kLanes) {
-    const int count = static_cast<int>(std::min<std::size_t>(kLanes, rays - r));
+  for (std::size_t r = 0; r < rays && sum < enough_sum; r += static_cast<std::size_t>(lanes)) {
+    const int count = static_cast<int>(std::min<std::size_t>(lanes, rays - r));
     for (int k = 0; k < count; ++k) d[k] = X_WS.linear() * directions[r + k];
-    map::traverseGridRays<kLanes>(
-        blocks.origin(), blocks.resolution(), blocks.size(), X_WS.translation(), d, count,
-        max_range, [&](int k, int li, double z_in, double z_out) {
-          return f(r + static_cast<std::size_t>(k), d[k], li, z_in, z_out);
-        });
+    const auto visit = [&](int k, int li, double z_in, double z_out) {
+      return f(d[k], li, z_in, z_out);
+    };
+    if (lanes == 1) {
+      map::traverseGrid(blocks.origin(), blocks.resolution(), blocks.size(), X_WS.translation(),
+                        d[0], 0.0, max_range, [&](int li, double z_in, double z_out) {
+                          return visit(0, li, z_in, z_out);
+                        });
+    } else {
+      map::traverseGridRays<kLanes>(blocks.origin(), blocks.resolution(), blocks.size(),
+                                    X_WS.translation(), d, count, max_range, visit);
+    }
   }
 }
 
 }  // namespace
+
+void GainPredictor::setInterleavedRays(bool on) {
+  g_interleaved.store(on);
+}
 
 double GainPredictor::upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
                                  double enough) const {
@@ -71,7 +87,7 @@ double GainPredictor::upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
   const double scale = pattern_.pixel_area / 3.0;
   double sum = 0.0;
   marchBlocks(pattern_.directions, blocks, X_WS, model_->sensor().max_range, sum, enough / scale,
-              [&](std::size_t, const Vec3&, int li, double z_in, double z_out) {
+              [&](const Vec3&, int li, double z_in, double z_out) {
                 if (blocks.unknown(li)) sum += cubeDiff(z_in, z_out);
                 return true;
               });
@@ -84,7 +100,7 @@ double GainPredictor::occlusionBound(const map::DenseGrid& grid, const UnknownBl
   const double scale = pattern_.pixel_area / 3.0;
   double sum = 0.0;
   marchBlocks(pattern_.directions, blocks, X_WS, model_->sensor().max_range, sum, enough / scale,
-              [&](std::size_t, const Vec3& d, int bi, double b_in, double b_out) {
+              [&](const Vec3& d, int bi, double b_in, double b_out) {
                 const std::uint8_t c = blocks.contents(bi);
                 if ((c & (UnknownBlocks::kHoldsUnknown | UnknownBlocks::kHoldsOccupied)) == 0) {
                   return true;

@@ -148,7 +148,8 @@ TEST_F(ViewPlannerTest, RunsAreEventForEventEqualForOneThreeAndAllThreads) {
 
 TEST_F(ViewPlannerTest, PrunedChoiceIsTheFullSearchsChoice) {
   // On the first-scan maps of E1-E3, for every variant: the same node, path, gain, cost and
-  // utility with and without pruning, and fewer nodes ray cast.
+  // utility with and without pruning (by the coarse bound, or by it and the occlusion-aware
+  // one), and fewer nodes ray cast.
   int predicted = 0, nodes = 0;
   for (const std::string scene_id : {"E1", "E2", "E3"}) {
     const auto scene = catalog_.scene(scene_id).scene;
@@ -158,29 +159,33 @@ TEST_F(ViewPlannerTest, PrunedChoiceIsTheFullSearchsChoice) {
       params.setNumber("K", 400);
       const map::OccupancyMap m = firstScanMap(*scene, params);
       const VecX start = robot_->home();
+      // Unpruned; pruned by the coarse bound alone; pruned by both bounds.
       std::vector<ViewChoice> choices;
-      for (const bool prune : {false, true}) {
-        params.setNumber("prune_gain", prune ? 1 : 0);
-        const ViewPlanner planner(robot_, scene->X_WB, algorithm, params, 2);
-        EXPECT_EQ(planner.prunes(), prune);
+      for (const int mode : {0, 1, 2}) {
+        params.setNumber("prune_gain", mode > 0 ? 1 : 0);
+        ViewPlanner planner(robot_, scene->X_WB, algorithm, params, 2);
+        planner.setOcclusionBound(mode == 2);
+        EXPECT_EQ(planner.prunes(), mode > 0);
         Rng rng(4);
         choices.push_back(planner.choose(m.grid(), start, rng));
       }
       const ViewChoice& full = choices[0];
-      const ViewChoice& pruned = choices[1];
       const std::string where = scene_id + " " + algorithm;
       ASSERT_EQ(full.status, ViewStatus::kChosen) << where;
-      EXPECT_EQ(pruned.status, full.status) << where;
-      EXPECT_EQ(pruned.best, full.best) << where;
-      EXPECT_EQ(pruned.predicted_gain, full.predicted_gain) << where;
-      EXPECT_EQ(pruned.predicted_cost, full.predicted_cost) << where;
-      EXPECT_EQ(pruned.utility, full.utility) << where;
-      EXPECT_EQ(pruned.path, full.path) << where;
       EXPECT_EQ(full.gains_predicted, full.tree_size - 1) << where;
-      EXPECT_LE(pruned.gains_predicted, pruned.tree_size - 1) << where;
-      EXPECT_LE(pruned.gains_bounded, pruned.tree_size - 1) << where;
-      predicted += pruned.gains_predicted;
-      nodes += pruned.tree_size - 1;
+      for (const ViewChoice& pruned : {choices[1], choices[2]}) {
+        EXPECT_EQ(pruned.status, full.status) << where;
+        EXPECT_EQ(pruned.best, full.best) << where;
+        EXPECT_EQ(pruned.predicted_gain, full.predicted_gain) << where;
+        EXPECT_EQ(pruned.predicted_cost, full.predicted_cost) << where;
+        EXPECT_EQ(pruned.utility, full.utility) << where;
+        EXPECT_EQ(pruned.path, full.path) << where;
+        EXPECT_LE(pruned.gains_predicted, pruned.tree_size - 1) << where;
+        EXPECT_LE(pruned.gains_bounded, pruned.tree_size - 1) << where;
+      }
+      EXPECT_LE(choices[2].gains_predicted, choices[1].gains_predicted) << where;
+      predicted += choices[2].gains_predicted;
+      nodes += choices[2].tree_size - 1;
     }
   }
   EXPECT_LT(predicted, nodes);

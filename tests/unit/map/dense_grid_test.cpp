@@ -1,5 +1,8 @@
 #include "tauex/map/dense_grid.hpp"
 
+#include <tuple>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "tauex/core/random.hpp"
@@ -89,6 +92,40 @@ TEST(DenseGridTest, TraversalVisitsTheCellsAlongTheRayInOrder) {
       b = std::min(b, tb);
     }
     EXPECT_NEAR(covered, std::max(0.0, b - a), 1e-9);
+  }
+}
+
+TEST(DenseGridTest, InterleavedRaysVisitEachRaysCellsAsOneRayAtATime) {
+  // Up to 8 rays at once: per ray the same cells and the same depths, to the last bit, as
+  // traverseGrid, also when some rays are stopped early and others miss the grid.
+  const DenseGrid g = grid();
+  const std::array<int, 3> size = {g.size(0), g.size(1), g.size(2)};
+  using Visit = std::tuple<int, double, double>;
+  Rng rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 o(rng.uniform(-1.5, 1.5), rng.uniform(-1, 1.5), rng.uniform(-0.5, 1.5));
+    const int count = 1 + trial % 8;
+    const double t1 = rng.uniform(0.1, 3.0);
+    Vec3 d[8];
+    std::vector<Visit> one[8], many[8];
+    std::size_t stop_after[8];
+    for (int k = 0; k < count; ++k) {
+      d[k] = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      if (k == 3) d[k][1] = 0.0;  // parallel to a face
+      stop_after[k] = k % 3 == 0 ? 4 : 1000;
+      traverseGrid(g.origin(), g.resolution(), size, o, d[k], 0.0, t1,
+                   [&](int li, double a, double b) {
+                     one[k].emplace_back(li, a, b);
+                     return one[k].size() < stop_after[k];
+                   });
+    }
+    traverseGridRays<8>(g.origin(), g.resolution(), size, o, d, count, t1,
+                        [&](int k, int li, double a, double b) {
+                          EXPECT_LT(k, count);
+                          many[k].emplace_back(li, a, b);
+                          return many[k].size() < stop_after[k];
+                        });
+    for (int k = 0; k < count; ++k) EXPECT_EQ(many[k], one[k]) << "trial " << trial << " ray " << k;
   }
 }
 

@@ -1,5 +1,6 @@
 #include "tauex/sensor/gain_bound.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ class GainBoundTest : public ::testing::Test {
   }
 };
 
-TEST_F(GainBoundTest, BlocksFlagExactlyTheBlocksWithUnknownCells) {
+TEST_F(GainBoundTest, BlocksFlagExactlyTheBlocksWithUnknownCellsAndWhatTheyHold) {
   const geometry::Scene& scene = *catalog_.scene("E1").scene;
   map::OccupancyMap m(mapConfigFor(scene));
   const RangeSensor sensor(model_, std::make_shared<SceneRayCaster>(scene), scene.X_WB);
@@ -43,28 +44,35 @@ TEST_F(GainBoundTest, BlocksFlagExactlyTheBlocksWithUnknownCells) {
     }
     std::vector<int> expected(
         static_cast<std::size_t>(blocks.size()[0] * blocks.size()[1] * blocks.size()[2]), 0);
+    std::vector<int> contents(expected.size(), 0);
     for (int i = 0; i < g.numCells(); ++i) {
-      if (g.state(i) != VoxelState::kUnknown) continue;
       const map::CellIndex c = g.unravel(i);
-      expected[static_cast<std::size_t>(
-          c.x / block + blocks.size()[0] * (c.y / block + blocks.size()[1] * (c.z / block)))] = 1;
+      const auto b = static_cast<std::size_t>(
+          c.x / block + blocks.size()[0] * (c.y / block + blocks.size()[1] * (c.z / block)));
+      const VoxelState s = g.state(i);
+      contents[b] |= s == VoxelState::kUnknown    ? UnknownBlocks::kHoldsUnknown
+                     : s == VoxelState::kOccupied ? UnknownBlocks::kHoldsOccupied
+                                                  : UnknownBlocks::kHoldsFree;
+      if (s == VoxelState::kUnknown) expected[b] = 1;
     }
     for (std::size_t b = 0; b < expected.size(); ++b) {
       ASSERT_EQ(blocks.unknown(static_cast<int>(b)), expected[b] != 0) << "block " << b;
+      ASSERT_EQ(blocks.contents(static_cast<int>(b)), contents[b]) << "block " << b;
     }
   }
   TAUEX_EXPECT_ERROR(UnknownBlocks(g, 0), ErrorCode::kInvalidArgument, "block");
 }
 
 TEST_F(GainBoundTest, UpperBoundHoldsOnMapsOfARun) {
-  // Maps after 0, 1, 4 and 10 scans of E1, random configurations: the bound is never below
-  // the prediction, never above the pattern bound, and equal to it in an all-unknown map.
+  // Maps after 0, 1, 4 and 10 scans of E1, random configurations: the bounds are never below
+  // the prediction, the coarse one never above the pattern bound, and equal to it in an
+  // all-unknown map.
   const geometry::Scene& scene = *catalog_.scene("E1").scene;
   const RangeSensor sensor(model_, std::make_shared<SceneRayCaster>(scene), scene.X_WB);
   const GainPredictor predictor(model_, scene.X_WB);
   map::OccupancyMap m(mapConfigFor(scene));
   Rng rng(3);
-  int scans = 0, tighter = 0;
+  int scans = 0, tighter = 0, as_bare = 0, trials = 0;
   for (const int target : {0, 1, 4, 10}) {
     while (scans < target) {
       m.integrateScan(sensor.scan(randomQ(rng)));
@@ -80,10 +88,25 @@ TEST_F(GainBoundTest, UpperBoundHoldsOnMapsOfARun) {
         ASSERT_GE(bound * (1 + 1e-12) + 1e-15, v) << scans << " scans, block " << block;
         ASSERT_LE(bound, predictor.patternBound() * (1 + 1e-12));
         if (bound < 0.9 * predictor.patternBound()) ++tighter;
+        // The occlusion-aware bound: never below the prediction; without the robot's links it
+        // is the prediction up to rounding, unless a ray only grazes an occupied cell.
+        const double occluded = predictor.occlusionBound(m.grid(), blocks, pose.X_WS);
+        ASSERT_GE(occluded * (1 + 1e-12) + 1e-15, v) << scans << " scans, block " << block;
+        const double bare = predictor.predict(m.grid(), pose.X_WS, {});
+        ASSERT_GE(occluded * (1 + 1e-12) + 1e-15, bare);
+        if (std::abs(occluded - bare) <= 1e-9 * predictor.patternBound()) ++as_bare;
+        // One ray at a time: the same bounds up to the order of the sums.
+        GainPredictor::setInterleavedRays(false);
+        EXPECT_NEAR(predictor.upperBound(blocks, pose.X_WS), bound, 1e-12 * bound + 1e-15);
+        EXPECT_NEAR(predictor.occlusionBound(m.grid(), blocks, pose.X_WS), occluded,
+                    1e-12 * occluded + 1e-15);
+        GainPredictor::setInterleavedRays(true);
+        ++trials;
       }
     }
   }
   EXPECT_GT(tighter, 100);  // the bound is informative once the map has content
+  EXPECT_GT(as_bare, trials * 9 / 10);
   EXPECT_NEAR(predictor.patternBound(), predictor.maxGain(), 1e-9 * predictor.maxGain());
 }
 

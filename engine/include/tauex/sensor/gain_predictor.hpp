@@ -80,6 +80,9 @@ class GainPredictor {
   /// \param enough as for upperBound()
   double occlusionBound(const map::DenseGrid& grid, const UnknownBlocks& blocks, const Pose& X_WS,
                         double enough = std::numeric_limits<double>::infinity()) const;
+  /// Whether upperBound() and occlusionBound() march 8 rays at once (map::traverseGridRays;
+  /// default) or one after the other, process-wide. The bounds' decisions do not depend on it.
+  static void setInterleavedRays(bool on);
   /// The depth a ray must travel inside an occupied cell for occlusionBound() to stop it [m].
   static constexpr double kThroughOccupied = 1e-9;
   /// The largest value predict() can return, every ray crossing unknown space up to max range:
