@@ -160,9 +160,12 @@ std::vector<std::string> studyAlgorithms(const std::vector<AlgorithmInfo>& avail
   return out;
 }
 
-std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& where) {
-  std::vector<std::uint64_t> seeds;
-  std::set<std::uint64_t> seen;
+namespace {
+
+// The [lo, hi] ranges of a seed list, each item checked.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> seedRanges(const std::string& text,
+                                                                const std::string& where) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
   for (const std::string& item : splitOn(text, ',')) {
     const auto dash = item.find('-');
     std::uint64_t lo = 0, hi = 0;
@@ -176,6 +179,23 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::str
       TAUEX_CHECK(hi - lo < 100000, ErrorCode::kInvalidArgument, where,
                   "range '" + item + "' has more than 100000 seeds");
     }
+    ranges.emplace_back(lo, hi);
+  }
+  return ranges;
+}
+
+}  // namespace
+
+std::uint64_t countSeedList(const std::string& text, const std::string& where) {
+  std::uint64_t count = 0;
+  for (const auto& [lo, hi] : seedRanges(text, where)) count += hi - lo + 1;
+  return count;
+}
+
+std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& where) {
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const auto& [lo, hi] : seedRanges(text, where)) {
     for (std::uint64_t s = lo;; ++s) {
       TAUEX_CHECK(seen.insert(s).second, ErrorCode::kInvalidArgument, where,
                   "seed " + std::to_string(s) + " is given twice");

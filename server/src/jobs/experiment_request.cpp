@@ -40,52 +40,13 @@ std::vector<std::string> names(io::JsonReader& r, const std::string& key,
   return out;
 }
 
-std::string_view trimmed(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
-bool parseCount(std::string_view s, std::uint64_t& out) {
-  s = trimmed(s);
-  if (s.empty() || s.size() > 20) return false;
-  out = 0;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-    const auto digit = static_cast<std::uint64_t>(c - '0');
-    if (out > (UINT64_MAX - digit) / 10) return false;
-    out = out * 10 + digit;
-  }
-  return true;
-}
-
-/// How many seeds a list such as "1-10,12" names, counted without expanding it. An item the
-/// parser will refuse (malformed, backwards, a range over its limit) counts as one.
-std::uint64_t countSeeds(std::string_view text) {
-  constexpr std::uint64_t kMaxRange = 100000;  // parseSeedList refuses longer ranges
-  std::uint64_t total = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',');
-    const std::string_view item = text.substr(0, comma);
-    const std::size_t dash = item.find('-');
-    std::uint64_t n = 1, lo = 0, hi = 0;
-    if (dash != std::string_view::npos && parseCount(item.substr(0, dash), lo) &&
-        parseCount(item.substr(dash + 1), hi) && hi >= lo && hi - lo < kMaxRange) {
-      n = hi - lo + 1;
-    }
-    total += n;  // at most (text size) * kMaxRange: no overflow
-    if (comma == std::string_view::npos) return total;
-    text.remove_prefix(comma + 1);
-  }
-}
-
 /// The seeds of the request; `too_many(count)` throws when they are more than `max_seeds`,
 /// checked on their count before a list is expanded.
 std::vector<std::uint64_t> seeds(io::JsonReader& r, std::uint64_t max_seeds,
                                  const std::function<void(std::uint64_t)>& too_many) {
   r.markRead("seeds");
   const auto list = [&](const std::string& text) {
-    const std::uint64_t count = countSeeds(text);
+    const std::uint64_t count = experiments::countSeedList(text, "seeds");
     if (count > max_seeds) too_many(count);
     return experiments::parseSeedList(text, "seeds");
   };

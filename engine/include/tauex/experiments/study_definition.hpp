@@ -107,6 +107,10 @@ std::vector<int> shardAssignment(const ExplorationStudyDefinition& definition, i
 ///         range, a duplicate seed or an empty list.
 std::vector<std::uint64_t> parseSeedList(const std::string& text, const std::string& where);
 
+/// The number of seeds parseSeedList would give, counted without expanding the ranges (a
+/// repeated seed counts each time). \throws tauex::Error as parseSeedList for a bad item.
+std::uint64_t countSeedList(const std::string& text, const std::string& where);
+
 /// Parses "START:STOP:STEP" (inclusive grid, e.g. "0:10:0.5") or a comma list ("0,1,2,5").
 /// \throws tauex::Error (invalid_argument, naming `where`) for a malformed item, a negative
 ///         value, STEP ≤ 0, STOP < START, more than 10000 points or a list not strictly
