@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tauex/io/json_util.hpp"
+
 namespace tauex::server {
 
 ClientQueue::ClientQueue(std::size_t max_live_frames, std::function<void()> on_ready)
@@ -157,8 +159,7 @@ void RunHub::onEvent(const Event& event) {
     } else if (const auto* moved = std::get_if<RobotMoved>(&event)) {
       if (!moved->q.empty()) {
         const VecX& q = moved->q.back();
-        robot_ = {{"t", moved->t.empty() ? 0.0 : moved->t.back()},
-                  {"q", std::vector<double>(q.data(), q.data() + q.size())}};
+        robot_ = {{"t", moved->t.empty() ? 0.0 : moved->t.back()}, {"q", io::toJson(q)}};
       }
     } else if (const auto* energy = std::get_if<EnergySpent>(&event)) {
       metrics_["energy"] = energy->energy;

@@ -1,6 +1,7 @@
 #include "stream/stream_encoder.hpp"
 
 #include "tauex/core/error.hpp"
+#include "tauex/io/json_util.hpp"
 
 namespace tauex::server {
 
@@ -28,10 +29,6 @@ std::uint32_t getU32(std::string_view b, std::size_t at) {
 std::uint16_t getU16(std::string_view b, std::size_t at) {
   return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) |
                                     (static_cast<unsigned char>(b[at + 1]) << 8));
-}
-
-nlohmann::json vecJson(const VecX& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 }  // namespace
@@ -104,7 +101,7 @@ nlohmann::json eventMessage(const Event& event, std::uint64_t seq) {
     }
     nlohmann::json operator()(const RobotMoved& e) const {
       nlohmann::json q = nlohmann::json::array();
-      for (const auto& qi : e.q) q.push_back(vecJson(qi));
+      for (const auto& qi : e.q) q.push_back(io::toJson(qi));
       return {{"type", "robot"}, {"seq", seq}, {"step", e.step}, {"t", e.t}, {"q", q}};
     }
     nlohmann::json operator()(const EnergySpent& e) const {
@@ -113,7 +110,7 @@ nlohmann::json eventMessage(const Event& event, std::uint64_t seq) {
     }
     nlohmann::json operator()(const PlanChosen& e) const {
       nlohmann::json path = nlohmann::json::array();
-      for (const auto& q : e.path) path.push_back(vecJson(q));
+      for (const auto& q : e.path) path.push_back(io::toJson(q));
       return {{"type", "plan"},
               {"seq", seq},
               {"step", e.step},
