@@ -292,28 +292,36 @@ const IterationStart& firstIteration() {
   return first;
 }
 
-// Later in the E1 run (seed 1, defaults): the map and configuration after its first 20
-// iterations, when much of the reachable space is free and the tree keeps most of its K samples.
+// The map and configuration of the E1 run (seed 1, defaults) after its first `iterations`.
+IterationStart afterIterations(int iterations) {
+  const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
+  session::RunSetup setup = e1Setup(catalog);
+  setup.request.params.setNumber("max_iterations", iterations);
+  exploration::Explorer explorer(setup);
+  CountingSink sink;
+  explorer.run(sink);
+  return IterationStart{explorer.map().grid(), sink.q, explorer.map().volumes().explored};
+}
+
+// After 20 iterations, when much of the reachable space is free and the tree keeps most of its
+// K samples; after 50 (of the run's 64), when little is left to see and few nodes lose to the
+// best utility by their coarse bound.
 const IterationStart& midRun() {
-  static const IterationStart mid = [] {
-    const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
-    session::RunSetup setup = e1Setup(catalog);
-    setup.request.params.setNumber("max_iterations", 20);
-    exploration::Explorer explorer(setup);
-    CountingSink sink;
-    explorer.run(sink);
-    return IterationStart{explorer.map().grid(), sink.q, explorer.map().volumes().explored};
-  }();
+  static const IterationStart mid = afterIterations(20);
   return mid;
+}
+const IterationStart& lateRun() {
+  static const IterationStart late = afterIterations(50);
+  return late;
 }
 
 // One iteration of Algorithm 5 (exp_tau_rrt_star, defaults: K = 3000, 16 × 16 gain pattern) on
-// E1 from `start` (first: firstIteration, mid_run: midRun): grow τ-RRT* in the map's free space
-// and score the nodes (predicted gain + ISTA path cost) — the same ViewPlanner::choose the
-// Explorer calls. Arguments: threads, prune_gain (0: every node ray cast, 1: the exact
-// pruned search), motion certificates (0: every state of a motion checked, 1: runs of states
-// proved free at once; the map snapshot is then made outside the timed choice) and the bounds
-// of the pruned search (0: the coarse bound alone, one ray at a time; 1: and the
+// E1 from `start` (first: firstIteration, mid_run: midRun, late_run: lateRun): grow τ-RRT* in the
+// map's free space and score the nodes (predicted gain + ISTA path cost) — the same
+// ViewPlanner::choose the Explorer calls. Arguments: threads, prune_gain (0: every node ray cast,
+// 1: the exact pruned search), motion certificates (0: every state of a motion checked, 1: runs of
+// states proved free at once; the map snapshot is then made outside the timed choice) and the
+// bounds of the pruned search (0: the coarse bound alone, one ray at a time; 1: and the
 // occlusion-aware bound; 2: both, 8 rays marched at once). Counters: the
 // wall-clock split in ms (map snapshot for collision checking, tree growth, gain search, best path)
 // and the process CPU time of tree growth and gain search, averaged over the iterations; the tree
@@ -375,6 +383,7 @@ void iterationCases(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK_CAPTURE(BM_Algorithm5Iteration, first, &firstIteration)->Apply(iterationCases);
 BENCHMARK_CAPTURE(BM_Algorithm5Iteration, mid_run, &midRun)->Apply(iterationCases);
+BENCHMARK_CAPTURE(BM_Algorithm5Iteration, late_run, &lateRun)->Apply(iterationCases);
 
 // COV's coverage function F(q) on E1 (4 cm goal cells, the full 50 × 50 ray pattern) at the
 // seeded random configurations: the cells seen by one scan, made distinct by sorting every ray

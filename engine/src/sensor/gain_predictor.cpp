@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -47,16 +48,25 @@ std::atomic<bool> g_interleaved{true};
 
 // Marches `directions` (sensor frame) from the sensor at X_WS to `max_range` through `blocks`,
 // 8 rays at a time (map::traverseGridRays) or one by one, calling f(d, linear, z_in, z_out) for
-// each block of a ray of direction d (W), which returns false to stop that ray; stops before
-// the next rays once sum ≥ enough_sum.
+// each block of a ray of direction d (W), which adds to `sum` and returns false to stop that ray.
+// Stops before the next rays once sum ≥ enough_sum, or once sum plus the most the remaining rays
+// can add (max_range³ each) stays below a finite enough_sum, which it then adds to sum: either
+// way sum is a bound on the same side of enough_sum as the whole march.
 template <typename F>
 void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& blocks, const Pose& X_WS,
-                 double max_range, const double& sum, double enough_sum, F&& f) {
+                 double max_range, double& sum, double enough_sum, F&& f) {
   constexpr int kLanes = 8;
   const int lanes = g_interleaved.load(std::memory_order_relaxed) ? kLanes : 1;
   const std::size_t rays = directions.size();
+  const double ray_max = max_range * max_range * max_range * (1.0 + 1e-12);
+  const bool can_lose = std::isfinite(enough_sum);
   Vec3 d[kLanes];
   for (std::size_t r = 0; r < rays && sum < enough_sum; r += static_cast<std::size_t>(lanes)) {
+    const double rest = static_cast<double>(rays - r) * ray_max;
+    if (can_lose && sum + rest < enough_sum) {
+      sum += rest;
+      return;
+    }
     const int count = static_cast<int>(std::min<std::size_t>(lanes, rays - r));
     for (int k = 0; k < count; ++k) d[k] = X_WS.linear() * directions[r + k];
     const auto visit = [&](int k, int li, double z_in, double z_out) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -95,6 +96,22 @@ TEST_F(GainBoundTest, UpperBoundHoldsOnMapsOfARun) {
         const double bare = predictor.predict(m.grid(), pose.X_WS, {});
         ASSERT_GE(occluded * (1 + 1e-12) + 1e-15, bare);
         if (std::abs(occluded - bare) <= 1e-9 * predictor.patternBound()) ++as_bare;
+        // Stopped early against a threshold, a bound falls on the same side of it as the whole
+        // bound: at or above it when the whole bound reaches it, else at or above the whole bound.
+        for (const double f : {0.05, 0.5, 0.95}) {
+          const double enough = f * predictor.patternBound();
+          for (const auto& [partial, whole] :
+               {std::pair{predictor.upperBound(blocks, pose.X_WS, enough), bound},
+                std::pair{predictor.occlusionBound(m.grid(), blocks, pose.X_WS, enough),
+                          occluded}}) {
+            if (whole >= enough) {
+              EXPECT_GE(partial, enough);
+            } else {
+              EXPECT_LT(partial, enough);
+              EXPECT_GE(partial * (1 + 1e-12) + 1e-15, whole);
+            }
+          }
+        }
         // One ray at a time: the same bounds up to the order of the sums.
         GainPredictor::setInterleavedRays(false);
         EXPECT_NEAR(predictor.upperBound(blocks, pose.X_WS), bound, 1e-12 * bound + 1e-15);

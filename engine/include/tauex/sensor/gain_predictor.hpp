@@ -63,7 +63,9 @@ class GainPredictor {
   /// (UnknownBlocks::reachable) it is patternBound(). About `block` times fewer steps per ray
   /// than predict().
   /// \param enough stop marching once the bound reaches this [m³] and return the partial sum
-  ///        (≥ enough): the caller only needs to know that the bound does not fall below it.
+  ///        (≥ enough), or once the partial sum plus max_range³ for every ray left stays below
+  ///        it and return that (< enough): the caller only needs to know on which side of
+  ///        `enough` the bound falls.
   double upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
                     double enough = std::numeric_limits<double>::infinity()) const;
 
