@@ -37,8 +37,7 @@ struct CoveredTree {
   planning::SearchTree tree;
   std::vector<std::vector<ElementId>> f;  // per node
   std::vector<ElementId> tree_union;
-  bool ok = false;
-  std::string message;
+  bool ok = false;  // false: the CoverageResult's message says why
 };
 
 CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rng& rng,
@@ -53,11 +52,11 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
   r.goal_cells = p.goal->size();
   r.coverable_cells = p.coverable.size();
   if (st == planning::GrowStatus::kInvalidRoot) {
-    ct.message = "q_init is not valid in the scene";
+    r.message = "q_init is not valid in the scene";
     return ct;
   }
   if (st == planning::GrowStatus::kCanceled) {
-    ct.message = "canceled";
+    r.message = "canceled";
     return ct;
   }
   ct.tree = rrt.tree();
@@ -83,7 +82,7 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
   if (p.coverable.empty()) {
     std::ostringstream m;
     m << "no coverable goal cell: all " << r.goal_cells << " cells lie inside obstacles";
-    ct.message = m.str();
+    r.message = m.str();
     return ct;
   }
   if (!s.target_of_tree && frac + 1e-12 < s.coverage_target) {
@@ -92,7 +91,7 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
       << " coverable goal cells stayed uncovered by the " << ct.tree.size()
       << "-node tree (covered fraction " << frac << " < coverage_target " << s.coverage_target
       << ")";
-    ct.message = m.str();
+    r.message = m.str();
     return ct;
   }
   ct.ok = true;
@@ -133,7 +132,6 @@ CoverageResult coverRrt(const CoverageProblem& p, const CoverageSettings& s, Rng
   CoverageResult r;
   CoveredTree ct = growAndCover(p, s, rng, cancel, r);
   if (!ct.ok) {
-    r.message = ct.message;
     r.time_s = nowS() - t0;
     return r;
   }
@@ -174,7 +172,6 @@ CoverageResult coverOptimal(const CoverageProblem& p, const CoverageSettings& s,
   CoverageResult r;
   CoveredTree ct = growAndCover(p, s, rng, cancel, r);
   if (!ct.ok) {
-    r.message = ct.message;
     r.time_s = nowS() - t0;
     return r;
   }
