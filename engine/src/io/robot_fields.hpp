@@ -15,9 +15,6 @@ using LinkResolver =
 /// Reads a {"link", "origin"} frame.
 robot::LinkFrame readLinkFrame(JsonReader r, const LinkResolver& link);
 
-/// Reads the "sensor" object (link, origin, rows, cols, fields of view, ranges, noise).
-robot::SensorSpec readSensor(JsonReader s, const LinkResolver& link);
-
 /// Reads the fields both robot formats share after the tool: "sensor", "home",
 /// "safe_region_radius" and "self_collision_ignore" (pairs of link names) into `d`.
 void readSharedFields(JsonReader& r, const LinkResolver& link, robot::RobotDescription& d);

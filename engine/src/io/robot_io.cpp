@@ -39,6 +39,22 @@ detail::LinkResolver resolverOf(const std::map<std::string, int>& links) {
   };
 }
 
+// Reads the "sensor" object (link, origin, rows, cols, fields of view, ranges, noise).
+robot::SensorSpec readSensor(JsonReader s, const detail::LinkResolver& link) {
+  robot::SensorSpec spec;
+  spec.mount = link(s.string("link"), s.pathOf("link"));
+  spec.mount.X_LF = spec.mount.X_LF * s.pose("origin");
+  spec.rows = static_cast<int>(s.integer("rows", 50));
+  spec.cols = static_cast<int>(s.integer("cols", 50));
+  spec.fov_horizontal = s.number("fov_horizontal", 0.8);
+  spec.fov_vertical = s.number("fov_vertical", 0.8);
+  spec.min_range = s.number("min_range", 0.05);
+  spec.max_range = s.number("max_range", 1.5);
+  spec.noise_stddev = s.number("noise_stddev", 0.0);
+  s.finish();
+  return spec;
+}
+
 }  // namespace
 
 namespace detail {
@@ -63,21 +79,6 @@ robot::LinkFrame readLinkFrame(JsonReader r, const LinkResolver& link) {
   f.X_LF = f.X_LF * r.pose("origin");
   r.finish();
   return f;
-}
-
-robot::SensorSpec readSensor(JsonReader s, const LinkResolver& link) {
-  robot::SensorSpec spec;
-  spec.mount = link(s.string("link"), s.pathOf("link"));
-  spec.mount.X_LF = spec.mount.X_LF * s.pose("origin");
-  spec.rows = static_cast<int>(s.integer("rows", 50));
-  spec.cols = static_cast<int>(s.integer("cols", 50));
-  spec.fov_horizontal = s.number("fov_horizontal", 0.8);
-  spec.fov_vertical = s.number("fov_vertical", 0.8);
-  spec.min_range = s.number("min_range", 0.05);
-  spec.max_range = s.number("max_range", 1.5);
-  spec.noise_stddev = s.number("noise_stddev", 0.0);
-  s.finish();
-  return spec;
 }
 
 robot::Capsule readCapsule(JsonReader cr) {

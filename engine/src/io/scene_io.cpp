@@ -167,4 +167,11 @@ json sceneToJson(const Scene& s, bool include_mesh_data) {
   return out;
 }
 
+nlohmann::json toJson(const geometry::SceneVolumes& v) {
+  return {{"workspace_m3", v.workspace},
+          {"free_m3", v.free},
+          {"occupied_m3", v.occupied},
+          {"resolution_m", v.resolution}};
+}
+
 }  // namespace tauex::io

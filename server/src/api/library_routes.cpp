@@ -65,13 +65,6 @@ nlohmann::json sceneSummary(const io::SceneEntry& e) {
           {"links", {{"self", "/api/v1/scenes/" + s.id}}}};
 }
 
-nlohmann::json sceneVolumesJson(const geometry::SceneVolumes& v) {
-  return {{"workspace_m3", v.workspace},
-          {"free_m3", v.free},
-          {"occupied_m3", v.occupied},
-          {"resolution_m", v.resolution}};
-}
-
 }  // namespace
 
 void Api::addLibraryRoutes() {
@@ -107,7 +100,7 @@ void Api::addLibraryRoutes() {
     j["builtin"] = e.builtin;
     // An upload's volumes come from the library's worker; until then: null.
     const std::optional<geometry::SceneVolumes> volumes = library_.volumes(e.scene->id);
-    j["volumes"] = volumes ? sceneVolumesJson(*volumes) : nlohmann::json(nullptr);
+    j["volumes"] = volumes ? io::toJson(*volumes) : nlohmann::json(nullptr);
     return jsonResponse(http::status::ok, j);
   });
 

@@ -44,13 +44,6 @@ motion, no energy), the reference of an exploration study's thresholds.
                     or $TAUEX_SCENES_DIR)
 )";
 
-nlohmann::json volumesJson(const geometry::SceneVolumes& v) {
-  return {{"workspace_m3", v.workspace},
-          {"free_m3", v.free},
-          {"occupied_m3", v.occupied},
-          {"resolution_m", v.resolution}};
-}
-
 int list(const io::Catalog& catalog, bool json) {
   nlohmann::json out = nlohmann::json::array();
   Table t({"id", "robot", "obstacles", "workspace [m³]", "free [m³]", "occupied [m³]", "name"});
@@ -61,7 +54,7 @@ int list(const io::Catalog& catalog, bool json) {
                    {"name", s.name},
                    {"robot", s.robot},
                    {"obstacles", s.obstacles.size()},
-                   {"volumes", volumesJson(v)},
+                   {"volumes", io::toJson(v)},
                    {"description", s.description}});
     t.addRow({s.id, s.robot, std::to_string(s.obstacles.size()), fixed(v.workspace, 3),
               fixed(v.free, 3), fixed(v.occupied, 3), s.name});

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tauex/geometry/scene.hpp"
+#include "tauex/geometry/volume.hpp"
 
 namespace tauex::io {
 
@@ -20,5 +21,8 @@ geometry::Scene loadScene(const std::string& path);
 /// include_mesh_data, their triangles under "mesh", vertices in metres with the scale applied,
 /// so a browser can draw them without the file).
 nlohmann::json sceneToJson(const geometry::Scene& scene, bool include_mesh_data = true);
+
+/// {"workspace_m3", "free_m3", "occupied_m3", "resolution_m"}
+nlohmann::json toJson(const geometry::SceneVolumes& volumes);
 
 }  // namespace tauex::io
