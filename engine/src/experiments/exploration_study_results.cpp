@@ -81,8 +81,8 @@ std::string figureSvg(const StudyResults& r, const StudyFigure& f) {
   int n_min = 1 << 30, n_max = 0;
   for (const auto& a : f.algorithms) {
     const StudyCurve& c = curveOf(r, a, f.scene);
-    PlotSeries mean = makeSeries(a);
-    PlotSeries lo = makeSeries(""), hi = makeSeries("");
+    PlotSeries mean{a};
+    PlotSeries lo, hi;
     mean.color = lo.color = hi.color = colorOf(d, a);
     lo.width = hi.width = 0.8;
     lo.marker_radius = hi.marker_radius = 0.0;

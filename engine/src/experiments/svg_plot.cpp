@@ -50,16 +50,6 @@ std::string xmlEscape(const std::string& text) {
   return out;
 }
 
-PlotSeries makeSeries(std::string label, std::vector<double> x, std::vector<double> y,
-                      PlotSeries::Style style) {
-  PlotSeries s;
-  s.label = std::move(label);
-  s.x = std::move(x);
-  s.y = std::move(y);
-  s.style = style;
-  return s;
-}
-
 std::vector<double> niceTicks(double lo, double hi, int target) {
   if (!(hi > lo)) return {lo};
   const double raw = (hi - lo) / std::max(target, 1);

@@ -18,6 +18,7 @@
 #include "tauex/experiments/protocols.hpp"
 #include "tauex/experiments/svg_plot.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/io/json_reader.hpp"
 #include "tauex/io/scene_placement.hpp"
 
 namespace tauex::cli {
@@ -105,10 +106,7 @@ void istaOptions(const Args& args, int& samples, double& dt) {
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kInvalidArgument, "--out",
-              "cannot write " + path.string());
-  out << text;
+  io::writeTextFile(path.string(), text);
 }
 
 std::string csvNumber(double v) {
@@ -161,10 +159,10 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream csv;
   csv << "speed,rho_ista,rho_ed,rho_ista_static,admissible_fraction,paths\n";
-  experiments::PlotSeries s_ista = experiments::makeSeries(
-      "ISTA (m=" + std::to_string(o.ista_samples) + ", dt=" + fixed(o.ista_dt, 2) + " s)");
-  experiments::PlotSeries s_ed = experiments::makeSeries("ED");
-  experiments::PlotSeries s_static = experiments::makeSeries("ISTA's static part");
+  experiments::PlotSeries s_ista{"ISTA (m=" + std::to_string(o.ista_samples) +
+                                 ", dt=" + fixed(o.ista_dt, 2) + " s)"};
+  experiments::PlotSeries s_ed{"ED"};
+  experiments::PlotSeries s_static{"ISTA's static part"};
   Table t({"speed [rad/s]", "rho ISTA", "rho ED", "rho static", "admissible", "paths"});
   for (const auto& row : r.rows) {
     rows.push_back({{"speed", row.speed},
@@ -259,8 +257,8 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   csv << "speed,energy_tau,energy_d,saving_pct,p_value,instances\n";
   Table t(
       {"speed [rad/s]", "tau-RRT* [N²·m²·s]", "d-RRT* [N²·m²·s]", "saving [%]", "p", "instances"});
-  experiments::PlotSeries e_tau = experiments::makeSeries("tau-RRT*");
-  experiments::PlotSeries e_d = experiments::makeSeries("d-RRT*");
+  experiments::PlotSeries e_tau{"tau-RRT*"};
+  experiments::PlotSeries e_d{"d-RRT*"};
   for (const auto& row : r.rows) {
     rows.push_back({{"speed", row.speed},
                     {"energy_tau", row.energy_tau},
@@ -279,7 +277,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   nlohmann::json runtime = nlohmann::json::array();
   std::ostringstream rcsv;
   rcsv << "iterations,time_tau_s,time_d_s,ratio,instances\n";
-  experiments::PlotSeries ratio = experiments::makeSeries("tau-RRT* / d-RRT*");
+  experiments::PlotSeries ratio{"tau-RRT* / d-RRT*"};
   Table rt({"iterations", "tau-RRT* [s]", "d-RRT* [s]", "ratio"});
   for (const auto& row : r.runtime) {
     runtime.push_back({{"iterations", row.iterations},
@@ -411,7 +409,7 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
                          {"goal", {sc.goal[0], sc.goal[1]}}});
     for (long long it : o.iterations) {
       std::vector<experiments::PlotSeries> series;
-      experiments::PlotSeries blocked = experiments::makeSeries("");
+      experiments::PlotSeries blocked;
       blocked.style = experiments::PlotSeries::Style::kScatter;
       blocked.color = "#bbbbbb";
       blocked.marker_radius = 2.5;
@@ -424,7 +422,7 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
       for (const auto& run : r.runs) {
         if (run.scenario != sc.name || run.iterations != it) continue;
         const bool tau = run.planner == "tau-RRT*";
-        experiments::PlotSeries tree = experiments::makeSeries("");
+        experiments::PlotSeries tree;
         tree.style = experiments::PlotSeries::Style::kSegments;
         tree.color = tau ? "#9ecae1" : "#fcbba1";
         tree.width = 0.6;
@@ -433,7 +431,7 @@ int runIllustrations(const Args& args, const std::shared_ptr<const robot::RobotM
           tree.y.insert(tree.y.end(), {e[1], e[3]});
         }
         series.push_back(tree);
-        experiments::PlotSeries path = experiments::makeSeries(run.planner + " path");
+        experiments::PlotSeries path{run.planner + " path"};
         path.color = tau ? "#08519c" : "#a50f15";
         path.width = 2.5;
         for (const auto& q : run.path) path.add(q[0], q[1]);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -195,11 +196,8 @@ experiments::ExplorationStudyDefinition definitionFromArgs(
 
 // The mean and slowest of the shards' costs, and their ratio.
 nlohmann::json balance(const std::vector<double>& loads) {
-  double sum = 0.0, slowest = 0.0;
-  for (const double l : loads) {
-    sum += l;
-    slowest = std::max(slowest, l);
-  }
+  const double sum = std::accumulate(loads.begin(), loads.end(), 0.0);
+  const double slowest = loads.empty() ? 0.0 : *std::max_element(loads.begin(), loads.end());
   const double mean = loads.empty() ? 0.0 : sum / static_cast<double>(loads.size());
   return {
       {"mean", mean}, {"slowest", slowest}, {"slowest_over_mean", mean > 0 ? slowest / mean : 0.0}};

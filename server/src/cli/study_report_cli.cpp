@@ -11,6 +11,7 @@
 #include "jobs/experiment_study.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/study_report.hpp"
+#include "tauex/io/json_reader.hpp"
 
 namespace tauex::cli {
 namespace {
@@ -55,13 +56,6 @@ std::map<std::string, std::string> parseSceneAs(const std::string& list) {
   return as;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  TAUEX_CHECK(out.good(), ErrorCode::kIoError, path, "cannot be written");
-}
-
 }  // namespace
 
 int runStudyReportCommand(const std::vector<std::string>& argv) {
@@ -87,13 +81,13 @@ int runStudyReportCommand(const std::vector<std::string>& argv) {
   const experiments::StudyReport report = experiments::buildStudyReport(studies, options);
   const std::string md = experiments::reportMarkdown(report);
   if (const auto out = args.option("out")) {
-    writeText(*out, md);
+    io::writeTextFile(*out, md);
     std::cerr << "wrote " << *out << "\n";
   } else {
     std::cout << md;
   }
   if (const auto csv = args.option("csv")) {
-    writeText(*csv, experiments::budgetTestsCsv(report));
+    io::writeTextFile(*csv, experiments::budgetTestsCsv(report));
     std::cerr << "wrote " << *csv << "\n";
   }
   return 0;

@@ -44,11 +44,11 @@ TEST(NiceTicks, OneTwoFiveSteps) {
 }
 
 TEST(SvgPlot, WellFormedWithAxesSeriesAndLegend) {
-  PlotSeries a = makeSeries("ISTA <m=5>", {0.2, 0.4, 0.6}, {0.99, 0.98, 0.97});
+  PlotSeries a{"ISTA <m=5>", {0.2, 0.4, 0.6}, {0.99, 0.98, 0.97}};
   PlotSeries b =
-      makeSeries("ED & co", {0.2, 0.4, 0.6}, {0.5, std::numeric_limits<double>::quiet_NaN(), 0.7});
+      PlotSeries{"ED & co", {0.2, 0.4, 0.6}, {0.5, std::numeric_limits<double>::quiet_NaN(), 0.7}};
   b.style = PlotSeries::Style::kScatter;
-  PlotSeries tree = makeSeries("", {0, 1, 1, 2}, {0, 1, 1, 0});
+  PlotSeries tree{"", {0, 1, 1, 2}, {0, 1, 1, 0}};
   tree.style = PlotSeries::Style::kSegments;
   PlotOptions o;
   o.title = "rho vs speed";
@@ -83,9 +83,9 @@ TEST(SvgPlot, EmptyPlotIsStillAValidDocument) {
 }
 
 TEST(SvgPlot, BadSeriesThrow) {
-  PlotSeries bad = makeSeries("x", {1, 2}, {1});
+  PlotSeries bad{"x", {1, 2}, {1}};
   TAUEX_EXPECT_ERROR(svgPlot({bad}, PlotOptions{}), ErrorCode::kInvalidArgument, "plot.series");
-  PlotSeries odd = makeSeries("s", {1, 2, 3}, {1, 2, 3});
+  PlotSeries odd{"s", {1, 2, 3}, {1, 2, 3}};
   odd.style = PlotSeries::Style::kSegments;
   TAUEX_EXPECT_ERROR(svgPlot({odd}, PlotOptions{}), ErrorCode::kInvalidArgument, "plot.series");
   PlotOptions tiny;

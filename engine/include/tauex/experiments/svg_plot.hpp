@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tauex::experiments {
@@ -20,16 +21,17 @@ struct PlotSeries {
   double width = 2.0;          ///< stroke width [px]
   double marker_radius = 3.0;  ///< radius of the markers [px]
 
+  PlotSeries() = default;
+  /// A line with the given label and points (defaults for the rest).
+  explicit PlotSeries(std::string label, std::vector<double> x = {}, std::vector<double> y = {})
+      : label(std::move(label)), x(std::move(x)), y(std::move(y)) {}
+
   /// Appends the point (x, y).
   void add(double px, double py) {
     x.push_back(px);
     y.push_back(py);
   }
 };
-
-/// A series with the given label, data and style (defaults for the rest).
-PlotSeries makeSeries(std::string label, std::vector<double> x = {}, std::vector<double> y = {},
-                      PlotSeries::Style style = PlotSeries::Style::kLine);
 
 /// Layout and labels of a plot.
 struct PlotOptions {
