@@ -18,7 +18,6 @@
 
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/protocols.hpp"
-#include "tauex/exploration/explorer.hpp"
 #include "tauex/robot/holding_torque.hpp"
 
 namespace tauex::experiments {
@@ -581,13 +580,6 @@ double exploredAt(const StudyRunTrace& trace, double energy) {
   return explored;
 }
 
-StudyRunner explorerRunner() {
-  return [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
-    exploration::Explorer explorer(setup);
-    return explorer.run(sink, cancel);
-  };
-}
-
 StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& shard,
                          const StudyEnvironment& env, const std::string& dir, int jobs,
                          const StudyProgress& progress, const CancelToken* cancel) {
@@ -603,7 +595,8 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
                 ErrorCode::kUnknownRobot, "scenes",
                 "robot '" + robot + "' of scene '" + s + "' is not available");
   }
-  const StudyRunner runner = env.runner ? env.runner : explorerRunner();
+  TAUEX_CHECK(static_cast<bool>(env.runner), ErrorCode::kInvalidArgument, "runner",
+              "the study has no runner");
   const std::vector<StudyRunKey> runs = shardRuns(d, shard);
 
   // The scenes' explorable volumes, the reference of the thresholds, at the study's resolution.
@@ -667,7 +660,7 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
     trace.energy_max = setup.request.budget.energy_max;
     TraceSink sink(trace);
     const auto t0 = std::chrono::steady_clock::now();
-    const Finished fin = runner(setup, sink, cancel);
+    const Finished fin = env.runner(setup, sink, cancel);
     trace.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // A canceled run is not a result: it is not written, so a resumed study runs it again.

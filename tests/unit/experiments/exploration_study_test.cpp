@@ -82,6 +82,9 @@ class ExplorationStudyTest : public ::testing::Test {
     env_->algorithms = exploration::explorationAlgorithms();
     env_->scenes["tiny"] = std::make_shared<const geometry::Scene>(s);
     env_->robots["arm6"] = catalog.robot("arm6");
+    env_->runner = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
+      return runs::execute(setup, sink, cancel).finished;
+    };
     scratch_ = new ScratchDir();
     full_dir_ = scratch_->sub("full");
     const StudyRunSummary sum = runStudy(definition(), {}, *env_, full_dir_, 2);

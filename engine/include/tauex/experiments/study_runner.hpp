@@ -21,15 +21,12 @@ namespace tauex::experiments {
 using StudyRunner = std::function<Finished(const session::RunSetup& setup, EventSink& sink,
                                            const CancelToken* cancel)>;
 
-/// The runner of the exploration module's Explorer.
-StudyRunner explorerRunner();
-
 /// What runStudy needs besides the definition.
 struct StudyEnvironment {
   std::vector<AlgorithmInfo> algorithms;  ///< available algorithms (parameters, defaults)
   std::map<std::string, std::shared_ptr<const geometry::Scene>> scenes;    ///< by name
   std::map<std::string, std::shared_ptr<const robot::RobotModel>> robots;  ///< by id
-  StudyRunner runner;  ///< empty: explorerRunner()
+  StudyRunner runner;  ///< required, e.g. runs::execute
 };
 
 /// Progress of runStudy: runs finished (including those found finished on disk) of the
