@@ -38,16 +38,14 @@ int run(const std::vector<std::string>& argv) {
   const Args args(argv, {"robot", "path", "speed", "duration", "control-rate", "scenes-dir"},
                   {"json"});
   if (args.help(kUsage)) return 0;
-  const auto robot_id = args.option("robot");
-  const auto path_file = args.option("path");
-  TAUEX_CHECK(robot_id.has_value(), ErrorCode::kInvalidArgument, "--robot", "required");
-  TAUEX_CHECK(path_file.has_value(), ErrorCode::kInvalidArgument, "--path", "required");
+  const std::string robot_id = args.required("robot");
+  const std::string path_file = args.required("path");
   TAUEX_CHECK(!(args.option("speed") && args.option("duration")), ErrorCode::kInvalidArgument,
               "--duration", "give either --speed or --duration, not both");
   const io::Catalog catalog = loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir()));
-  const auto robot = catalog.robot(*robot_id);
-  const std::vector<VecX> path = io::loadPath(*path_file);
-  TAUEX_CHECK(!path.empty(), ErrorCode::kInvalidPath, *path_file, "the path is empty");
+  const auto robot = catalog.robot(robot_id);
+  const std::vector<VecX> path = io::loadPath(path_file);
+  TAUEX_CHECK(!path.empty(), ErrorCode::kInvalidPath, path_file, "the path is empty");
 
   cost::ExecutionOptions options;
   options.speed = args.number("speed").value_or(0.8);

@@ -40,7 +40,7 @@ std::vector<std::string> splitSbatchArgs(const std::string& text);
 /// per shard, each `tauex experiment exploration --out DIR --shard I/N` with the study's flags
 /// (so the tasks write the same run files the local executor writes, and a requeued task
 /// resumes keeping its finished runs). The array's job id is kept in the store
-/// (Store::setExperimentJobs), so a restarted server waits for the same array instead of
+/// (ExperimentStore::setJobs), so a restarted server waits for the same array instead of
 /// submitting again.
 class SlurmExecutor {
  public:
@@ -51,8 +51,6 @@ class SlurmExecutor {
   };
 
   SlurmExecutor(SlurmOptions options, Store& store);
-
-  const SlurmOptions& options() const { return options_; }
 
   /// Submits the study of experiment `id` (or finds its array in the store) and waits until
   /// the array has ended, calling `progress(done, total)` with the runs present in `dir` on

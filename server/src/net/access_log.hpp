@@ -21,7 +21,6 @@ class AccessLog {
   AccessLog(const AccessLog&) = delete;
   AccessLog& operator=(const AccessLog&) = delete;
 
-  bool enabled() const { return out_ != nullptr; }
   void write(std::string_view peer, std::string_view method, std::string_view target, int status,
              std::size_t bytes, std::chrono::steady_clock::duration duration);
 

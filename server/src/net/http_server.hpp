@@ -65,8 +65,6 @@ class HttpServer {
   AccessLog& accessLog() { return access_log_; }
   /// Whether a request with this Host header may be answered (the allow-list; no Host: yes).
   bool hostAllowed(std::string_view host) const;
-  /// Open connections, HTTP and streams.
-  std::size_t connections() const { return connections_.load(); }
 
   /// Counts a connection while it lives.
   class ConnectionSlot {
