@@ -9,9 +9,7 @@ DenseGrid::DenseGrid(const std::array<std::uint16_t, 3>& key_min, const std::arr
                      double resolution, const Vec3& box_min, const Vec3& box_max)
     : key_min_(key_min),
       size_(size),
-      resolution_(resolution),
-      box_min_(box_min),
-      box_max_(box_max) {
+      resolution_(resolution) {
   assert(size[0] > 0 && size[1] > 0 && size[2] > 0 && resolution > 0);
   // OctoMap: key k covers [(k − 2^15)·res, (k − 2^15 + 1)·res).
   for (int a = 0; a < 3; ++a) {

@@ -61,8 +61,6 @@ class DenseGrid {
   const Vec3& origin() const { return origin_; }
   /// Far corner of the last cell in W [m].
   Vec3 extent() const { return origin_ + resolution_ * Vec3(size_[0], size_[1], size_[2]); }
-  const Vec3& boxMin() const { return box_min_; }
-  const Vec3& boxMax() const { return box_max_; }
 
   bool contains(int x, int y, int z) const {
     return x >= 0 && y >= 0 && z >= 0 && x < size_[0] && y < size_[1] && z < size_[2];
@@ -115,8 +113,6 @@ class DenseGrid {
   std::array<int, 3> size_{};
   double resolution_ = 0.0;
   Vec3 origin_ = Vec3::Zero();
-  Vec3 box_min_ = Vec3::Zero();
-  Vec3 box_max_ = Vec3::Zero();
   std::array<std::vector<double>, 3> clip_;  ///< per-axis cell extents inside the box [m]
   std::vector<std::uint8_t> state_;
   std::array<double, 3> volume_{};

@@ -83,8 +83,6 @@ class Planner {
   const ValidityChecker& checker() const { return *checker_; }
   const cost::EdgeCost& cost() const { return *cost_; }
   int dimension() const { return static_cast<int>(lower_.size()); }
-  const VecX& lowerBounds() const { return lower_; }
-  const VecX& upperBounds() const { return upper_; }
 
  protected:
   /// The planner proper, called by solve once start and goal are known valid. Fills status

@@ -45,7 +45,6 @@ class RangeSensor {
   Pose sensorPose(const VecX& q) const;
   const robot::SensorSpec& spec() const { return model_->sensor(); }
   const RayPattern& rays() const { return rays_; }
-  const Pose& basePose() const { return X_WB_; }
 
  private:
   std::shared_ptr<const robot::RobotModel> model_;
