@@ -15,6 +15,7 @@
 #include <queue>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/protocols.hpp"
@@ -373,9 +374,7 @@ std::vector<int> shardAssignment(const ExplorationStudyDefinition& d, int count)
     items.push_back({studyRunCost(all[i].algorithm, all[i].scene), z ^ (z >> 31), i});
   }
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    if (a.cost != b.cost) return a.cost > b.cost;
-    if (a.mix != b.mix) return a.mix < b.mix;
-    return a.index < b.index;
+    return std::make_tuple(-a.cost, a.mix, a.index) < std::make_tuple(-b.cost, b.mix, b.index);
   });
   // Longest first onto the least loaded shard: a heap of (load, shard), smallest first.
   using Slot = std::pair<std::int64_t, int>;

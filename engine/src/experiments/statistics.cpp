@@ -179,10 +179,6 @@ double mean(const std::vector<double>& values) {
   return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
-}  // namespace tauex::experiments
-
-namespace tauex::experiments {
-
 double studentT975(int dof) {
   TAUEX_CHECK(dof >= 1, ErrorCode::kInvalidArgument, "dof", "must be at least 1");
   return boost::math::quantile(boost::math::students_t(static_cast<double>(dof)), 0.975);
@@ -192,9 +188,7 @@ SampleStats sampleStats(const std::vector<double>& values) {
   TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, "values", "needs at least one value");
   SampleStats s;
   s.n = static_cast<int>(values.size());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / s.n;
+  s.mean = mean(values);
   if (s.n < 2) return s;
   double ss = 0.0;
   for (double v : values) ss += (v - s.mean) * (v - s.mean);

@@ -514,15 +514,10 @@ int runExperiment(const std::vector<std::string>& argv) {
 /// directory of --out, or OUT of merge) is printed; `null` if it wrote none (a shard).
 int run(const std::vector<std::string>& argv) {
   if (!argv.empty() && argv.front() == "report") return runExperiment(argv);  // Markdown/CSV
-  std::vector<std::string> rest;
-  bool json = false;
-  for (const auto& a : argv) {
-    if (a == "--json") {
-      json = true;
-    } else {
-      rest.push_back(a);
-    }
-  }
+  std::vector<std::string> rest = argv;
+  const auto flags = std::remove(rest.begin(), rest.end(), "--json");
+  const bool json = flags != rest.end();
+  rest.erase(flags, rest.end());
   if (!json) return runExperiment(rest);
   std::string dir;
   for (std::size_t i = 0; i + 1 < rest.size(); ++i) {
@@ -544,8 +539,7 @@ int run(const std::vector<std::string>& argv) {
     std::cout << "null\n";
     return status;
   }
-  std::ifstream in(results);
-  std::cout << nlohmann::json::parse(in).dump(2) << "\n";
+  std::cout << io::readJsonFile(results.string()).dump(2) << "\n";
   return status;
 }
 
