@@ -247,18 +247,6 @@ class RecordingSink : public EventSink {
   TraceRow row_;
 };
 
-namespace {
-
-/// A run that stopped because the data directory is full, as its record reports it.
-void recordStorageFull(RunSummary& summary, const StorageError& e) {
-  summary.status = RunStatus::kFailed;
-  summary.stop_reason = "storage_full";
-  summary.error = std::string("storage_full: the data directory is full; the run stopped at ") +
-                  "what it had recorded (" + e.what() + ")";
-}
-
-}  // namespace
-
 void RunManager::execute(RunRecord record, const Scenario& scenario,
                          std::shared_ptr<CancelToken> cancel, std::shared_ptr<RunHub> hub) {
   // Whatever fails below, the run leaves the active set (its slot is freed) and its end is
@@ -324,18 +312,17 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     std::unique_ptr<RunExecutor> executor = algorithm->make_executor();
     RecordingSink sink(store_, record, *hub, scenario.run_dir + "/" + kTraceCsvFile);
     summary = executor->run(scenario, sink, *cancel);
-  } catch (const StorageError& e) {
-    if (e.full()) {
-      recordStorageFull(summary, e);
-    } else {
-      summary.status = RunStatus::kFailed;
-      summary.stop_reason = stopReasonName(StopReason::kFailed);
-      summary.error = e.what();
-    }
   } catch (const std::exception& e) {
+    // A full data directory stops the run at what it had recorded; the record says so.
+    const auto* storage = dynamic_cast<const StorageError*>(&e);
+    const bool full = storage != nullptr && storage->full();
     summary.status = RunStatus::kFailed;
-    summary.stop_reason = stopReasonName(StopReason::kFailed);
-    summary.error = e.what();
+    summary.stop_reason = full ? "storage_full" : stopReasonName(StopReason::kFailed);
+    summary.error = full ? std::string(
+                               "storage_full: the data directory is full; the run "
+                               "stopped at what it had recorded (") +
+                               e.what() + ")"
+                         : std::string(e.what());
   }
   record.status = summary.status;
   record.stop_reason = summary.stop_reason;
