@@ -126,14 +126,17 @@ HttpResponse Api::handle(const HttpRequest& request) {
 
 HttpResponse Api::respond(const HttpRequest& request,
                           const std::function<HttpResponse()>& produce) {
+  const auto log = [&](const std::string& what) {
+    std::cerr << "tauex serve: " << request.method_string() << " " << request.target() << ": "
+              << what << "\n";
+  };
   HttpResponse res;
   try {
     res = produce();
   } catch (const HttpError& e) {
     return problemResponse(e.problem(), request);
   } catch (const StorageError& e) {
-    std::cerr << "tauex serve: " << request.method_string() << " " << request.target() << ": "
-              << e.what() << "\n";
+    log(e.what());
     if (!e.full()) return problemResponse(internalProblem(), request);
     return problemResponse(
         HttpError(507, "storage_full",
@@ -142,14 +145,10 @@ HttpResponse Api::respond(const HttpRequest& request,
             .problem(),
         request);
   } catch (const Error& e) {
-    if (e.code() == ErrorCode::kIoError) {
-      std::cerr << "tauex serve: " << request.method_string() << " " << request.target() << ": "
-                << e.what() << "\n";
-    }
+    if (e.code() == ErrorCode::kIoError) log(e.what());
     return problemResponse(problemFromError(e), request);
   } catch (const std::exception& e) {
-    std::cerr << "tauex serve: " << request.method_string() << " " << request.target()
-              << ": internal error: " << e.what() << "\n";
+    log(std::string("internal error: ") + e.what());
     return problemResponse(internalProblem(), request);
   }
   res.version(request.version());
