@@ -322,7 +322,8 @@ const IterationStart& lateRun() {
 // 1: the exact pruned search), motion certificates (0: every state of a motion checked, 1: runs of
 // states proved free at once; the map snapshot is then made outside the timed choice) and the
 // bounds of the pruned search (0: the coarse bound alone, one ray at a time; 1: and the
-// occlusion-aware bound; 2: both, 8 rays marched at once). Counters: the
+// occlusion-aware bound; 2: both, marched fast: 8 rays at once, stopped once the rays left
+// cannot reach the needed gain). Counters: the
 // wall-clock split in ms (map snapshot for collision checking, tree growth, gain search, best path)
 // and the process CPU time of tree growth and gain search, averaged over the iterations; the tree
 // size, the nodes whose coarse bound was marched and the nodes ray cast (the pruning rate is
@@ -335,7 +336,7 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   exploration::ViewPlanner planner(w.model, w.scene.X_WB, "exp_tau_rrt_star", params,
                                    static_cast<int>(state.range(0)));
   planner.setOcclusionBound(state.range(3) >= 1);
-  sensor::GainPredictor::setInterleavedRays(state.range(3) == 2);
+  sensor::GainPredictor::setFastBoundMarch(state.range(3) == 2);
   exploration::ViewTimings sum;
   exploration::ViewChoice choice;
   for (auto _ : state) {
@@ -364,11 +365,11 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   state.counters["best_gain_m3"] = choice.predicted_gain;
   state.counters["explored_m3"] = at.explored;
   state.counters["threads"] = planner.threads();
-  sensor::GainPredictor::setInterleavedRays(true);
+  sensor::GainPredictor::setFastBoundMarch(true);
 }
 
 // Every optimisation off, then each one added in turn (pruning, certificates, the
-// occlusion-aware bound, interleaved rays), on 1 thread, and all on 2; 3 timed iterations each,
+// occlusion-aware bound, the fast bound march), on 1 thread, and all on 2; 3 timed iterations each,
 // wall and process CPU time.
 void iterationCases(benchmark::internal::Benchmark* b) {
   for (const auto& args : std::vector<std::vector<std::int64_t>>{
@@ -454,7 +455,7 @@ BENCHMARK(BM_CovRunE3)
 // every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
 // certificates, the coarse gain bound alone, one ray at a time), then each added in turn: the
 // fast plant and pruning (1), motion certificates (2), the occlusion-aware gain bound (3) and
-// interleaved rays (4: every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
+// the fast bound march (4: every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
 // time of the process, the outcome, and the peak resident memory of the process (run one case
 // alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
 // peak).
@@ -462,7 +463,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   const io::Catalog catalog = io::Catalog::load(io::Catalog::defaultDir());
   const std::int64_t level = state.range(0);
   const bool optimised = level >= 1;
-  sensor::GainPredictor::setInterleavedRays(level >= 4);
+  sensor::GainPredictor::setFastBoundMarch(level >= 4);
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -475,7 +476,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
     exploration::Explorer explorer(setup);
     fin = explorer.run(sink);
   }
-  sensor::GainPredictor::setInterleavedRays(true);
+  sensor::GainPredictor::setFastBoundMarch(true);
   state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);

@@ -43,23 +43,24 @@ double cubeDiff(double z_in, double z_out) {
   return z_out * z_out * z_out - z_in * z_in * z_in;
 }
 
-// GainPredictor::setInterleavedRays.
-std::atomic<bool> g_interleaved{true};
+// GainPredictor::setFastBoundMarch.
+std::atomic<bool> g_fast_march{true};
 
 // Marches `directions` (sensor frame) from the sensor at X_WS to `max_range` through `blocks`,
-// 8 rays at a time (map::traverseGridRays) or one by one, calling f(d, linear, z_in, z_out) for
-// each block of a ray of direction d (W), which adds to `sum` and returns false to stop that ray.
-// Stops before the next rays once sum ≥ enough_sum, or once sum plus the most the remaining rays
-// can add (max_range³ each) stays below a finite enough_sum, which it then adds to sum: either
-// way sum is a bound on the same side of enough_sum as the whole march.
+// 8 rays at a time (map::traverseGridRays; fast march) or one by one, calling f(d, linear, z_in,
+// z_out) for each block of a ray of direction d (W), which adds to `sum` and returns false to stop
+// that ray. Stops before the next rays once sum ≥ enough_sum, or (fast march) once sum plus the
+// most the remaining rays can add (max_range³ each) stays below a finite enough_sum, which it then
+// adds to sum: either way sum is a bound on the same side of enough_sum as the whole march.
 template <typename F>
 void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& blocks, const Pose& X_WS,
                  double max_range, double& sum, double enough_sum, F&& f) {
   constexpr int kLanes = 8;
-  const int lanes = g_interleaved.load(std::memory_order_relaxed) ? kLanes : 1;
+  const bool fast = g_fast_march.load(std::memory_order_relaxed);
+  const int lanes = fast ? kLanes : 1;
   const std::size_t rays = directions.size();
   const double ray_max = max_range * max_range * max_range * (1.0 + 1e-12);
-  const bool can_lose = std::isfinite(enough_sum);
+  const bool can_lose = fast && std::isfinite(enough_sum);
   Vec3 d[kLanes];
   for (std::size_t r = 0; r < rays && sum < enough_sum; r += static_cast<std::size_t>(lanes)) {
     const double rest = static_cast<double>(rays - r) * ray_max;
@@ -86,8 +87,8 @@ void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& block
 
 }  // namespace
 
-void GainPredictor::setInterleavedRays(bool on) {
-  g_interleaved.store(on);
+void GainPredictor::setFastBoundMarch(bool on) {
+  g_fast_march.store(on);
 }
 
 double GainPredictor::upperBound(const UnknownBlocks& blocks, const Pose& X_WS,

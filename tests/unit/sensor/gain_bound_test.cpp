@@ -112,12 +112,12 @@ TEST_F(GainBoundTest, UpperBoundHoldsOnMapsOfARun) {
             }
           }
         }
-        // One ray at a time: the same bounds up to the order of the sums.
-        GainPredictor::setInterleavedRays(false);
+        // Marched one ray at a time: the same bounds up to the order of the sums.
+        GainPredictor::setFastBoundMarch(false);
         EXPECT_NEAR(predictor.upperBound(blocks, pose.X_WS), bound, 1e-12 * bound + 1e-15);
         EXPECT_NEAR(predictor.occlusionBound(m.grid(), blocks, pose.X_WS), occluded,
                     1e-12 * occluded + 1e-15);
-        GainPredictor::setInterleavedRays(true);
+        GainPredictor::setFastBoundMarch(true);
         ++trials;
       }
     }

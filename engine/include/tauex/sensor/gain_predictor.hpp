@@ -63,9 +63,9 @@ class GainPredictor {
   /// (UnknownBlocks::reachable) it is patternBound(). About `block` times fewer steps per ray
   /// than predict().
   /// \param enough stop marching once the bound reaches this [m³] and return the partial sum
-  ///        (≥ enough), or once the partial sum plus max_range³ for every ray left stays below
-  ///        it and return that (< enough): the caller only needs to know on which side of
-  ///        `enough` the bound falls.
+  ///        (≥ enough), or (setFastBoundMarch) once the partial sum plus max_range³ for every
+  ///        ray left stays below it and return that (< enough): the caller only needs to know on
+  ///        which side of `enough` the bound falls.
   double upperBound(const UnknownBlocks& blocks, const Pose& X_WS,
                     double enough = std::numeric_limits<double>::infinity()) const;
 
@@ -82,9 +82,11 @@ class GainPredictor {
   /// \param enough as for upperBound()
   double occlusionBound(const map::DenseGrid& grid, const UnknownBlocks& blocks, const Pose& X_WS,
                         double enough = std::numeric_limits<double>::infinity()) const;
-  /// Whether upperBound() and occlusionBound() march 8 rays at once (map::traverseGridRays;
-  /// default) or one after the other, process-wide. The bounds' decisions do not depend on it.
-  static void setInterleavedRays(bool on);
+  /// Whether upperBound() and occlusionBound() march fast (default) — 8 rays at once
+  /// (map::traverseGridRays), and stopping against `enough` once the rays left cannot reach it
+  /// — or one ray after the other to the end, process-wide. Every bound falls on the same side
+  /// of `enough` either way.
+  static void setFastBoundMarch(bool on);
   /// The depth a ray must travel inside an occupied cell for occlusionBound() to stop it [m].
   static constexpr double kThroughOccupied = 1e-9;
   /// The largest value predict() can return, every ray crossing unknown space up to max range:
