@@ -94,23 +94,21 @@ int run(const std::vector<std::string>& argv) {
   }
   const io::Catalog catalog = loadCatalog(args.option("scenes-dir", io::Catalog::defaultDir()));
   if (pos[0] == "list") {
-    if (args.flag("json")) {
-      nlohmann::json out = nlohmann::json::array();
-      for (const auto& r : catalog.robots()) {
-        out.push_back({{"id", r->id()},
-                       {"name", r->name()},
-                       {"dof", r->dof()},
-                       {"joints", r->numJoints()},
-                       {"description", r->description()}});
-      }
-      std::cout << out.dump(2) << "\n";
-      return 0;
-    }
+    nlohmann::json out = nlohmann::json::array();
     Table t({"id", "dof", "joints", "name"});
     for (const auto& r : catalog.robots()) {
+      out.push_back({{"id", r->id()},
+                     {"name", r->name()},
+                     {"dof", r->dof()},
+                     {"joints", r->numJoints()},
+                     {"description", r->description()}});
       t.addRow({r->id(), std::to_string(r->dof()), std::to_string(r->numJoints()), r->name()});
     }
-    t.print(std::cout);
+    if (args.flag("json")) {
+      std::cout << out.dump(2) << "\n";
+    } else {
+      t.print(std::cout);
+    }
     return 0;
   }
   if (pos[0] == "holding") {

@@ -25,13 +25,13 @@ std::string nowRfc3339() {
 Store::Store(const std::string& data_dir)
     : database_(data_dir), runs_(database_), experiments_(database_) {
   const auto c = database_.writer();
-  execSql(c.db,
-          "CREATE TABLE IF NOT EXISTS scenes (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, "
-          "upload TEXT NOT NULL, created_at TEXT NOT NULL)");
-  // Added with robot uploads (POST /robots).
-  execSql(c.db,
-          "CREATE TABLE IF NOT EXISTS robots (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, "
-          "upload TEXT NOT NULL, created_at TEXT NOT NULL)");
+  // The uploads of POST /scenes and (added later) POST /robots.
+  for (const char* table : {"scenes", "robots"}) {
+    execSql(c.db, (std::string("CREATE TABLE IF NOT EXISTS ") + table +
+                   " (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, upload TEXT NOT NULL, "
+                   "created_at TEXT NOT NULL)")
+                      .c_str());
+  }
 }
 
 void Store::putUpload(const char* table, const std::string& id, const nlohmann::json& upload) {

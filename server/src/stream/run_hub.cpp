@@ -100,11 +100,9 @@ std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
                               {"metrics", metrics_},
                               {"finished", finished_},
                               {"voxels", voxels_.size()}}));
-  std::vector<VoxelChange> all;
-  all.reserve(voxels_.size());
-  for (const auto& [key, state] : voxels_) all.push_back(unpackKey(key, state));
-  frames.push_back(std::make_shared<const Frame>(Frame{
-      true, encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_), all)}));
+  frames.push_back(std::make_shared<const Frame>(
+      Frame{true, encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_),
+                                   voxelsLocked())}));
   return frames;
 }
 
@@ -219,6 +217,10 @@ std::uint64_t RunHub::lastSeq() const {
 
 std::vector<VoxelChange> RunHub::voxels() const {
   std::lock_guard<std::mutex> lock(mutex_);
+  return voxelsLocked();
+}
+
+std::vector<VoxelChange> RunHub::voxelsLocked() const {
   std::vector<VoxelChange> out;
   out.reserve(voxels_.size());
   for (const auto& [key, state] : voxels_) out.push_back(unpackKey(key, state));
@@ -249,11 +251,9 @@ std::size_t RunHub::seatsTaken() const {
 
 std::pair<nlohmann::json, std::string> RunHub::finalPicture() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<VoxelChange> all;
-  all.reserve(voxels_.size());
-  for (const auto& [key, state] : voxels_) all.push_back(unpackKey(key, state));
   return {{{"robot", robot_}, {"metrics", metrics_}, {"finished", finished_}},
-          encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_), all)};
+          encodeVoxelFrame(FrameKind::kVoxelSnapshot, static_cast<std::uint32_t>(seq_),
+                           voxelsLocked())};
 }
 
 void RunHub::restorePicture(const nlohmann::json& state, std::string_view voxel_frame) {

@@ -119,6 +119,7 @@ class RunHub : public EventSink {
                      std::vector<std::shared_ptr<ClientQueue>>& ready);
   void notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready);
   nlohmann::json helloLocked() const;
+  std::vector<VoxelChange> voxelsLocked() const;
 
   StreamInfo info_;
   mutable std::mutex mutex_;
