@@ -7,9 +7,7 @@ namespace tauex::map {
 
 DenseGrid::DenseGrid(const std::array<std::uint16_t, 3>& key_min, const std::array<int, 3>& size,
                      double resolution, const Vec3& box_min, const Vec3& box_max)
-    : key_min_(key_min),
-      size_(size),
-      resolution_(resolution) {
+    : key_min_(key_min), size_(size), resolution_(resolution) {
   assert(size[0] > 0 && size[1] > 0 && size[2] > 0 && resolution > 0);
   // OctoMap: key k covers [(k − 2^15)·res, (k − 2^15 + 1)·res).
   for (int a = 0; a < 3; ++a) {
