@@ -73,14 +73,13 @@ void marchBlocks(const std::vector<Vec3>& directions, const UnknownBlocks& block
     const auto visit = [&](int k, int li, double z_in, double z_out) {
       return f(d[k], li, z_in, z_out);
     };
-    if (lanes == 1) {
-      map::traverseGrid(blocks.origin(), blocks.resolution(), blocks.size(), X_WS.translation(),
-                        d[0], 0.0, max_range, [&](int li, double z_in, double z_out) {
-                          return visit(0, li, z_in, z_out);
-                        });
+    const Vec3& o = X_WS.translation();
+    if (fast) {
+      map::traverseGridRays<kLanes>(blocks.origin(), blocks.resolution(), blocks.size(), o, d,
+                                    count, max_range, visit);
     } else {
-      map::traverseGridRays<kLanes>(blocks.origin(), blocks.resolution(), blocks.size(),
-                                    X_WS.translation(), d, count, max_range, visit);
+      map::traverseGridRays<1>(blocks.origin(), blocks.resolution(), blocks.size(), o, d, count,
+                               max_range, visit);
     }
   }
 }
