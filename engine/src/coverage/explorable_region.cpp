@@ -1,6 +1,5 @@
 #include "tauex/coverage/explorable_region.hpp"
 
-#include <algorithm>
 #include <atomic>
 #include <cstdint>
 

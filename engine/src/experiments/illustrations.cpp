@@ -1,7 +1,6 @@
 #include "tauex/experiments/illustrations.hpp"
 
 #include <cassert>
-#include <cmath>
 #include <limits>
 
 #include "tauex/core/error.hpp"

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
@@ -15,8 +14,6 @@
 #include "jobs/plan_manager.hpp"
 #include "jobs/run_manager.hpp"
 #include "library/scene_library.hpp"
-#include "pool/job_pool.hpp"
-#include "tauex/core/cancel.hpp"
 
 namespace tauex::server {
 

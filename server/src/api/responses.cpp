@@ -1,8 +1,5 @@
 #include "api/responses.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include "http/problem.hpp"
 #include "tauex/io/json_reader.hpp"
 

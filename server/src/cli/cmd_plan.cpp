@@ -1,6 +1,4 @@
-#include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "cli/args.hpp"
 #include "cli/output.hpp"

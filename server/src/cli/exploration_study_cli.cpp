@@ -1,7 +1,6 @@
 #include "cli/exploration_study_cli.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>

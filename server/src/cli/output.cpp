@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
 namespace tauex::cli {

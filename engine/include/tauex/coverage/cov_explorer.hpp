@@ -1,7 +1,6 @@
 #pragma once
 
 #include <memory>
-#include <vector>
 
 #include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/cancel.hpp"

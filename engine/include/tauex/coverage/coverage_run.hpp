@@ -1,7 +1,6 @@
 #pragma once
 
 #include <memory>
-#include <string>
 
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
