@@ -32,6 +32,36 @@ int hexValue(char c) {
   return -1;
 }
 
+// The non-empty segments of a path, in order.
+std::vector<std::string> pathSegments(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t slash = path.find('/', start);
+    const std::size_t end = slash == std::string::npos ? path.size() : slash;
+    if (end > start) out.push_back(path.substr(start, end - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return out;
+}
+
+// Whether `segments` match a route's `pattern`; then `params` holds its {name} segments.
+bool matchSegments(const std::vector<std::string>& pattern,
+                   const std::vector<std::string>& segments,
+                   std::map<std::string, std::string>& params) {
+  if (pattern.size() != segments.size()) return false;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& p = pattern[i];
+    if (p.size() > 2 && p.front() == '{' && p.back() == '}') {
+      params[p.substr(1, p.size() - 2)] = segments[i];
+    } else if (p != segments[i]) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool percentDecode(std::string_view s, std::string& out) {
@@ -53,28 +83,17 @@ bool percentDecode(std::string_view s, std::string& out) {
 }
 
 std::string normalizePath(const std::string& decoded) {
-  std::vector<std::string_view> segments;
-  const std::string_view s(decoded);
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t slash = s.find('/', start);
-    const std::size_t end = slash == std::string_view::npos ? s.size() : slash;
-    const std::string_view segment = s.substr(start, end - start);
+  std::vector<std::string> segments;
+  for (std::string& segment : pathSegments(decoded)) {
     if (segment == "..") {
       if (!segments.empty()) segments.pop_back();
-    } else if (!segment.empty() && segment != ".") {
-      segments.push_back(segment);
+    } else if (segment != ".") {
+      segments.push_back(std::move(segment));
     }
-    if (slash == std::string_view::npos) break;
-    start = slash + 1;
   }
   std::string out;
-  for (const auto& segment : segments) {
-    out.push_back('/');
-    out.append(segment);
-  }
-  if (out.empty()) out = "/";
-  return out;
+  for (const auto& segment : segments) out += "/" + segment;
+  return out.empty() ? "/" : out;
 }
 
 void parseTarget(std::string_view target, std::string& path,
@@ -119,7 +138,7 @@ std::string routePath(std::string_view target) {
 }
 
 void Router::add(http::verb method, const std::string& pattern, Handler handler) {
-  routes_.push_back({method, split(pattern), std::move(handler)});
+  routes_.push_back({method, pathSegments(pattern), std::move(handler)});
 }
 
 std::vector<std::string> commaList(std::string_view text) {
@@ -137,42 +156,13 @@ std::vector<std::string> commaList(std::string_view text) {
   return items;
 }
 
-std::vector<std::string> Router::split(const std::string& path) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t slash = path.find('/', start);
-    const std::size_t end = slash == std::string::npos ? path.size() : slash;
-    if (end > start) out.push_back(path.substr(start, end - start));
-    if (slash == std::string::npos) break;
-    start = slash + 1;
-  }
-  return out;
-}
-
-bool Router::matchSegments(const Route& route, const std::vector<std::string>& segments,
-                           std::map<std::string, std::string>& params) {
-  if (route.segments.size() != segments.size()) return false;
-  std::map<std::string, std::string> found;
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const std::string& p = route.segments[i];
-    if (p.size() > 2 && p.front() == '{' && p.back() == '}') {
-      found[p.substr(1, p.size() - 2)] = segments[i];
-    } else if (p != segments[i]) {
-      return false;
-    }
-  }
-  params = std::move(found);
-  return true;
-}
-
 const Handler& Router::match(http::verb method, const std::string& path,
                              std::map<std::string, std::string>& params) const {
-  const std::vector<std::string> segments = split(path);
+  const std::vector<std::string> segments = pathSegments(path);
   std::set<std::string> allowed;
   for (const auto& r : routes_) {
     std::map<std::string, std::string> found;
-    if (!matchSegments(r, segments, found)) continue;
+    if (!matchSegments(r.segments, segments, found)) continue;
     if (r.method == method || (method == http::verb::head && r.method == http::verb::get)) {
       params = std::move(found);
       return r.handler;

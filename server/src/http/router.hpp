@@ -77,9 +77,6 @@ class Router {
     std::vector<std::string> segments;
     Handler handler;
   };
-  static std::vector<std::string> split(const std::string& path);
-  static bool matchSegments(const Route& route, const std::vector<std::string>& segments,
-                            std::map<std::string, std::string>& params);
 
   std::vector<Route> routes_;
 };
