@@ -62,12 +62,14 @@ RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, Cancel
   return summary;
 }
 
-void addEngineAlgorithms(AlgorithmRegistry& registry) {
+AlgorithmRegistry defaultAlgorithms() {
+  AlgorithmRegistry registry;
   for (const auto& a : runs::runAlgorithms()) {
     registry.add({a.name, a.kind, a.summary, a.params, [] {
                     return std::make_unique<EngineExecutor>();
                   }});
   }
+  return registry;
 }
 
 }  // namespace tauex::server

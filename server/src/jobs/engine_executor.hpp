@@ -24,7 +24,4 @@ class EngineExecutor final : public RunExecutor {
 /// planning_time_s, wall_time_s, and for Algorithm 2 tsp_method and fallback_paths.
 nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome);
 
-/// Adds every algorithm of the engine (runs::runAlgorithms()) to `registry`.
-void addEngineAlgorithms(AlgorithmRegistry& registry);
-
 }  // namespace tauex::server

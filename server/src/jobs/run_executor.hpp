@@ -59,8 +59,6 @@ class AlgorithmRegistry {
   void add(AlgorithmEntry entry);
   const AlgorithmEntry* find(const std::string& name) const;
   const std::vector<AlgorithmEntry>& entries() const { return entries_; }
-  /// Names, comma-separated, for error messages ("none" when empty).
-  std::string namesList() const;
   /// The algorithms as the engine's request parser takes them (io::runRequestFromJson).
   std::vector<AlgorithmInfo> infos() const;
 
@@ -68,7 +66,9 @@ class AlgorithmRegistry {
   std::vector<AlgorithmEntry> entries_;
 };
 
-/// The server's algorithms: every exploration and coverage algorithm the engine provides.
+/// The server's algorithms: every exploration and coverage algorithm the engine provides
+/// (runs::runAlgorithms()), each run by an EngineExecutor; other executors (e.g. for tests) add
+/// their own entries.
 AlgorithmRegistry defaultAlgorithms();
 
 }  // namespace tauex::server
