@@ -119,11 +119,15 @@ void Catalog::addRobot(robot::RobotModel model) {
   robots_[id] = std::make_shared<const robot::RobotModel>(std::move(model));
 }
 
-void Catalog::addScene(geometry::Scene scene, std::string file, bool builtin) {
+void Catalog::checkScene(geometry::Scene& scene) const {
   const auto it = robots_.find(scene.robot);
   TAUEX_CHECK(it != robots_.end(), ErrorCode::kInvalidScene, "robot",
               "no robot '" + scene.robot + "' (known: " + knownIds(robots_) + ")");
   checkSceneForRobot(scene, *it->second);
+}
+
+void Catalog::addScene(geometry::Scene scene, std::string file, bool builtin) {
+  checkScene(scene);
   const std::string id = scene.id;
   scenes_[id] = SceneEntry{std::make_shared<const geometry::Scene>(std::move(scene)),
                            std::move(file), builtin};

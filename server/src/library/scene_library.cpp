@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -110,13 +109,6 @@ const nlohmann::json& uploadDocument(const nlohmann::json& upload, const std::st
   return doc;
 }
 
-bool hasRobot(const io::Catalog& catalog, const std::string& id) {
-  const auto robots = catalog.robots();
-  return std::any_of(robots.begin(), robots.end(), [&](const auto& r) {
-    return r->id() == id;
-  });
-}
-
 std::string cellCount(double cells) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", cells);
@@ -132,7 +124,7 @@ SceneLibrary::SceneLibrary(const std::string& scenes_dir, Store& store)
   }
   // Robots before scenes: an uploaded scene may be made for an uploaded robot.
   for (const auto& [id, upload] : store_.robots()) {
-    if (hasRobot(catalog_, id)) continue;
+    if (catalog_.hasRobot(id)) continue;
     catalog_.addRobot(parseRobotUpload(upload));
   }
   for (const auto& [id, upload] : store_.scenes()) {
@@ -237,17 +229,7 @@ std::string SceneLibrary::addUpload(const nlohmann::json& body) {
   std::unique_lock<std::shared_mutex> lock(mutex_);
   // The whole scene is checked, against its robot too, before its id is: a bad upload is
   // told what is wrong with it even when its id is taken.
-  const std::vector<std::shared_ptr<const robot::RobotModel>> robots = catalog_.robots();
-  const auto robot = std::find_if(robots.begin(), robots.end(), [&](const auto& r) {
-    return r->id() == scene.robot;
-  });
-  if (robot == robots.end()) {
-    std::string known;
-    for (const auto& r : robots) known += (known.empty() ? "" : ", ") + r->id();
-    throw Error(ErrorCode::kInvalidScene, "robot",
-                "no robot '" + scene.robot + "' (known: " + known + ")");
-  }
-  io::checkSceneForRobot(scene, **robot);
+  catalog_.checkScene(scene);
   clash(id);
   store_.putScene(id, body);
   catalog_.addScene(std::move(scene), "upload:" + id, false);
@@ -282,7 +264,7 @@ std::string SceneLibrary::addRobotUpload(const nlohmann::json& body) {
   robot::RobotModel model = parseRobotUpload(body);
   const std::string id = model.id();
   std::unique_lock<std::shared_mutex> lock(mutex_);
-  if (hasRobot(catalog_, id)) {
+  if (catalog_.hasRobot(id)) {
     throw HttpError(409, "robot_exists", "a robot with id '" + id + "' exists already",
                     {{"id", "already taken"}});
   }

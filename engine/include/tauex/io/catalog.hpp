@@ -43,10 +43,13 @@ class Catalog {
   std::vector<std::shared_ptr<const robot::RobotModel>> robots() const;
   std::vector<SceneEntry> scenes() const;
   bool hasScene(const std::string& id) const { return scenes_.count(id) > 0; }
+  bool hasRobot(const std::string& id) const { return robots_.count(id) > 0; }
 
   void addRobot(robot::RobotModel model);
-  /// Checks the scene against its robot (see checkSceneForRobot) and adds it.
-  /// \throws tauex::Error (invalid_scene / unknown_robot) if it does not fit.
+  /// Checks the scene against its robot of this catalog (checkSceneForRobot).
+  /// \throws tauex::Error (invalid_scene) naming the field, or the robot if it is not here.
+  void checkScene(geometry::Scene& scene) const;
+  /// Checks the scene (checkScene) and adds it.
   void addScene(geometry::Scene scene, std::string file = "", bool builtin = false);
 
  private:
