@@ -53,8 +53,7 @@ double JsonReader::number(const std::string& key) {
 }
 
 double JsonReader::number(const std::string& key, double fallback) {
-  read_.insert(key);
-  return has(key) ? number(key) : fallback;
+  return given(key) ? number(key) : fallback;
 }
 
 long long JsonReader::integer(const std::string& key) {
@@ -66,13 +65,11 @@ long long JsonReader::integer(const std::string& key) {
 }
 
 long long JsonReader::integer(const std::string& key, long long fallback) {
-  read_.insert(key);
-  return has(key) ? integer(key) : fallback;
+  return given(key) ? integer(key) : fallback;
 }
 
 bool JsonReader::boolean(const std::string& key, bool fallback) {
-  read_.insert(key);
-  if (!has(key)) return fallback;
+  if (!given(key)) return fallback;
   const json& v = value_.at(key);
   TAUEX_CHECK(v.is_boolean(), code_, pathOf(key),
               std::string("must be true or false, got ") + v.type_name());
@@ -87,8 +84,7 @@ std::string JsonReader::string(const std::string& key) {
 }
 
 std::string JsonReader::string(const std::string& key, const std::string& fallback) {
-  read_.insert(key);
-  return has(key) ? string(key) : fallback;
+  return given(key) ? string(key) : fallback;
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key) {
@@ -110,13 +106,11 @@ Vec3 JsonReader::vec3(const std::string& key) {
 }
 
 Vec3 JsonReader::vec3(const std::string& key, const Vec3& fallback) {
-  read_.insert(key);
-  return has(key) ? vec3(key) : fallback;
+  return given(key) ? vec3(key) : fallback;
 }
 
 Pose JsonReader::pose(const std::string& key) {
-  read_.insert(key);
-  if (!has(key)) return Pose::Identity();
+  if (!given(key)) return Pose::Identity();
   JsonReader p = object(key);
   const Vec3 xyz = p.vec3("xyz", Vec3::Zero());
   const Vec3 rpy = p.vec3("rpy", Vec3::Zero());
@@ -148,14 +142,9 @@ void JsonReader::finish() const {
 json parseJson(const std::string& text, const std::string& where) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-    std::string msg = e.what();
-    const auto pos = msg.find("] ");
-    if (pos != std::string::npos) msg = msg.substr(pos + 2);
-    throw Error(ErrorCode::kParseError, where, "not valid JSON: " + msg);
-  } catch (const json::out_of_range& e) {
-    // A number beyond double's range ("1e400"): nlohmann throws out_of_range.406.
+  } catch (const json::exception& e) {
+    // A parse_error, or out_of_range.406 for a number beyond double's range ("1e400"). nlohmann
+    // reports "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
     std::string msg = e.what();
     const auto pos = msg.find("] ");
     if (pos != std::string::npos) msg = msg.substr(pos + 2);

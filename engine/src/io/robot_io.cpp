@@ -63,8 +63,7 @@ void readSharedFields(JsonReader& r, const LinkResolver& link, robot::RobotDescr
   d.sensor = readSensor(r.object("sensor"), link);
   d.home = r.numbers("home");
   d.safe_region_radius = r.number("safe_region_radius", d.safe_region_radius);
-  r.markRead("self_collision_ignore");
-  if (!r.has("self_collision_ignore")) return;
+  if (!r.given("self_collision_ignore")) return;
   for (const auto& [pair, where] : r.array("self_collision_ignore")) {
     TAUEX_CHECK(
         pair->is_array() && pair->size() == 2 && (*pair)[0].is_string() && (*pair)[1].is_string(),
@@ -127,8 +126,7 @@ robot::RobotModel robotFromJson(const json& j) {
     jt.inertia.mass = lk.number("mass");
     jt.inertia.com = lk.vec3("com", Vec3::Zero());
     jt.inertia.inertia_com = readInertia(lk.object("inertia"));
-    lk.markRead("collision");
-    if (lk.has("collision")) {
+    if (lk.given("collision")) {
       for (const auto& [cap, cwhere] : lk.array("collision")) {
         jt.collision.push_back(detail::readCapsule(JsonReader(*cap, cwhere, kBad)));
       }

@@ -13,8 +13,7 @@ namespace {
 constexpr auto kBad = ErrorCode::kInvalidScenario;
 
 double budgetValue(JsonReader& r, const std::string& key) {
-  r.markRead(key);
-  if (!r.has(key)) return INFINITY;
+  if (!r.given(key)) return INFINITY;
   const double v = r.number(key);
   TAUEX_CHECK(v > 0, kBad, r.pathOf(key), "must be positive (omit it for no limit)");
   return v;
@@ -58,10 +57,8 @@ RunRequest runRequestFromJson(const json& j, const Catalog& catalog,
   req.scene = r.string("scene");
   const std::string robot = r.string("robot", "");
   req.algorithm = r.string("algorithm", req.kind == "exploration" ? "exp_tau_rrt_star" : "");
-  r.markRead("params");
-  const json* params = r.has("params") ? &r.raw("params") : nullptr;
-  r.markRead("budget");
-  if (r.has("budget")) {
+  const json* params = r.given("params") ? &r.raw("params") : nullptr;
+  if (r.given("budget")) {
     JsonReader b = r.object("budget");
     req.budget.energy_max = budgetValue(b, "energy_max");
     req.budget.time_max = budgetValue(b, "time_max");

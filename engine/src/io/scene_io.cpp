@@ -85,24 +85,20 @@ Scene sceneFromJson(const json& j, const std::string& base_dir) {
   s.X_WB = r.pose("base");
   TAUEX_CHECK(s.workspace.contains(s.X_WB.translation()), kBad, "base.xyz",
               "the robot base must lie inside the workspace");
-  if (r.has("start")) s.start = r.numbers("start");
-  r.markRead("start");
-  r.markRead("safe_region");
-  if (r.has("safe_region")) {
+  if (r.given("start")) s.start = r.numbers("start");
+  if (r.given("safe_region")) {
     JsonReader sr = r.object("safe_region");
     s.safe_region.center = sr.vec3("center", s.X_WB.translation());
     s.safe_region.radius = sr.number("radius");
     checkPositive(s.safe_region.radius, sr.pathOf("radius"));
     sr.finish();
   }
-  r.markRead("obstacles");
-  if (r.has("obstacles")) {
+  if (r.given("obstacles")) {
     for (const auto& [item, where] : r.array("obstacles")) {
       s.obstacles.push_back(readObstacle(JsonReader(*item, where, kBad), base_dir));
     }
   }
-  r.markRead("coverage_goal");
-  if (r.has("coverage_goal")) {
+  if (r.given("coverage_goal")) {
     s.coverage_goal = readBox(r.object("coverage_goal"));
     TAUEX_CHECK(
         s.workspace.contains(s.coverage_goal.min) && s.workspace.contains(s.coverage_goal.max),

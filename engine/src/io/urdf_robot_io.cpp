@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 
 UrdfImportOptions readOptions(JsonReader& r) {
   UrdfImportOptions o;
-  r.markRead("held_joints");
-  if (r.has("held_joints")) {
+  if (r.given("held_joints")) {
     const json& held = r.raw("held_joints");
     TAUEX_CHECK(held.is_object(), kBad, "held_joints", "must map joint names to positions");
     for (const auto& [name, value] : held.items()) {
@@ -27,8 +26,7 @@ UrdfImportOptions readOptions(JsonReader& r) {
       o.held_joints[name] = value.get<double>();
     }
   }
-  r.markRead("planning_limits");
-  if (r.has("planning_limits")) {
+  if (r.given("planning_limits")) {
     const json& lim = r.raw("planning_limits");
     TAUEX_CHECK(lim.is_object(), kBad, "planning_limits", "must map joint names to [min, max]");
     for (const auto& [name, value] : lim.items()) {
@@ -38,8 +36,7 @@ UrdfImportOptions readOptions(JsonReader& r) {
       o.planning_limits[name] = {value[0].get<double>(), value[1].get<double>()};
     }
   }
-  r.markRead("capsules");
-  if (r.has("capsules")) {
+  if (r.given("capsules")) {
     const json& caps = r.raw("capsules");
     TAUEX_CHECK(caps.is_object(), kBad, "capsules", "must map link names to capsule lists");
     for (const auto& [name, list] : caps.items()) {
@@ -82,8 +79,7 @@ robot::RobotModel robotFromUrdf(const json& wrapper, const std::string& urdf_xml
                 "link '" + name + "' belongs to the fixed base, not to a moving link");
     return it->second;
   };
-  r.markRead("tool");
-  if (r.has("tool")) {
+  if (r.given("tool")) {
     d.tool = detail::readLinkFrame(r.object("tool"), link);
   } else {
     d.tool = robot::LinkFrame{static_cast<int>(d.joints.size()) - 1, Pose::Identity()};

@@ -73,21 +73,17 @@ MotionPlanQuery planQueryFromJson(const nlohmann::json& body, const SceneLibrary
   MotionPlanQuery query = makeMotionPlanQuery(robot, scene.scene, planner, cost);
   query.seed = static_cast<std::uint64_t>(seed);
   query.speed = speed;
-  r.markRead("start");
-  if (r.has("start")) query.start = configuration(r, "start", *robot);
-  r.markRead("goal");
-  if (r.has("goal")) query.goal = configuration(r, "goal", *robot);
+  if (r.given("start")) query.start = configuration(r, "start", *robot);
+  if (r.given("goal")) query.goal = configuration(r, "goal", *robot);
 
   nlohmann::json settings = nlohmann::json::object();
-  r.markRead("params");
-  if (r.has("params")) {
+  if (r.given("params")) {
     settings = r.raw("params");
     TAUEX_CHECK(settings.is_object(), kBad, "params", "must be an object of planner settings");
   }
   io::paramsFromJson(settings, query.params, "params");
   for (const char* key : kTopLevelSettings) {
-    r.markRead(key);
-    if (!r.has(key)) continue;
+    if (!r.given(key)) continue;
     TAUEX_CHECK(!settings.contains(key), kBad, key,
                 std::string("given twice (here and as params.") + key + ")");
     setTopLevel(query.params, key, r.number(key));

@@ -1,11 +1,9 @@
 #include "jobs/experiment_request.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <string_view>
 
 #include "http/problem.hpp"
 #include "tauex/core/error.hpp"
@@ -21,8 +19,7 @@ constexpr std::size_t kMaxBudgets = 10000;
 
 std::vector<std::string> names(io::JsonReader& r, const std::string& key,
                                const std::vector<std::string>& fallback) {
-  r.markRead(key);
-  if (!r.has(key)) return fallback;
+  if (!r.given(key)) return fallback;
   const nlohmann::json& v = r.raw(key);
   TAUEX_CHECK(v.is_array(), kBad, key,
               std::string("must be an array of names, got ") + v.type_name());
@@ -44,13 +41,12 @@ std::vector<std::string> names(io::JsonReader& r, const std::string& key,
 /// checked on their count before a list is expanded.
 std::vector<std::uint64_t> seeds(io::JsonReader& r, std::uint64_t max_seeds,
                                  const std::function<void(std::uint64_t)>& too_many) {
-  r.markRead("seeds");
   const auto list = [&](const std::string& text) {
     const std::uint64_t count = experiments::countSeedList(text, "seeds");
     if (count > max_seeds) too_many(count);
     return experiments::parseSeedList(text, "seeds");
   };
-  if (!r.has("seeds")) return list(kDefaultExperimentSeeds);
+  if (!r.given("seeds")) return list(kDefaultExperimentSeeds);
   const nlohmann::json& v = r.raw("seeds");
   if (v.is_string()) return list(v.get<std::string>());
   TAUEX_CHECK(
@@ -68,8 +64,8 @@ std::vector<std::uint64_t> seeds(io::JsonReader& r, std::uint64_t max_seeds,
 }
 
 std::vector<double> budgets(io::JsonReader& r) {
-  r.markRead("budgets");
-  if (!r.has("budgets")) return experiments::parseBudgetList(kDefaultExperimentBudgets, "budgets");
+  if (!r.given("budgets"))
+    return experiments::parseBudgetList(kDefaultExperimentBudgets, "budgets");
   const nlohmann::json& v = r.raw("budgets");
   if (v.is_string()) return experiments::parseBudgetList(v.get<std::string>(), "budgets");
   TAUEX_CHECK(v.is_array(), kBad, "budgets",
@@ -90,9 +86,8 @@ std::vector<double> budgets(io::JsonReader& r) {
 }
 
 std::vector<std::pair<std::string, double>> params(io::JsonReader& r) {
-  r.markRead("params");
   std::vector<std::pair<std::string, double>> out;
-  if (!r.has("params")) return out;
+  if (!r.given("params")) return out;
   const nlohmann::json& v = r.raw("params");
   TAUEX_CHECK(v.is_object(), ErrorCode::kInvalidParameter, "params",
               std::string("must be an object of numeric overrides, got ") + v.type_name());

@@ -22,8 +22,12 @@ class JsonReader {
   JsonReader(const nlohmann::json& value, std::string path, ErrorCode code);
 
   bool has(const std::string& key) const;
-  /// Marks an optional key as known (for keys read through has()/raw() by the caller).
-  void markRead(const std::string& key) { read_.insert(key); }
+  /// Marks an optional key as known (for keys the caller reads through raw() or a reader of
+  /// its own) and tells whether it is present, as has() does.
+  bool given(const std::string& key) {
+    read_.insert(key);
+    return has(key);
+  }
   double number(const std::string& key);
   double number(const std::string& key, double fallback);
   long long integer(const std::string& key);
