@@ -268,13 +268,21 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
         if (progress) progress("plan and simulate", done, n);
       });
 
-  for (std::size_t k = 0; k < options.speeds.size(); ++k) {
-    std::vector<double> tau, d;
+  // Entry k of both planners' series, over the instances where both are numbers.
+  const auto paired = [&](std::vector<double> EnergyTableInstance::*tau_series,
+                          std::vector<double> EnergyTableInstance::*d_series, std::size_t k) {
+    std::pair<std::vector<double>, std::vector<double>> out;
     for (const auto& inst : result.instances) {
-      if (std::isnan(inst.energy_tau[k]) || std::isnan(inst.energy_d[k])) continue;
-      tau.push_back(inst.energy_tau[k]);
-      d.push_back(inst.energy_d[k]);
+      const double tau = (inst.*tau_series)[k], d = (inst.*d_series)[k];
+      if (std::isnan(tau) || std::isnan(d)) continue;
+      out.first.push_back(tau);
+      out.second.push_back(d);
     }
+    return out;
+  };
+  for (std::size_t k = 0; k < options.speeds.size(); ++k) {
+    const auto [tau, d] =
+        paired(&EnergyTableInstance::energy_tau, &EnergyTableInstance::energy_d, k);
     EnergyTableRow row;
     row.speed = options.speeds[k];
     row.instances = static_cast<long>(tau.size());
@@ -285,12 +293,8 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
     result.rows.push_back(row);
   }
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
-    std::vector<double> tau, d;
-    for (const auto& inst : result.instances) {
-      if (std::isnan(inst.time_tau_s[c]) || std::isnan(inst.time_d_s[c])) continue;
-      tau.push_back(inst.time_tau_s[c]);
-      d.push_back(inst.time_d_s[c]);
-    }
+    const auto [tau, d] =
+        paired(&EnergyTableInstance::time_tau_s, &EnergyTableInstance::time_d_s, c);
     RuntimeRow row;
     row.iterations = checkpoints[c];
     row.instances = static_cast<long>(tau.size());

@@ -51,15 +51,21 @@ std::vector<double> exactUCounts(int m, int n) {
   return counts[n];
 }
 
-}  // namespace
-
-std::vector<double> averageRanks(const std::vector<double>& values) {
-  const std::size_t n = values.size();
-  std::vector<std::size_t> order(n);
+// The indices of `values` in ascending order of value, ties in index order.
+std::vector<std::size_t> ascendingOrder(const std::vector<double>& values) {
+  std::vector<std::size_t> order(values.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return values[a] < values[b];
   });
+  return order;
+}
+
+}  // namespace
+
+std::vector<double> averageRanks(const std::vector<double>& values) {
+  const std::size_t n = values.size();
+  const std::vector<std::size_t> order = ascendingOrder(values);
   std::vector<double> ranks(n);
   std::size_t i = 0;
   while (i < n) {
@@ -159,11 +165,7 @@ TwoSampleTest mannWhitneyU(const std::vector<double>& x, const std::vector<doubl
 
 std::vector<double> holmAdjust(const std::vector<double>& p_values) {
   const std::size_t m = p_values.size();
-  std::vector<std::size_t> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return p_values[a] < p_values[b];
-  });
+  const std::vector<std::size_t> order = ascendingOrder(p_values);
   std::vector<double> adjusted(m);
   double running = 0;
   for (std::size_t i = 0; i < m; ++i) {

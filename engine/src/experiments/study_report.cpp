@@ -119,25 +119,32 @@ Verdict verdictOf(int held, int n) {
   return held == n ? Verdict::kReproduced : held > 0 ? Verdict::kPartly : Verdict::kNotReproduced;
 }
 
-void correct(std::vector<Comparison>& family) {
+// Holm-corrects the tests of a family (Comparison or BudgetTest) together.
+template <class Test>
+void correct(std::vector<Test>& family) {
   std::vector<double> p;
   for (const auto& c : family) p.push_back(c.test.p_value);
   const std::vector<double> adjusted = holmAdjust(p);
   for (std::size_t i = 0; i < family.size(); ++i) family[i].p_holm = adjusted[i];
 }
 
-Comparison compareRange(const StudyView& v, const std::string& scene, const std::string& better,
-                        const std::string& worse, double range) {
+// "better explores more than worse in scene", from their samples of volumes.
+Comparison compare(std::string scene, std::string better, std::string worse,
+                   const std::vector<double>& a, const std::vector<double>& b) {
   Comparison c;
-  c.scene = scene;
-  c.better = better;
-  c.worse = worse;
-  const std::vector<double> a = v.rangeMeans(better, scene, range);
-  const std::vector<double> b = v.rangeMeans(worse, scene, range);
+  c.scene = std::move(scene);
+  c.better = std::move(better);
+  c.worse = std::move(worse);
   c.mean_better = mean(a);
   c.mean_worse = mean(b);
   c.test = mannWhitneyU(a, b);
   return c;
+}
+
+Comparison compareRange(const StudyView& v, const std::string& scene, const std::string& better,
+                        const std::string& worse, double range) {
+  return compare(scene, better, worse, v.rangeMeans(better, scene, range),
+                 v.rangeMeans(worse, scene, range));
 }
 
 // Verdict and evidence of a family of comparisons: reproduced if all hold, partly if some do.
@@ -220,16 +227,9 @@ ClaimOutcome smallestInE3(const StudyView& v, double alpha) {
   std::vector<Comparison> family;
   for (const auto& a : v.definition().algorithms) {
     for (const std::string& other : {e1, e2}) {
-      Comparison c;
-      c.scene = other;
-      c.better = a + " in " + other;
-      c.worse = a + " in " + e3;
-      const std::vector<double> x = v.volumesAt(a, other, v.maxBudget());
-      const std::vector<double> y = v.volumesAt(a, e3, v.maxBudget());
-      c.mean_better = mean(x);
-      c.mean_worse = mean(y);
-      c.test = mannWhitneyU(x, y);
-      family.push_back(c);
+      family.push_back(compare(other, a + " in " + other, a + " in " + e3,
+                               v.volumesAt(a, other, v.maxBudget()),
+                               v.volumesAt(a, e3, v.maxBudget())));
     }
   }
   correct(family);
@@ -254,6 +254,12 @@ ClaimOutcome marginOverGreedy(const StudyView& v, double alpha) {
   std::vector<Comparison> family =
       pairsInEveryScene(v, {{kTauRrtStar, kTauRrtStarV}}, variantRange(v));
   correct(family);
+  // The margin at one budget: the ratio of the mean volumes, less 1.
+  const auto margin_at = [&](const std::string& scene, double budget) {
+    return mean(v.volumesAt(kTauRrtStar, scene, budget)) /
+               mean(v.volumesAt(kTauRrtStarV, scene, budget)) -
+           1;
+  };
   int over_20 = 0, ahead = 0;
   std::ostringstream e;
   for (std::size_t i = 0; i < family.size(); ++i) {
@@ -262,16 +268,11 @@ ClaimOutcome marginOverGreedy(const StudyView& v, double alpha) {
     const bool significant = c.holds(alpha);
     ahead += significant;
     over_20 += significant && margin > 0.20;
-    const double at5 =
-        mean(v.volumesAt(kTauRrtStar, c.scene, 5)) / mean(v.volumesAt(kTauRrtStarV, c.scene, 5)) -
-        1;
-    const double at10 = mean(v.volumesAt(kTauRrtStar, c.scene, variantRange(v))) /
-                            mean(v.volumesAt(kTauRrtStarV, c.scene, variantRange(v))) -
-                        1;
     if (i) e << "; ";
     e << c.scene << " " << fixed(100 * margin, 1) << " % over 0–" << fixed(variantRange(v), 0)
-      << " units (p_holm " << pText(c.p_holm) << "; " << fixed(100 * at5, 1) << " % at 5, "
-      << fixed(100 * at10, 1) << " % at " << fixed(variantRange(v), 0) << ")";
+      << " units (p_holm " << pText(c.p_holm) << "; " << fixed(100 * margin_at(c.scene, 5), 1)
+      << " % at 5, " << fixed(100 * margin_at(c.scene, variantRange(v)), 1) << " % at "
+      << fixed(variantRange(v), 0) << ")";
   }
   const int n = static_cast<int>(family.size());
   o.verdict = over_20 == n ? Verdict::kReproduced
@@ -355,13 +356,8 @@ std::vector<BudgetTest> budgetTests(const StudyView& v, const std::string& refer
         t.test = mannWhitneyU(ref, other);
         at.push_back(t);
       }
-      std::vector<double> p;
-      for (const auto& t : at) p.push_back(t.test.p_value);
-      const std::vector<double> adjusted = holmAdjust(p);
-      for (std::size_t i = 0; i < at.size(); ++i) {
-        at[i].p_holm = adjusted[i];
-        tests.push_back(at[i]);
-      }
+      correct(at);
+      tests.insert(tests.end(), at.begin(), at.end());
     }
   }
   return tests;

@@ -156,15 +156,15 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& op
   std::vector<std::pair<std::string, std::string>> legend;
   for (const PlotSeries& s : series) {
     const std::string color = s.color.empty() ? kPalette[palette++ % 8] : s.color;
+    const auto finite = [&s](std::size_t i) {
+      return std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
+    };
     os << "<g class=\"series\" clip-path=\"url(#plot-area)\">\n";
     if (s.style == PlotSeries::Style::kSegments) {
       os << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << num(s.width)
          << "\" d=\"";
       for (std::size_t i = 0; i + 1 < s.x.size(); i += 2) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || !std::isfinite(s.x[i + 1]) ||
-            !std::isfinite(s.y[i + 1])) {
-          continue;
-        }
+        if (!finite(i) || !finite(i + 1)) continue;
         os << 'M' << px(sx(s.x[i])) << ' ' << px(sy(s.y[i])) << 'L' << px(sx(s.x[i + 1])) << ' '
            << px(sy(s.y[i + 1]));
       }
@@ -175,17 +175,13 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& op
            << "\" d=\"";
         bool pen_down = false;
         for (std::size_t i = 0; i < s.x.size(); ++i) {
-          if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-            pen_down = false;
-            continue;
-          }
-          os << (pen_down ? 'L' : 'M') << px(sx(s.x[i])) << ' ' << px(sy(s.y[i]));
-          pen_down = true;
+          if (finite(i)) os << (pen_down ? 'L' : 'M') << px(sx(s.x[i])) << ' ' << px(sy(s.y[i]));
+          pen_down = finite(i);
         }
         os << "\"/>\n";
       }
       for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        if (!finite(i)) continue;
         os << "<circle cx=\"" << px(sx(s.x[i])) << "\" cy=\"" << px(sy(s.y[i])) << "\" r=\""
            << num(s.marker_radius) << "\" fill=\"" << color << "\"/>\n";
       }
