@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -46,11 +47,13 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-template <typename T, typename F>
-std::string joined(const std::vector<T>& items, F&& text) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : ",") + text(item);
-  return out;
+/// The items, comma-separated, doubles with 17 significant digits (as exact() writes them).
+template <typename T>
+std::string joined(const std::vector<T>& items) {
+  std::ostringstream os;
+  os << std::setprecision(17);
+  for (std::size_t i = 0; i < items.size(); ++i) os << (i ? "," : "") << items[i];
+  return os.str();
 }
 
 bool startsWith(const std::string& s, const std::string& prefix) {
@@ -128,33 +131,15 @@ std::string SlurmExecutor::taskScript(const experiments::ExplorationStudyDefinit
      << "# One shard of a tauex experiment (written by tauex serve --executor slurm).\n"
      << "set -euo pipefail\n"
      << "exec " << quoted(options_.tauex) << " experiment exploration --out " << quoted(dir)
-     << " \\\n  --algorithms "
-     << quoted(joined(d.algorithms,
-                      [](const auto& a) {
-                        return a;
-                      }))
-     << " --scenes "
-     << quoted(joined(d.scenes,
-                      [](const auto& s) {
-                        return s;
-                      }))
-     << " \\\n  --seeds "
-     << joined(d.seeds,
-               [](auto s) {
-                 return std::to_string(s);
-               })
-     << " \\\n  --budgets "
-     << joined(d.budgets,
-               [](double b) {
-                 return exact(b);
-               })
-     << " --energy-unit " << exact(d.energy_unit);
+     << " \\\n  --algorithms " << quoted(joined(d.algorithms)) << " --scenes "
+     << quoted(joined(d.scenes)) << " \\\n  --seeds " << joined(d.seeds) << " \\\n  --budgets "
+     << joined(d.budgets) << " --energy-unit " << exact(d.energy_unit);
   if (!d.robot.empty()) os << " --robot " << quoted(d.robot);
   os << " --explorable-samples " << d.explorable_samples;
   if (!d.params.empty()) {
-    os << " \\\n  --params " << quoted(joined(d.params, [](const auto& p) {
-      return p.first + "=" + exact(p.second);
-    }));
+    std::vector<std::string> params;
+    for (const auto& [name, value] : d.params) params.push_back(name + "=" + exact(value));
+    os << " \\\n  --params " << quoted(joined(params));
   }
   if (!options_.scenes_dir.empty()) os << " \\\n  --scenes-dir " << quoted(options_.scenes_dir);
   os << " \\\n  --shard \"$SLURM_ARRAY_TASK_ID/" << shards
