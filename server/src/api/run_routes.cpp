@@ -42,8 +42,7 @@ void Api::addRunRoutes() {
 
   router_.add(V::delete_, base + "/runs/{id}", [this](const RequestContext& ctx) {
     runs_.remove(ctx.param("id"));
-    HttpResponse res{http::status::no_content, 11};
-    return res;
+    return HttpResponse{http::status::no_content, 11};
   });
 
   router_.add(V::get, base + "/runs/{id}/trace", [this](const RequestContext& ctx) {
@@ -125,10 +124,8 @@ void Api::addRunRoutes() {
       throw HttpError(404, "map_not_available",
                       "run '" + run.id + "' has no ." + format + " map (yet)");
     }
-    HttpResponse res = textResponse(http::status::ok, std::move(bytes), "application/octet-stream");
-    res.set(http::field::content_disposition,
-            "attachment; filename=\"" + run.id + "." + format + "\"");
-    return res;
+    return attachment(textResponse(http::status::ok, std::move(bytes), "application/octet-stream"),
+                      run.id + "." + format);
   });
 
   router_.add(V::get, base + "/runs/{id}/stream",

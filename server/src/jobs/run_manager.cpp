@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <random>
 
 #include "http/problem.hpp"
@@ -179,7 +178,7 @@ void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
   auto hub = makeHub(record);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    active_[record.id] = Active{cancel, hub, false};
+    active_[record.id] = Active{cancel, false};
     hubs_[record.id] = CachedHub{hub, ++hub_clock_};
   }
   pool_.submit([this, record, scenario = std::move(scenario), cancel, hub]() mutable {

@@ -4,7 +4,6 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,7 +65,6 @@ class RunManager {
  private:
   struct Active {
     std::shared_ptr<CancelToken> cancel;
-    std::shared_ptr<RunHub> hub;
     bool started = false;
   };
 

@@ -67,6 +67,10 @@ VoxelChange unpackKey(std::uint64_t packed, VoxelState state) {
   return v;
 }
 
+void notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready) {
+  for (const auto& c : ready) c->notify();
+}
+
 }  // namespace
 
 RunHub::RunHub(StreamInfo info) : info_(std::move(info)) {}
@@ -109,8 +113,7 @@ std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
 void RunHub::publishLocked(std::vector<FramePtr> frames,
                            std::vector<std::shared_ptr<ClientQueue>>& ready) {
   // Frames carry consecutive sequence numbers already; deliver them to every live client.
-  std::vector<FramePtr> resync;
-  bool have_resync = false;
+  std::vector<FramePtr> resync;  // made for the first client that overflows
   auto it = clients_.begin();
   while (it != clients_.end()) {
     std::shared_ptr<ClientQueue> c = it->lock();
@@ -118,27 +121,16 @@ void RunHub::publishLocked(std::vector<FramePtr> frames,
       it = clients_.erase(it);
       continue;
     }
-    bool fits = true;
-    for (const auto& f : frames) {
-      if (!c->push(f)) {
-        fits = false;
-        break;
-      }
-    }
+    const bool fits = std::all_of(frames.begin(), frames.end(), [&](const FramePtr& f) {
+      return c->push(f);
+    });
     if (!fits) {
-      if (!have_resync) {
-        resync = snapshotLocked("resync");
-        have_resync = true;
-      }
+      if (resync.empty()) resync = snapshotLocked("resync");
       c->replace(resync);
     }
     ready.push_back(std::move(c));
     ++it;
   }
-}
-
-void RunHub::notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready) {
-  for (const auto& c : ready) c->notify();
 }
 
 void RunHub::onEvent(const Event& event) {
