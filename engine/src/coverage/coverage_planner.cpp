@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "tauex/core/error.hpp"
@@ -157,7 +158,7 @@ CoverageResult coverRrt(const CoverageProblem& p, const CoverageSettings& s, Rng
   for (int n : walk) r.path.push_back(ct.tree.node(n).q);
   r.set_size = ct.tree.size();
   r.chosen_nodes.resize(ct.tree.size());
-  for (std::size_t i = 0; i < ct.tree.size(); ++i) r.chosen_nodes[i] = static_cast<int>(i);
+  std::iota(r.chosen_nodes.begin(), r.chosen_nodes.end(), 0);
   r.covered_cells = ct.tree_union.size();
   fillFractions(r);
   r.path_cost = cost::pathCost(*p.cost, r.path);
@@ -248,20 +249,18 @@ CoverageResult coverOptimal(const CoverageProblem& p, const CoverageSettings& s,
       w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = best_cost;
     }
   }
-  if (p.cost->symmetric()) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const auto ii = static_cast<Eigen::Index>(i), jj = static_cast<Eigen::Index>(j);
-        if (w(ii, jj) <= w(jj, ii)) {
-          gamma[j][i].assign(gamma[i][j].rbegin(), gamma[i][j].rend());
-          w(jj, ii) = w(ii, jj);
-          from_rrt[j][i] = from_rrt[i][j];
-        } else {
-          gamma[i][j].assign(gamma[j][i].rbegin(), gamma[j][i].rend());
-          w(ii, jj) = w(jj, ii);
-          from_rrt[i][j] = from_rrt[j][i];
-        }
-      }
+  // A symmetric cost: both directions take the cheaper of the two paths, reversed for one.
+  const auto mirror = [&](std::size_t from, std::size_t to) {
+    gamma[to][from].assign(gamma[from][to].rbegin(), gamma[from][to].rend());
+    w(static_cast<Eigen::Index>(to), static_cast<Eigen::Index>(from)) =
+        w(static_cast<Eigen::Index>(from), static_cast<Eigen::Index>(to));
+    from_rrt[to][from] = from_rrt[from][to];
+  };
+  for (std::size_t i = 0; i < n && p.cost->symmetric(); ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool forward = w(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) <=
+                           w(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i));
+      mirror(forward ? i : j, forward ? j : i);
     }
   }
   TspOptions opt;

@@ -74,14 +74,10 @@ std::vector<ElementId> GoalRegion::coverableCells(const geometry::Scene& scene) 
   std::vector<ElementId> ids;
   for (ElementId id = 0; id < size(); ++id) {
     const Vec3 p = cellCenter(id);
-    bool inside = false;
-    for (const auto& o : scene.obstacles) {
-      if (o.type != geometry::ShapeType::kMesh && o.containsPrimitive(p)) {
-        inside = true;
-        break;
-      }
-    }
-    if (!inside) ids.push_back(id);
+    const auto inside = [&p](const geometry::Obstacle& o) {
+      return o.type != geometry::ShapeType::kMesh && o.containsPrimitive(p);
+    };
+    if (std::none_of(scene.obstacles.begin(), scene.obstacles.end(), inside)) ids.push_back(id);
   }
   return ids;
 }
@@ -91,6 +87,8 @@ void sortUnique(std::vector<ElementId>& v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
+
+std::atomic<bool> g_marked_cells{true};
 }  // namespace
 
 SensorCoverage::SensorCoverage(std::shared_ptr<const sensor::RangeSensor> sensor,
@@ -99,10 +97,6 @@ SensorCoverage::SensorCoverage(std::shared_ptr<const sensor::RangeSensor> sensor
   TAUEX_CHECK(sensor_ != nullptr, ErrorCode::kInvalidArgument, "sensor", "is null");
   TAUEX_CHECK(goal_ != nullptr, ErrorCode::kInvalidArgument, "goal", "is null");
 }
-
-namespace {
-std::atomic<bool> g_marked_cells{true};
-}  // namespace
 
 void SensorCoverage::setMarkedCells(bool on) {
   g_marked_cells.store(on);

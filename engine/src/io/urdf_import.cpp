@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <mutex>
-#include <set>
-#include <sstream>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -283,11 +281,9 @@ class Importer {
     }
     for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
       const urdf::Collision& col = *link.collision_array[i];
-      std::ostringstream where;
-      where << linkWhere(link.name) << " <collision> " << i;
-      TAUEX_CHECK(col.geometry != nullptr, kBad, where.str(), "has no geometry");
-      const Pose X_LG = at.X_AL * toPose(col.origin);
-      out.push_back(fit(*col.geometry, X_LG, where.str()));
+      const std::string where = linkWhere(link.name) + " <collision> " + std::to_string(i);
+      TAUEX_CHECK(col.geometry != nullptr, kBad, where, "has no geometry");
+      out.push_back(fit(*col.geometry, at.X_AL * toPose(col.origin), where));
     }
   }
 
