@@ -21,6 +21,7 @@
 #include "tauex/exploration/view_planner.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/map/occupancy_map.hpp"
+#include "tauex/planning/rrt.hpp"
 #include "tauex/robot/kinematics.hpp"
 #include "tauex/runs/run.hpp"
 #include "tauex/sensor/gain_predictor.hpp"
@@ -323,7 +324,8 @@ const IterationStart& lateRun() {
 // states proved free at once; the map snapshot is then made outside the timed choice) and the
 // bounds of the pruned search (0: the coarse bound alone, one ray at a time; 1: and the
 // occlusion-aware bound; 2: both, marched fast: 8 rays at once, stopped once the rays left
-// cannot reach the needed gain). Counters: the
+// cannot reach the needed gain) and whether a tree grown on several threads looks ahead
+// (planning::TreePlanner::setLookAhead). Counters: the
 // wall-clock split in ms (map snapshot for collision checking, tree growth, gain search, best path)
 // and the process CPU time of tree growth and gain search, averaged over the iterations; the tree
 // size, the nodes whose coarse bound was marched and the nodes ray cast (the pruning rate is
@@ -337,6 +339,7 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
                                    static_cast<int>(state.range(0)));
   planner.setOcclusionBound(state.range(3) >= 1);
   sensor::GainPredictor::setFastBoundMarch(state.range(3) == 2);
+  planning::TreePlanner::setLookAhead(state.range(4) != 0);
   exploration::ViewTimings sum;
   exploration::ViewChoice choice;
   for (auto _ : state) {
@@ -366,17 +369,24 @@ void BM_Algorithm5Iteration(benchmark::State& state, const IterationStart& (*sta
   state.counters["explored_m3"] = at.explored;
   state.counters["threads"] = planner.threads();
   sensor::GainPredictor::setFastBoundMarch(true);
+  planning::TreePlanner::setLookAhead(true);
 }
 
 // Every optimisation off, then each one added in turn (pruning, certificates, the
-// occlusion-aware bound, the fast bound march), on 1 thread, and all on 2; 3 timed iterations each,
+// occlusion-aware bound, the fast bound march), on 1 thread, and all on 2 without and with the
+// tree's look-ahead; 3 timed iterations each,
 // wall and process CPU time.
 void iterationCases(benchmark::internal::Benchmark* b) {
-  for (const auto& args : std::vector<std::vector<std::int64_t>>{
-           {1, 0, 0, 0}, {1, 1, 0, 0}, {1, 1, 1, 0}, {1, 1, 1, 1}, {1, 1, 1, 2}, {2, 1, 1, 2}}) {
+  for (const auto& args : std::vector<std::vector<std::int64_t>>{{1, 0, 0, 0, 0},
+                                                                 {1, 1, 0, 0, 0},
+                                                                 {1, 1, 1, 0, 0},
+                                                                 {1, 1, 1, 1, 0},
+                                                                 {1, 1, 1, 2, 0},
+                                                                 {2, 1, 1, 2, 0},
+                                                                 {2, 1, 1, 2, 1}}) {
     b->Args(args);
   }
-  b->ArgNames({"threads", "prune", "certify", "bounds"})
+  b->ArgNames({"threads", "prune", "certify", "bounds", "ahead"})
       ->Iterations(3)
       ->UseRealTime()
       ->MeasureProcessCPUTime()
@@ -455,7 +465,8 @@ BENCHMARK(BM_CovRunE3)
 // every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
 // certificates, the coarse gain bound alone, one ray at a time), then each added in turn: the
 // fast plant and pruning (1), motion certificates (2), the occlusion-aware gain bound (3) and
-// the fast bound march (4: every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
+// the fast bound march (4) and, on several threads, the tree's look-ahead (5: every
+// optimisation on), on 1 or 2 threads: wall time (real_time), CPU
 // time of the process, the outcome, and the peak resident memory of the process (run one case
 // alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
 // peak).
@@ -464,6 +475,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   const std::int64_t level = state.range(0);
   const bool optimised = level >= 1;
   sensor::GainPredictor::setFastBoundMarch(level >= 4);
+  planning::TreePlanner::setLookAhead(level >= 5);
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -477,6 +489,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
     fin = explorer.run(sink);
   }
   sensor::GainPredictor::setFastBoundMarch(true);
+  planning::TreePlanner::setLookAhead(true);
   state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);
@@ -487,7 +500,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_ExplorationRunE1)
-    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1, 2}})
     ->ArgNames({"optimised", "threads"})
     ->Iterations(1)
     ->UseRealTime()

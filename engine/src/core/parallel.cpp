@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <list>
 #include <mutex>
@@ -18,6 +20,26 @@ namespace {
 // runs serially.
 thread_local bool t_inside_loop = false;
 
+// Loops often follow each other closely (a gain search in rounds, a tree grown in batches), and
+// waking a sleeping thread takes tens of microseconds: an idle worker, and a caller waiting for
+// the last chunks, first watch for the change for up to this long before sleeping.
+constexpr std::chrono::microseconds kSpin{100};
+
+// Calls done() until it returns true or kSpin has passed; returns its last answer.
+template <typename Done>
+bool spinUntil(Done&& done) {
+  const auto end = std::chrono::steady_clock::now() + kSpin;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() >= end) return done();
+  }
+}
+
 // One parallelFor call. The bookkeeping fields are guarded by the pool's mutex.
 struct Job {
   std::size_t n = 0, grain = 1, chunks = 0;
@@ -27,9 +49,9 @@ struct Job {
   std::atomic<bool> failed{false};
   std::exception_ptr error;  // the first exception (guarded by error_mutex)
   std::mutex error_mutex;
-  int helpers_allowed = 0;  // pool workers that may join
-  int helpers = 0;          // workers that joined
-  int active = 0;           // workers still working on it
+  int helpers_allowed = 0;     // pool workers that may join
+  int helpers = 0;             // workers that joined
+  std::atomic<int> active{0};  // workers still working on it
   std::condition_variable idle;
 
   bool exhausted() const { return failed.load() || next.load() >= chunks; }
@@ -77,11 +99,15 @@ class Pool {
         });
       }
       jobs_.push_back(&job);
+      posted_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     t_inside_loop = true;
     job.work();
     t_inside_loop = false;
+    spinUntil([&] {
+      return job.active.load(std::memory_order_acquire) == 0;
+    });
     std::unique_lock<std::mutex> lock(mutex_);
     jobs_.remove(&job);
     job.idle.wait(lock, [&] {
@@ -104,7 +130,15 @@ class Pool {
     t_inside_loop = true;
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      Job* job = nullptr;
+      Job* job = openJob();
+      if (job == nullptr && !stop_) {
+        const std::uint64_t seen = posted_.load(std::memory_order_acquire);
+        lock.unlock();
+        spinUntil([&] {
+          return posted_.load(std::memory_order_acquire) != seen;
+        });
+        lock.lock();
+      }
       wake_.wait(lock, [&] {
         return stop_ || (job = openJob()) != nullptr;
       });
@@ -121,6 +155,7 @@ class Pool {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::list<Job*> jobs_;
+  std::atomic<std::uint64_t> posted_{0};  // jobs posted so far
   std::vector<std::thread> workers_;
   bool stop_ = false;
 };

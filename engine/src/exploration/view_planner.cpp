@@ -210,6 +210,7 @@ ViewChoice ViewPlanner::choose(const map::DenseGrid& grid, const VecX& q, Rng& r
                                        robot_->upperLimits(), settings_);
   auto* tree_planner = dynamic_cast<planning::TreePlanner*>(planner.get());
   assert(tree_planner != nullptr);  // rrt and rrt_star grow trees
+  tree_planner->setThreads(threads_);
   const planning::GrowStatus grown = tree_planner->grow(q, rng, cancel);
   out.timings.tree_s = secondsSince(t0);
   out.timings.tree_cpu_s = cpuSecondsSince(c0);

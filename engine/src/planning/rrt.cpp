@@ -1,10 +1,12 @@
 #include "tauex/planning/rrt.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 
 #include "tauex/core/error.hpp"
+#include "tauex/core/parallel.hpp"
 
 namespace tauex::planning {
 
@@ -40,6 +42,34 @@ int TreePlanner::bestGoalNode() const {
   return best;
 }
 
+namespace {
+
+// TreePlanner::setLookAhead.
+std::atomic<bool> g_look_ahead{true};
+
+}  // namespace
+
+void TreePlanner::setThreads(int threads) {
+  threads_ = resolveThreads(threads);
+}
+
+void TreePlanner::setLookAhead(bool on) {
+  g_look_ahead.store(on);
+}
+
+TreePlanner::FirstMotion TreePlanner::firstMotion(const VecX& sample) const {
+  FirstMotion m;
+  m.near = static_cast<int>(nn_->nearest(sample));
+  const VecX& q_near = tree_.node(m.near).q;
+  m.q_new = steer(q_near, sample);
+  m.valid = (m.q_new - q_near).squaredNorm() >= 1e-24 && checker_->isMotionValid(q_near, m.q_new);
+  return m;
+}
+
+void TreePlanner::lookAhead(const VecX& sample, FirstMotion& m) const {
+  m = firstMotion(sample);
+}
+
 GrowStatus TreePlanner::grow(const VecX& root, Rng& rng, const CancelToken* cancel) {
   TAUEX_CHECK(root.size() == dimension(), ErrorCode::kInvalidArgument, "root",
               "expected " + std::to_string(dimension()) + " joint values");
@@ -47,9 +77,24 @@ GrowStatus TreePlanner::grow(const VecX& root, Rng& rng, const CancelToken* canc
   resetTree(root);
   if (!checker_->isValid(root)) return GrowStatus::kInvalidRoot;
   long long it = 0;
-  for (; !shouldStop(it, cancel); ++it) {
-    extend(sampleUniform(rng));
-    reportProgress(it + 1, std::numeric_limits<double>::infinity());
+  while (!shouldStop(it, cancel)) {
+    if (threads_ <= 1 || !g_look_ahead.load(std::memory_order_relaxed)) {
+      extend(sampleUniform(rng), nullptr);
+      reportProgress(++it, std::numeric_limits<double>::infinity());
+      continue;
+    }
+    const auto count = static_cast<std::size_t>(
+        std::min<long long>(static_cast<long long>(kLookahead), settings_.iterations - it));
+    samples_.resize(count);
+    for (VecX& s : samples_) s = sampleUniform(rng);
+    ahead_.resize(count);
+    parallelFor(count, threads_, [&](std::size_t j) {
+      lookAhead(samples_[j], ahead_[j]);
+    });
+    for (std::size_t j = 0; j < count && (j == 0 || !shouldStop(it, cancel)); ++j) {
+      extend(samples_[j], &ahead_[j]);
+      reportProgress(++it, std::numeric_limits<double>::infinity());
+    }
   }
   return cancel != nullptr && cancel->canceled() && it < settings_.iterations
              ? GrowStatus::kCanceled
@@ -66,7 +111,7 @@ void TreePlanner::doSolve(const VecX& start, const VecX& goal, Rng& rng, const C
   while (!(best < std::numeric_limits<double>::infinity() && stopsAtFirstSolution()) &&
          !shouldStop(it, cancel)) {
     const bool toward_goal = rng.uniform01() < settings_.goal_bias;
-    const int n = extend(toward_goal ? goal : sampleUniform(rng));
+    const int n = extend(toward_goal ? goal : sampleUniform(rng), nullptr);
     ++it;
     if (n >= 0 && (tree_.node(n).q - goal).norm() <= r_goal) goal_nodes_.push_back(n);
     const int g = bestGoalNode();
@@ -88,14 +133,13 @@ void TreePlanner::doSolve(const VecX& start, const VecX& goal, Rng& rng, const C
 
 // ---- RRT --------------------------------------------------------------------------------------
 
-int Rrt::extend(const VecX& sample) {
-  const int near = static_cast<int>(nn_->nearest(sample));
-  const VecX& q_near = tree_.node(near).q;
-  VecX q_new = steer(q_near, sample);
-  if ((q_new - q_near).squaredNorm() < 1e-24) return -1;
-  if (!checker_->isMotionValid(q_near, q_new)) return -1;
-  const double c = cost_->edgeCost(q_near, q_new);
-  return addNode(q_new, near, c);
+int Rrt::extend(const VecX& sample, FirstMotion* ahead) {
+  const FirstMotion m = ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near
+                            ? *ahead
+                            : firstMotion(sample);
+  if (!m.valid) return -1;
+  const double c = cost_->edgeCost(tree_.node(m.near).q, m.q_new);
+  return addNode(m.q_new, m.near, c);
 }
 
 // ---- RRT* -------------------------------------------------------------------------------------
@@ -127,25 +171,83 @@ double RrtStar::neighborhoodRadius(std::size_t n) const {
   return std::min(settings_.step, gamma_ * std::pow(std::log(card) / card, 1.0 / dimension()));
 }
 
-int RrtStar::extend(const VecX& sample) {
-  const int near = static_cast<int>(nn_->nearest(sample));
-  const VecX q_new = steer(tree_.node(near).q, sample);
-  if ((q_new - tree_.node(near).q).squaredNorm() < 1e-24) return -1;
-  if (!checker_->isMotionValid(tree_.node(near).q, q_new)) return -1;
+RrtStar::Known& RrtStar::known(Memo& memo, int node) {
+  for (Known& k : memo) {
+    if (k.node == node) return k;
+  }
+  memo.push_back(Known{node});
+  return memo.back();
+}
+
+double RrtStar::inCost(Memo& memo, int i, const VecX& q_new) const {
+  Known& k = known(memo, i);
+  if (!k.in_costed) {
+    const VecX& q = tree_.node(i).q;
+    k.in_cost =
+        track_terms_ ? cost_->edgeCostFromTerm(q, nodeTerm(i), q_new) : cost_->edgeCost(q, q_new);
+    k.in_costed = true;
+  }
+  return k.in_cost;
+}
+
+double RrtStar::outCost(Memo& memo, int i, const VecX& q_new, double term_new) const {
+  Known& k = known(memo, i);
+  if (!k.out_costed) {
+    const VecX& q = tree_.node(i).q;
+    k.out_cost =
+        track_terms_ ? cost_->edgeCostFromTerm(q_new, term_new, q) : cost_->edgeCost(q_new, q);
+    k.out_costed = true;
+  }
+  return k.out_cost;
+}
+
+int RrtStar::motionValid(Memo& memo, int i, const VecX& q_new, bool toward_new) const {
+  Known& k = known(memo, i);
+  int& v = toward_new ? k.in_valid : k.out_valid;
+  if (v < 0) {
+    const VecX& q = tree_.node(i).q;
+    v = (toward_new ? checker_->isMotionValid(q, q_new) : checker_->isMotionValid(q_new, q)) ? 1
+                                                                                             : 0;
+  }
+  return v;
+}
+
+void RrtStar::lookAhead(const VecX& sample, FirstMotion& m) const {
+  m = firstMotion(sample);
+  // Without `apply`, connect reads the tree and fills m.memo only.
+  if (m.valid) const_cast<RrtStar*>(this)->connect(m, m.memo, false);
+}
+
+int RrtStar::extend(const VecX& sample, FirstMotion* ahead) {
+  if (ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near) {
+    return ahead->valid ? connect(*ahead, ahead->memo, true) : -1;
+  }
+  const FirstMotion m = firstMotion(sample);
+  if (!m.valid) return -1;
+  memo_.clear();
+  return connect(m, memo_, true);
+}
+
+int RrtStar::connect(const FirstMotion& m, Memo& memo, bool apply) {
+  const int near = m.near;
+  const VecX& q_new = m.q_new;
+  thread_local std::vector<std::pair<std::size_t, double>> nbrs;
+  thread_local std::vector<Candidate> candidates;
+  thread_local std::vector<std::size_t> order;
 
   // Parent choice: least cost(nbr) + c(nbr → new) over neighbours with a valid motion (ties:
   // lower node index). The nearest node is always a candidate and its motion is known valid.
   // Candidates are costed in the order of their lower bounds cost(nbr) + h(nbr) ≤ total, and
   // only while a bound does not exceed the best total not known to be invalid; motions are
   // checked lazily, best total first.
-  nn_->withinRadius(q_new, neighborhoodRadius(tree_.size() + 1), nbrs_);
-  candidates_.clear();
+  nn_->withinRadius(q_new, neighborhoodRadius(tree_.size() + 1), nbrs);
+  candidates.clear();
   bool near_seen = false;
   const auto add_candidate = [&](int i, int valid) {
     const double bound = tree_.node(i).cost + nodeTerm(i);
-    candidates_.push_back({i, 0.0, 0.0, valid, bound, false});
+    candidates.push_back({i, 0.0, 0.0, valid, bound, false});
   };
-  for (const auto& [idx, dist] : nbrs_) {
+  for (const auto& [idx, dist] : nbrs) {
     const int i = static_cast<int>(idx);
     const bool is_near = i == near;
     near_seen = near_seen || is_near;
@@ -153,52 +255,47 @@ int RrtStar::extend(const VecX& sample) {
   }
   if (!near_seen) add_candidate(near, 1);
   const auto cost_candidate = [&](Candidate& cand) {
-    const TreeNode& t = tree_.node(cand.node);
-    cand.edge_cost = track_terms_ ? cost_->edgeCostFromTerm(t.q, nodeTerm(cand.node), q_new)
-                                  : cost_->edgeCost(t.q, q_new);
-    cand.total = t.cost + cand.edge_cost;
+    cand.edge_cost = inCost(memo, cand.node, q_new);
+    cand.total = tree_.node(cand.node).cost + cand.edge_cost;
     cand.costed = true;
   };
-  order_.resize(candidates_.size());
-  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
-  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-    return candidates_[a].bound < candidates_[b].bound ||
-           (candidates_[a].bound == candidates_[b].bound &&
-            candidates_[a].node < candidates_[b].node);
+  order.resize(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return candidates[a].bound < candidates[b].bound ||
+           (candidates[a].bound == candidates[b].bound && candidates[a].node < candidates[b].node);
   });
-  std::size_t next = 0;  // candidates order_[0, next) are costed
+  std::size_t next = 0;  // candidates order[0, next) are costed
   const Candidate* parent = nullptr;
   while (parent == nullptr) {
     Candidate* best = nullptr;
     for (std::size_t k = 0; k < next; ++k) {
-      Candidate& cand = candidates_[order_[k]];
+      Candidate& cand = candidates[order[k]];
       if (cand.valid == 0) continue;
       if (best == nullptr || cand.total < best->total ||
           (cand.total == best->total && cand.node < best->node)) {
         best = &cand;
       }
     }
-    if (next < order_.size() &&
-        (best == nullptr || candidates_[order_[next]].bound <= best->total)) {
-      cost_candidate(candidates_[order_[next++]]);
+    if (next < order.size() && (best == nullptr || candidates[order[next]].bound <= best->total)) {
+      cost_candidate(candidates[order[next++]]);
       continue;
     }
     assert(best != nullptr);  // the nearest node is valid
     // Every candidate not yet costed has total ≥ bound > best->total.
-    if (best->valid < 0) {
-      best->valid = checker_->isMotionValid(tree_.node(best->node).q, q_new) ? 1 : 0;
-    }
+    if (best->valid < 0) best->valid = motionValid(memo, best->node, q_new, true);
     if (best->valid == 1) parent = best;
   }
   const int parent_node = parent->node;
-  const int n = addNode(q_new, parent_node, parent->edge_cost);
+  // Looking ahead, the new node is not added: its cost and term are what adding it would give.
+  const double cost_new = tree_.node(parent_node).cost + parent->edge_cost;
+  const double term_new = track_terms_ ? cost_->endpointTerm(q_new) : 0.0;
+  const int n = apply ? addNode(q_new, parent_node, parent->edge_cost) : -1;
 
   // Rewiring: a neighbour moves under the new node if cost(new) + c(new → nbr) is lower.
   const bool symmetric = cost_->symmetric();
   const bool has_term = cost_->hasEndpointTerm();
-  const double cost_new = tree_.node(n).cost;
-  const double term_new = nodeTerm(n);
-  for (Candidate& cand : candidates_) {
+  for (Candidate& cand : candidates) {
     if (cand.node == parent_node) continue;
     const TreeNode& nbr = tree_.node(cand.node);
     // c(new → nbr) ≥ h(new) ≥ 0, so a neighbour no dearer than cost(new) + h(new) cannot
@@ -209,22 +306,17 @@ int RrtStar::extend(const VecX& sample) {
       c = cand.edge_cost;
     } else if (cand.costed && has_term) {
       c = cand.edge_cost + term_new - nodeTerm(cand.node);
-    } else if (track_terms_) {
-      c = cost_->edgeCostFromTerm(q_new, term_new, nbr.q);
     } else {
-      c = cost_->edgeCost(q_new, nbr.q);
+      c = outCost(memo, cand.node, q_new, term_new);
     }
     const double through_new = cost_new + c;
     if (!(through_new < nbr.cost - 1e-12 * std::max(1.0, std::abs(nbr.cost)))) continue;
-    if (cand.valid < 0) cand.valid = checker_->isMotionValid(q_new, nbr.q) ? 1 : 0;
+    if (cand.valid < 0) cand.valid = motionValid(memo, cand.node, q_new, false);
     if (cand.valid != 1) continue;
     // The tree stores the edge cost as evaluated directly (not the rounding of the identity),
     // so cumulative costs equal the path cost recomputed edge by edge.
-    if (cand.costed && !symmetric && has_term) {
-      c = track_terms_ ? cost_->edgeCostFromTerm(q_new, term_new, nbr.q)
-                       : cost_->edgeCost(q_new, nbr.q);
-    }
-    tree_.reparent(cand.node, n, c);
+    if (cand.costed && !symmetric && has_term) c = outCost(memo, cand.node, q_new, term_new);
+    if (apply) tree_.reparent(cand.node, n, c);
   }
   return n;
 }

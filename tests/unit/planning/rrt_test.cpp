@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -327,6 +329,50 @@ TEST_F(ArmPlanningTest, TauRrtStarWithEndpointTermsMatchesDirectEvaluation) {
     // The planner's cost is the path's ISTA recomputed edge by edge.
     if (rb.found()) {
       EXPECT_DOUBLE_EQ(rb.cost, cost::pathCost(*ista, rb.path));
+    }
+  }
+}
+
+// grow() with look-ahead (extensions computed ahead on other threads, used when the nearest node
+// is still the same) grows the serial tree: the same nodes, parents, costs and edge costs bit for
+// bit, and the same random numbers drawn, on 1, 2 and 3 threads, for RRT* with ISTA (an
+// asymmetric cost with an endpoint term: both edge directions and both motion checks are looked
+// ahead) and for RRT.
+TEST_F(ArmPlanningTest, GrowthWithLookAheadIsTheSerialGrowth) {
+  auto ista = std::make_shared<const cost::IstaCost>(model_);
+  PlannerSettings s;
+  s.iterations = 700;  // not a multiple of the look-ahead: the last batch is short
+  for (const bool star : {true, false}) {
+    std::vector<std::unique_ptr<TreePlanner>> planners;
+    std::vector<double> next_draw;
+    for (const int threads : {1, 2, 3}) {
+      std::unique_ptr<TreePlanner> p;
+      if (star) {
+        p = std::make_unique<RrtStar>(checker_, ista, model_->lowerLimits(), model_->upperLimits(),
+                                      s);
+      } else {
+        p = std::make_unique<Rrt>(checker_, ista, model_->lowerLimits(), model_->upperLimits(), s);
+      }
+      p->setThreads(threads);
+      Rng rng(3);
+      ASSERT_EQ(p->grow(start_, rng), GrowStatus::kGrown);
+      next_draw.push_back(rng.uniform01());
+      planners.push_back(std::move(p));
+    }
+    const SearchTree& a = planners[0]->tree();
+    ASSERT_GT(a.size(), 50u) << planners[0]->name();
+    for (std::size_t k = 1; k < planners.size(); ++k) {
+      const SearchTree& b = planners[k]->tree();
+      ASSERT_EQ(a.size(), b.size()) << b.size();
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const TreeNode& x = a.node(static_cast<int>(i));
+        const TreeNode& y = b.node(static_cast<int>(i));
+        EXPECT_EQ(x.q, y.q) << planners[k]->name() << " node " << i;
+        EXPECT_EQ(x.parent, y.parent) << planners[k]->name() << " node " << i;
+        EXPECT_EQ(x.cost, y.cost) << planners[k]->name() << " node " << i;
+        EXPECT_EQ(x.edge_cost, y.edge_cost) << planners[k]->name() << " node " << i;
+      }
+      EXPECT_EQ(next_draw[k], next_draw[0]) << planners[k]->name();
     }
   }
 }

@@ -35,12 +35,53 @@ class TreePlanner : public Planner {
   /// The goal node of least cumulative cost, or -1.
   int bestGoalNode() const;
 
+  /// Threads grow() may use (≤ 0: every core; default 1). With more than one, grow() draws the
+  /// next kLookahead samples at once (the samples do not depend on the tree) and computes, in
+  /// parallel (parallelFor, lookAhead), what extending toward each would compute in the tree as
+  /// it stands: its first motion, and for RRT* the edge costs and motion checks of the parent
+  /// choice and the rewiring. Each extension then runs serially, in order, and uses those
+  /// results if its nearest node is still the same (they depend only on the nodes' positions),
+  /// else computes them itself. So the tree,
+  /// and the random numbers drawn, never depend on the thread count (unless a cancel or a time
+  /// limit stops the growth inside a batch: the batch's samples were drawn).
+  void setThreads(int threads);
+  static constexpr std::size_t kLookahead = 32;
+  /// Whether grow() on several threads looks ahead (default) or extends one sample at a time,
+  /// process-wide: the tree is the same either way.
+  static void setLookAhead(bool on);
+
  protected:
   void doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,
                PlanResult& result) override;
 
-  /// Extends the tree toward `sample`; returns the new node or -1 if none was added.
-  virtual int extend(const VecX& sample) = 0;
+  /// What an extension computed about one tree node: c(node → new), c(new → node) and whether
+  /// the two motions are valid (-1: not checked).
+  struct Known {
+    int node = -1;
+    bool in_costed = false, out_costed = false;
+    double in_cost = 0.0, out_cost = 0.0;
+    int in_valid = -1, out_valid = -1;
+  };
+  using Memo = std::vector<Known>;
+  /// The first motion of an extension toward a sample: from the nearest node `near` to
+  /// q_new = steer(q_near, sample), `valid` if q_new differs from q_near and the motion is valid;
+  /// `memo`: what a look-ahead computed for the rest of the extension.
+  struct FirstMotion {
+    int near = -1;
+    VecX q_new;
+    bool valid = false;
+    Memo memo;
+  };
+  /// The first motion toward `sample` in the current tree (thread-safe while it does not change).
+  FirstMotion firstMotion(const VecX& sample) const;
+  /// Computes ahead, in the current tree, what extending toward `sample` would compute (at least
+  /// its first motion), without changing anything (thread-safe while the tree does not change).
+  virtual void lookAhead(const VecX& sample, FirstMotion& m) const;
+
+  /// Extends the tree toward `sample` and returns the new node, or -1 if none was added. With
+  /// `ahead` (lookAhead of the same sample in an earlier tree) whose nearest node is still the
+  /// nearest, what it computed is used instead of computing it again; the result is the same.
+  virtual int extend(const VecX& sample, FirstMotion* ahead) = 0;
   /// Whether the search stops at the first path.
   virtual bool stopsAtFirstSolution() const = 0;
 
@@ -61,6 +102,9 @@ class TreePlanner : public Planner {
 
  private:
   std::vector<double> terms_;
+  int threads_ = 1;
+  std::vector<VecX> samples_;
+  std::vector<FirstMotion> ahead_;
 };
 
 /// RRT (LaValle): each new node joins the nearest tree node; stops at the first path.
@@ -70,7 +114,7 @@ class Rrt final : public TreePlanner {
   std::string name() const override { return "rrt"; }
 
  protected:
-  int extend(const VecX& sample) override;
+  int extend(const VecX& sample, FirstMotion* ahead) override;
   bool stopsAtFirstSolution() const override { return true; }
 };
 
@@ -100,12 +144,23 @@ class RrtStar final : public TreePlanner {
   double neighborhoodRadius(std::size_t n) const;
 
  protected:
-  int extend(const VecX& sample) override;
+  int extend(const VecX& sample, FirstMotion* ahead) override;
+  void lookAhead(const VecX& sample, FirstMotion& m) const override;
   bool stopsAtFirstSolution() const override { return settings_.stop_at_first; }
 
  private:
+  /// The parent choice and rewiring of a new node at m.q_new (m valid), every edge cost and
+  /// motion check through `memo`; `apply`: add the node and rewire (returns the node), else
+  /// only compute (returns -1).
+  int connect(const FirstMotion& m, Memo& memo, bool apply);
+  static Known& known(Memo& memo, int node);
+  double inCost(Memo& memo, int i, const VecX& q_new) const;
+  double outCost(Memo& memo, int i, const VecX& q_new, double term_new) const;
+  /// Whether the motion node i → new (toward_new) or new → node i is valid, through memo.
+  int motionValid(Memo& memo, int i, const VecX& q_new, bool toward_new) const;
+
   double gamma_;
-  std::vector<std::pair<std::size_t, double>> nbrs_;
+  Memo memo_;
   struct Candidate {
     int node;
     double edge_cost;  // c(nbr → new)
@@ -114,8 +169,6 @@ class RrtStar final : public TreePlanner {
     double bound;      // lower bound of total: cost(nbr) + h(nbr)
     bool costed;       // whether edge_cost and total are computed
   };
-  std::vector<Candidate> candidates_;
-  std::vector<std::size_t> order_;
 };
 
 }  // namespace tauex::planning
