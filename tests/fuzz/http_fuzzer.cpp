@@ -28,6 +28,7 @@
 #include "library/scene_library.hpp"
 #include "net/http_server.hpp"
 #include "storage/store.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ struct Fixture {
     store = std::make_unique<Store>(data_dir);
     store->runs().recover();
     library = std::make_unique<SceneLibrary>(TAUEX_SOURCE_DIR "/scenes", *store);
-    runs = std::make_unique<RunManager>(*store, *library, defaultAlgorithms(), 1);
+    runs = std::make_unique<RunManager>(*store, *library, runs::runAlgorithms(), 1);
     ApiConfig config;
     config.web_dir = TAUEX_SOURCE_DIR "/web/dist";
     config.openapi_file = TAUEX_SOURCE_DIR "/api/openapi.yaml";

@@ -119,7 +119,7 @@ void Api::addLibraryRoutes() {
 
   router_.add(V::get, base + "/algorithms", [this](const RequestContext&) {
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& a : runs_.algorithms().entries()) {
+    for (const auto& a : runs_.algorithms()) {
       nlohmann::json params = nlohmann::json::array();
       for (const auto& p : a.params) params.push_back(io::toJson(p));
       list.push_back(

@@ -232,7 +232,7 @@ int run(const std::vector<std::string>& argv) {
   const std::vector<std::string> queued = store.runs().recover();
   const std::vector<std::string> queued_experiments = store.experiments().recover();
   server::SceneLibrary library(scenes_dir, store);
-  server::RunManager runs(store, library, server::defaultAlgorithms(), max_runs, run_cpus);
+  server::RunManager runs(store, library, runs::runAlgorithms(), max_runs, run_cpus);
   server::ExperimentManager experiments(
       store, library, runs::explorationRunAlgorithms(), {}, experiment_limits, run_cpus,
       executor == "slurm" ? std::make_shared<server::SlurmExecutor>(slurm, store) : nullptr);

@@ -48,7 +48,7 @@ nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
   return m;
 }
 
-RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
+RunSummary executeRun(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
   const runs::RunOutcome outcome = runs::execute(scenario.setup, sink, &cancel, scenario.run_dir);
 
   RunSummary summary;
@@ -60,16 +60,6 @@ RunSummary EngineExecutor::run(const Scenario& scenario, EventSink& sink, Cancel
   }
   summary.metrics = outcomeMetrics(outcome);
   return summary;
-}
-
-AlgorithmRegistry defaultAlgorithms() {
-  AlgorithmRegistry registry;
-  for (const auto& a : runs::runAlgorithms()) {
-    registry.add({a.name, a.kind, a.summary, a.params, [] {
-                    return std::make_unique<EngineExecutor>();
-                  }});
-  }
-  return registry;
 }
 
 }  // namespace tauex::server

@@ -1,16 +1,12 @@
 #pragma once
 
 #include <functional>
-#include <memory>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
-#include "tauex/core/params.hpp"
 #include "tauex/session/run_setup.hpp"
 
 namespace tauex::server {
@@ -34,41 +30,10 @@ struct RunSummary {
 };
 
 /// The seam between the server and the engine: runs one scenario on the calling (worker)
-/// thread, emitting its events to `sink` in order and polling `cancel` once per step.
-/// Implementations wrap an exploration or coverage algorithm of the engine.
-class RunExecutor {
- public:
-  virtual ~RunExecutor() = default;
-  virtual RunSummary run(const Scenario& scenario, EventSink& sink, CancelToken& cancel) = 0;
-};
-
-/// One algorithm that runs can use: its name, kind, documentation and declared parameters,
-/// and how to make its executor.
-struct AlgorithmEntry {
-  std::string name;
-  std::string kind;  ///< exploration | coverage
-  std::string summary;
-  std::vector<ParamSpec> params;
-  std::function<std::unique_ptr<RunExecutor>()> make_executor;
-};
-
-/// The algorithms the server offers, by name. Adding one is one `add` call with the engine's
-/// own parameter declarations; GET /algorithms and POST /runs read only this list.
-class AlgorithmRegistry {
- public:
-  void add(AlgorithmEntry entry);
-  const AlgorithmEntry* find(const std::string& name) const;
-  const std::vector<AlgorithmEntry>& entries() const { return entries_; }
-  /// The algorithms as the engine's request parser takes them (io::runRequestFromJson).
-  std::vector<AlgorithmInfo> infos() const;
-
- private:
-  std::vector<AlgorithmEntry> entries_;
-};
-
-/// The server's algorithms: every exploration and coverage algorithm the engine provides
-/// (runs::runAlgorithms()), each run by an EngineExecutor; other executors (e.g. for tests) add
-/// their own entries.
-AlgorithmRegistry defaultAlgorithms();
+/// thread, emitting its events to `sink` in order and polling `cancel` once per step. The
+/// server's is executeRun (jobs/engine_executor.hpp), the engine's runs::execute for every
+/// algorithm; tests pass their own.
+using RunExecutor =
+    std::function<RunSummary(const Scenario& scenario, EventSink& sink, CancelToken& cancel)>;
 
 }  // namespace tauex::server

@@ -72,11 +72,12 @@ HttpError runNotFound(const std::string& id) {
 
 }  // namespace
 
-RunManager::RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
-                       std::size_t max_runs, std::vector<int> cpus)
+RunManager::RunManager(Store& store, SceneLibrary& library, std::vector<AlgorithmInfo> algorithms,
+                       std::size_t max_runs, std::vector<int> cpus, RunExecutor executor)
     : store_(store),
       library_(library),
       algorithms_(std::move(algorithms)),
+      executor_(std::move(executor)),
       max_runs_(std::max<std::size_t>(1, max_runs)),
       pool_(max_runs_, std::move(cpus)) {}
 
@@ -85,7 +86,7 @@ RunManager::~RunManager() {
 }
 
 RunRecord RunManager::create(const nlohmann::json& body) {
-  const RunRequest request = library_.runRequest(body, algorithms_.infos());
+  const RunRequest request = library_.runRequest(body, algorithms_);
   RunRecord run;
   run.kind = request.kind;
   run.scene = request.scene;
@@ -118,7 +119,7 @@ RunRecord RunManager::create(const nlohmann::json& body) {
 Scenario RunManager::buildScenario(const RunRecord& record) const {
   Scenario s;
   s.run_id = record.id;
-  s.setup.request = library_.runRequest(requestJson(record), algorithms_.infos());
+  s.setup.request = library_.runRequest(requestJson(record), algorithms_);
   s.setup.robot = library_.robot(record.robot);
   const auto own = library_.scene(record.scene).scene;
   s.setup.scene = io::placeRobot(own, *s.setup.robot, ErrorCode::kInvalidScenario, "robot",
@@ -305,12 +306,8 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     record.started_at = nowRfc3339();
     store_.runs().update(record);
     hub->publishStatus(record.status, record.progress);
-    const AlgorithmEntry* algorithm = algorithms_.find(record.algorithm);
-    TAUEX_CHECK(algorithm != nullptr, ErrorCode::kUnknownAlgorithm, "algorithm",
-                "unknown algorithm '" + record.algorithm + "'");
-    std::unique_ptr<RunExecutor> executor = algorithm->make_executor();
     RecordingSink sink(store_, record, *hub, scenario.run_dir + "/" + kTraceCsvFile);
-    summary = executor->run(scenario, sink, *cancel);
+    summary = executor_(scenario, sink, *cancel);
   } catch (const std::exception& e) {
     // A full data directory stops the run at what it had recorded; the record says so.
     const auto* storage = dynamic_cast<const StorageError*>(&e);

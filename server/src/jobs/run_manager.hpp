@@ -9,23 +9,25 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jobs/run_executor.hpp"
+#include "jobs/engine_executor.hpp"
 #include "library/scene_library.hpp"
 #include "pool/job_pool.hpp"
 #include "storage/store.hpp"
 #include "stream/run_hub.hpp"
+#include "tauex/core/algorithm_info.hpp"
 
 namespace tauex::server {
 
 /// Creates, executes, cancels and deletes runs. A run is validated completely before it is
-/// stored (the row exists before the client hears 202), executes on the job pool through its
-/// algorithm's RunExecutor, streams through its RunHub and ends with its record updated.
+/// stored (the row exists before the client hears 202), executes on the job pool through the
+/// RunExecutor, streams through its RunHub and ends with its record updated.
 class RunManager {
  public:
+  /// \param algorithms the algorithms runs may use (runs::runAlgorithms() for the engine's).
   /// \param max_runs most runs queued or running at once (also the number of workers).
   /// \param cpus the CPUs the workers run on (empty: wherever the OS puts them).
-  RunManager(Store& store, SceneLibrary& library, AlgorithmRegistry algorithms,
-             std::size_t max_runs, std::vector<int> cpus = {});
+  RunManager(Store& store, SceneLibrary& library, std::vector<AlgorithmInfo> algorithms,
+             std::size_t max_runs, std::vector<int> cpus = {}, RunExecutor executor = executeRun);
   ~RunManager();
 
   /// Validates a POST /runs body and queues the run.
@@ -53,7 +55,7 @@ class RunManager {
 
   static constexpr std::size_t kMaxIdleHubs = 64;
 
-  const AlgorithmRegistry& algorithms() const { return algorithms_; }
+  const std::vector<AlgorithmInfo>& algorithms() const { return algorithms_; }
   Store& store() { return store_; }
   std::size_t activeRuns() const;
   std::size_t maxRuns() const { return max_runs_; }
@@ -82,7 +84,8 @@ class RunManager {
 
   Store& store_;
   SceneLibrary& library_;
-  AlgorithmRegistry algorithms_;
+  std::vector<AlgorithmInfo> algorithms_;
+  RunExecutor executor_;
   std::size_t max_runs_;
   mutable std::mutex mutex_;
   std::map<std::string, Active> active_;

@@ -25,9 +25,8 @@ using tcp = net::ip::tcp;
 
 /// A run for testing the runs machinery without an engine algorithm: `steps` scans of one new
 /// voxel each (with energy and a joint sample), stopping early when canceled.
-class ScriptedExecutor : public RunExecutor {
- public:
-  RunSummary run(const Scenario& s, EventSink& sink, CancelToken& cancel) override {
+struct ScriptedExecutor {
+  RunSummary operator()(const Scenario& s, EventSink& sink, CancelToken& cancel) const {
     const long long steps = s.setup.request.params.getInt("steps");
     const long long delay_ms = s.setup.request.params.getInt("step_delay_ms");
     RunSummary summary;
@@ -67,17 +66,13 @@ class ScriptedExecutor : public RunExecutor {
   }
 };
 
-AlgorithmRegistry scriptedAlgorithms() {
-  AlgorithmRegistry r;
-  r.add({"scripted",
-         "exploration",
-         "test run: one voxel per step",
-         {ParamSpec::integer("steps", 5, 0, 1000000, "number of steps"),
-          ParamSpec::integer("step_delay_ms", 0, 0, 1000, "pause after each step", "ms")},
-         [] {
-           return std::make_unique<ScriptedExecutor>();
-         }});
-  return r;
+std::vector<AlgorithmInfo> scriptedAlgorithms() {
+  return {{"scripted",
+           "exploration",
+           "scripted",
+           "test run: one voxel per step",
+           {ParamSpec::integer("steps", 5, 0, 1000000, "number of steps"),
+            ParamSpec::integer("step_delay_ms", 0, 0, 1000, "pause after each step", "ms")}}};
 }
 
 /// A server on a free loopback port with a temporary data directory.
@@ -89,7 +84,8 @@ class ServerFixture : public ::testing::Test {
   void start(const std::string& token) {
     store_ = std::make_unique<Store>(dir_.str());
     library_ = std::make_unique<SceneLibrary>(tauex::testing::scenesDir(), *store_);
-    runs_ = std::make_unique<RunManager>(*store_, *library_, scriptedAlgorithms(), 2);
+    runs_ = std::make_unique<RunManager>(*store_, *library_, scriptedAlgorithms(), 2,
+                                         std::vector<int>{}, ScriptedExecutor{});
     ApiConfig api_config;
     api_config.token = token;
     api_config.web_dir = (dir_.path() / "no-web").string();
