@@ -40,7 +40,7 @@ tauex_server_layer(library
   DEPENDS tauex_server_http tauex_server_pool tauex_server_storage tauex::io)
 # Runs and experiments: managers, executors (engine, Slurm), the study of an experiment.
 tauex_server_layer(jobs
-  SOURCES src/jobs/engine_executor.cpp src/jobs/run_manager.cpp
+  SOURCES src/jobs/run_metrics.cpp src/jobs/run_manager.cpp
           src/jobs/experiment_study.cpp src/jobs/experiment_manager.cpp
           src/jobs/experiment_request.cpp src/jobs/slurm_executor.cpp src/jobs/plan_manager.cpp
   DEPENDS tauex_server_library tauex_server_stream tauex::runs tauex::experiments)

@@ -6,7 +6,7 @@
 #include "cli/output.hpp"
 #include "cli/run_recorder.hpp"
 
-#include "jobs/engine_executor.hpp"
+#include "jobs/run_metrics.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"

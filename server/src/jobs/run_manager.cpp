@@ -8,6 +8,7 @@
 #include <random>
 
 #include "http/problem.hpp"
+#include "jobs/run_metrics.hpp"
 #include "storage/durable_file.hpp"
 #include "storage/run_csv.hpp"
 #include "tauex/io/json_reader.hpp"
@@ -116,9 +117,8 @@ RunRecord RunManager::create(const nlohmann::json& body) {
   return run;
 }
 
-Scenario RunManager::buildScenario(const RunRecord& record) const {
+RunManager::Scenario RunManager::buildScenario(const RunRecord& record) const {
   Scenario s;
-  s.run_id = record.id;
   s.setup.request = library_.runRequest(requestJson(record), algorithms_);
   s.setup.robot = library_.robot(record.robot);
   const auto own = library_.scene(record.scene).scene;
@@ -300,34 +300,37 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     std::lock_guard<std::mutex> lock(mutex_);
     active_[record.id].started = true;
   }
-  RunSummary summary;
   try {
     record.status = RunStatus::kRunning;
     record.started_at = nowRfc3339();
     store_.runs().update(record);
     hub->publishStatus(record.status, record.progress);
     RecordingSink sink(store_, record, *hub, scenario.run_dir + "/" + kTraceCsvFile);
-    summary = executor_(scenario, sink, *cancel);
+    const runs::RunOutcome outcome =
+        executor_(scenario.setup, sink, cancel.get(), scenario.run_dir);
+    record.status = outcome.status;
+    record.stop_reason = stopReasonName(outcome.finished.reason);
+    record.metrics = outcomeMetrics(outcome);
+    record.error = outcome.status != RunStatus::kFailed ? ""
+                   : outcome.finished.message.empty()   ? record.stop_reason
+                                                        : outcome.finished.message;
   } catch (const std::exception& e) {
     // A full data directory stops the run at what it had recorded; the record says so.
     const auto* storage = dynamic_cast<const StorageError*>(&e);
     const bool full = storage != nullptr && storage->full();
-    summary.status = RunStatus::kFailed;
-    summary.stop_reason = full ? "storage_full" : stopReasonName(StopReason::kFailed);
-    summary.error = full ? std::string(
-                               "storage_full: the data directory is full; the run "
-                               "stopped at what it had recorded (") +
-                               e.what() + ")"
-                         : std::string(e.what());
+    record.status = RunStatus::kFailed;
+    record.stop_reason = full ? "storage_full" : stopReasonName(StopReason::kFailed);
+    record.metrics = nlohmann::json::object();
+    record.error = full ? std::string(
+                              "storage_full: the data directory is full; the run "
+                              "stopped at what it had recorded (") +
+                              e.what() + ")"
+                        : std::string(e.what());
   }
-  record.status = summary.status;
-  record.stop_reason = summary.stop_reason;
-  if (shutting_down_ && summary.status == RunStatus::kCanceled) {
+  if (shutting_down_ && record.status == RunStatus::kCanceled) {
     record.status = RunStatus::kInterrupted;
     record.stop_reason = "server_shutdown";
   }
-  record.metrics = summary.metrics;
-  record.error = summary.error;
   record.progress = record.status == RunStatus::kSucceeded ? 1.0 : record.progress;
   record.finished_at = nowRfc3339();
   finish();

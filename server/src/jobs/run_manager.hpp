@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -9,25 +10,34 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jobs/engine_executor.hpp"
 #include "library/scene_library.hpp"
 #include "pool/job_pool.hpp"
 #include "storage/store.hpp"
 #include "stream/run_hub.hpp"
 #include "tauex/core/algorithm_info.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::server {
 
+/// How the server executes a run on a worker thread: runs::execute (one thread per run: several
+/// runs share the machine), events to `sink` in order, polling `cancel` once per step, an
+/// exploration's final octree as map.ot and map.bt into `map_dir`; tests pass their own.
+using RunExecutor =
+    std::function<runs::RunOutcome(const session::RunSetup& setup, EventSink& sink,
+                                   const CancelToken* cancel, const std::string& map_dir)>;
+
 /// Creates, executes, cancels and deletes runs. A run is validated completely before it is
 /// stored (the row exists before the client hears 202), executes on the job pool through the
-/// RunExecutor, streams through its RunHub and ends with its record updated.
+/// RunExecutor, streams through its RunHub and ends with its record updated, its outcome as
+/// metrics (outcomeMetrics).
 class RunManager {
  public:
   /// \param algorithms the algorithms runs may use (runs::runAlgorithms() for the engine's).
   /// \param max_runs most runs queued or running at once (also the number of workers).
   /// \param cpus the CPUs the workers run on (empty: wherever the OS puts them).
   RunManager(Store& store, SceneLibrary& library, std::vector<AlgorithmInfo> algorithms,
-             std::size_t max_runs, std::vector<int> cpus = {}, RunExecutor executor = executeRun);
+             std::size_t max_runs, std::vector<int> cpus = {},
+             RunExecutor executor = runs::execute);
   ~RunManager();
 
   /// Validates a POST /runs body and queues the run.
@@ -68,6 +78,12 @@ class RunManager {
   struct Active {
     std::shared_ptr<CancelToken> cancel;
     bool started = false;
+  };
+  /// A run's engine set-up, validated (the robot placed in the scene, the request's parameters
+  /// checked against their ranges, budgets with infinity for none), and its directory.
+  struct Scenario {
+    session::RunSetup setup;
+    std::string run_dir;
   };
 
   void enqueue(const RunRecord& record, Scenario scenario);

@@ -26,16 +26,17 @@ using tcp = net::ip::tcp;
 /// A run for testing the runs machinery without an engine algorithm: `steps` scans of one new
 /// voxel each (with energy and a joint sample), stopping early when canceled.
 struct ScriptedExecutor {
-  RunSummary operator()(const Scenario& s, EventSink& sink, CancelToken& cancel) const {
-    const long long steps = s.setup.request.params.getInt("steps");
-    const long long delay_ms = s.setup.request.params.getInt("step_delay_ms");
-    RunSummary summary;
+  runs::RunOutcome operator()(const session::RunSetup& setup, EventSink& sink,
+                              const CancelToken* cancel, const std::string&) const {
+    const long long steps = setup.request.params.getInt("steps");
+    const long long delay_ms = setup.request.params.getInt("step_delay_ms");
+    runs::RunOutcome outcome;
     double energy = 0.0;
     for (long long k = 0; k < steps; ++k) {
-      if (cancel.canceled()) {
-        summary.status = RunStatus::kCanceled;
-        summary.stop_reason = "canceled";
-        return summary;
+      if (cancel->canceled()) {
+        outcome.status = RunStatus::kCanceled;
+        outcome.finished.reason = StopReason::kCanceled;
+        return outcome;
       }
       ScanApplied scan;
       scan.step = static_cast<int>(k);
@@ -55,14 +56,12 @@ struct ScriptedExecutor {
       sink.onEvent(EnergySpent{scan.step, scan.t, energy});
       if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     }
-    Finished done;
-    done.reason = StopReason::kCompleted;
-    done.steps = static_cast<int>(steps);
-    done.energy = energy;
-    sink.onEvent(done);
-    summary.stop_reason = "completed";
-    summary.metrics = {{"energy", energy}, {"steps", steps}};
-    return summary;
+    outcome.finished.reason = StopReason::kCompleted;
+    outcome.finished.steps = static_cast<int>(steps);
+    outcome.finished.energy = energy;
+    sink.onEvent(outcome.finished);
+    outcome.status = RunStatus::kSucceeded;
+    return outcome;
   }
 };
 

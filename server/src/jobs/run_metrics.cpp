@@ -1,4 +1,4 @@
-#include "jobs/engine_executor.hpp"
+#include "jobs/run_metrics.hpp"
 
 #include "tauex/coverage/tsp.hpp"
 
@@ -46,20 +46,6 @@ nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
                       {"wall_time_s", outcome.wall_time_s}};
   for (const auto& [name, value] : fin.metrics) m[name] = value;
   return m;
-}
-
-RunSummary executeRun(const Scenario& scenario, EventSink& sink, CancelToken& cancel) {
-  const runs::RunOutcome outcome = runs::execute(scenario.setup, sink, &cancel, scenario.run_dir);
-
-  RunSummary summary;
-  summary.stop_reason = stopReasonName(outcome.finished.reason);
-  summary.status = outcome.status;
-  if (summary.status == RunStatus::kFailed) {
-    summary.error =
-        outcome.finished.message.empty() ? summary.stop_reason : outcome.finished.message;
-  }
-  summary.metrics = outcomeMetrics(outcome);
-  return summary;
 }
 
 }  // namespace tauex::server

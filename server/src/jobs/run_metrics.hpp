@@ -2,16 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jobs/run_executor.hpp"
 #include "tauex/runs/run.hpp"
 
 namespace tauex::server {
-
-/// Runs any algorithm of the engine for the server through runs::execute on the worker thread
-/// (one thread per run: several runs share the machine): events to the run's sink, the final
-/// octree as map.ot and map.bt in the run's directory (exploration), and the outcome as metrics.
-/// The server's RunExecutor.
-RunSummary executeRun(const Scenario& scenario, EventSink& sink, CancelToken& cancel);
 
 /// The figures of a run's outcome, as GET /runs/{id} reports them under `metrics` and `tauex run`
 /// writes them into summary.json. Exploration: explored_m3, unknown_m3, free_m3, occupied_m3,
