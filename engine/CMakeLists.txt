@@ -122,4 +122,4 @@ tauex_add_module(experiments
           src/experiments/protocols.cpp src/experiments/illustrations.cpp
           src/experiments/exploration_study.cpp src/experiments/exploration_study_results.cpp
           src/experiments/study_report.cpp src/experiments/explorable_volume.cpp
-  DEPENDS tauex::planning tauex::cost tauex::exploration)
+  DEPENDS tauex::planning tauex::cost tauex::runs)

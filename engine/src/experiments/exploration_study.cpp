@@ -19,6 +19,7 @@
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/protocols.hpp"
 #include "tauex/robot/holding_torque.hpp"
+#include "tauex/runs/run.hpp"
 
 namespace tauex::experiments {
 namespace {
@@ -593,8 +594,6 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
                 ErrorCode::kUnknownRobot, "scenes",
                 "robot '" + robot + "' of scene '" + s + "' is not available");
   }
-  TAUEX_CHECK(static_cast<bool>(env.runner), ErrorCode::kInvalidArgument, "runner",
-              "the study has no runner");
   const std::vector<StudyRunKey> runs = shardRuns(d, shard);
 
   // The scenes' explorable volumes, the reference of the thresholds, at the study's resolution.
@@ -646,6 +645,7 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
   long done = summary.skipped;
   if (progress && !runs.empty()) progress(done, summary.runs, runs.front());
   parallelFor(static_cast<long>(todo.size()), jobs, [&](long i) {
+    if (cancel != nullptr && cancel->canceled()) return;  // builds none of the runs left
     const StudyRunKey& key = todo[static_cast<std::size_t>(i)];
     session::RunSetup setup;
     setup.scene = env.scenes.at(key.scene);
@@ -658,7 +658,8 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
     trace.energy_max = setup.request.budget.energy_max;
     TraceSink sink(trace);
     const auto t0 = std::chrono::steady_clock::now();
-    const Finished fin = env.runner(setup, sink, cancel);
+    const Finished fin =
+        env.runner ? env.runner(setup, sink, cancel) : runs::execute(setup, sink, cancel).finished;
     trace.wall_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // A canceled run is not a result: it is not written, so a resumed study runs it again.

@@ -235,9 +235,6 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
     env.scenes[name] = scene;
     env.robots[scene->robot] = catalog.robot(scene->robot);
   }
-  env.runner = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
-    return runs::execute(setup, sink, cancel).finished;
-  };
 
   const fs::path dir(out);
   server::claimStudyDirectory(dir.string(), d);

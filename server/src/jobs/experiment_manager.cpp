@@ -14,7 +14,6 @@
 #include "storage/durable_file.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/io/scene_placement.hpp"
-#include "tauex/runs/run.hpp"
 
 namespace tauex::server {
 
@@ -65,13 +64,7 @@ ExperimentManager::ExperimentManager(Store& store, SceneLibrary& library,
       limits_(limits),
       slurm_(std::move(slurm)),
       // On Slurm a worker only waits for its job array, so every active experiment has one.
-      pool_(slurm_ ? std::max<std::size_t>(1, limits.max_active) : 1, std::move(cpus)) {
-  if (!runner_) {
-    runner_ = [](const session::RunSetup& setup, EventSink& sink, const CancelToken* cancel) {
-      return runs::execute(setup, sink, cancel).finished;
-    };
-  }
-}
+      pool_(slurm_ ? std::max<std::size_t>(1, limits.max_active) : 1, std::move(cpus)) {}
 
 ExperimentManager::~ExperimentManager() {
   shutdown();
@@ -158,16 +151,7 @@ experiments::StudyEnvironment ExperimentManager::environment(
     env.scenes[name] = scene;
     env.robots[scene->robot] = library_.robot(scene->robot);
   }
-  // A canceled study does not build the runs it will not do.
-  env.runner = [runner = runner_](const session::RunSetup& setup, EventSink& sink,
-                                  const CancelToken* cancel) {
-    if (cancel != nullptr && cancel->canceled()) {
-      Finished f;
-      f.reason = StopReason::kCanceled;
-      return f;
-    }
-    return runner(setup, sink, cancel);
-  };
+  env.runner = runner_;
   return env;
 }
 

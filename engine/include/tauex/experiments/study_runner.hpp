@@ -26,7 +26,7 @@ struct StudyEnvironment {
   std::vector<AlgorithmInfo> algorithms;  ///< available algorithms (parameters, defaults)
   std::map<std::string, std::shared_ptr<const geometry::Scene>> scenes;    ///< by name
   std::map<std::string, std::shared_ptr<const robot::RobotModel>> robots;  ///< by id
-  StudyRunner runner;  ///< required, e.g. runs::execute
+  StudyRunner runner;  ///< empty: the engine's, runs::execute
 };
 
 /// Progress of runStudy: runs finished (including those found finished on disk) of the
