@@ -15,13 +15,14 @@ int resolveThreads(int threads);
 
 /// Runs body(i) for every i in [0, n) on up to `threads` threads (≤ 0: all cores): the calling
 /// thread and workers of one persistent, process-wide pool (started on first use, never per
-/// call). The range is cut into fixed chunks of `grain` consecutive indices, independent of the
-/// thread count, and chunks are handed out in order; so a body that writes only its own slot i
-/// gives results that never depend on the thread count or on which thread ran which chunk.
-/// Returns when every chunk has run. The first exception a body throws stops the hand-out of
-/// further chunks and is rethrown in the caller once the chunks in flight are done. Called from
-/// inside a body (nested), the loop runs serially on the calling thread. Thread-safe: loops
-/// started concurrently from several threads share the pool.
+/// call; an idle worker watches for the next loop for 100 µs before it sleeps, so loops in quick
+/// succession do not each pay for waking it). The range is cut into fixed chunks of `grain`
+/// consecutive indices, independent of the thread count, and chunks are handed out in order; so a
+/// body that writes only its own slot i gives results that never depend on the thread count or on
+/// which thread ran which chunk. Returns when every chunk has run. The first exception a body
+/// throws stops the hand-out of further chunks and is rethrown in the caller once the chunks in
+/// flight are done. Called from inside a body (nested), the loop runs serially on the calling
+/// thread. Thread-safe: loops started concurrently from several threads share the pool.
 /// \param grain indices per chunk (0 is taken as 1)
 template <typename F>
 void parallelFor(std::size_t n, int threads, F&& body, std::size_t grain = 1);
