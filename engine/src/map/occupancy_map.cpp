@@ -106,12 +106,7 @@ std::vector<VoxelChange> OccupancyMap::collectChanges() {
     const VoxelState s = nodeState(tree_->search(k));
     if (s == grid_.state(li)) continue;
     grid_.set(li, s);
-    VoxelChange ch;
-    ch.key[0] = key[0];
-    ch.key[1] = key[1];
-    ch.key[2] = key[2];
-    ch.state = s;
-    changes.push_back(ch);
+    changes.push_back(VoxelChange{{key[0], key[1], key[2]}, s});
   }
   tree_->resetChangeDetection();
   std::sort(changes.begin(), changes.end(), [](const VoxelChange& a, const VoxelChange& b) {
@@ -183,12 +178,7 @@ std::vector<VoxelChange> OccupancyMap::snapshot() const {
     const VoxelState s = grid_.state(i);
     if (s == VoxelState::kUnknown) continue;
     const auto k = grid_.key(grid_.unravel(i));
-    VoxelChange ch;
-    ch.key[0] = k[0];
-    ch.key[1] = k[1];
-    ch.key[2] = k[2];
-    ch.state = s;
-    out.push_back(ch);
+    out.push_back(VoxelChange{{k[0], k[1], k[2]}, s});
   }
   return out;
 }
