@@ -1,5 +1,6 @@
 #include "cli/args.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -80,6 +81,21 @@ std::optional<double> Args::number(const std::string& name) const {
   TAUEX_CHECK(end != v->c_str() && *end == '\0', ErrorCode::kInvalidArgument, "--" + name,
               "'" + *v + "' is not a number");
   return d;
+}
+
+std::set<std::string> usageValueOptions(const std::string& usage) {
+  std::set<std::string> names;
+  std::istringstream lines(usage);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t start = line.find_first_not_of(' ');
+    if (start == std::string::npos || line.compare(start, 2, "--") != 0) continue;
+    const std::size_t end = line.find(' ', start);
+    if (end != std::string::npos && end + 1 < line.size() &&
+        std::isupper(static_cast<unsigned char>(line[end + 1]))) {
+      names.insert(line.substr(start + 2, end - start - 2));
+    }
+  }
+  return names;
 }
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& where) {

@@ -43,6 +43,10 @@ class Args {
   std::map<std::string, std::string> options_;
 };
 
+/// The options a usage text documents as taking a value: those of its lines that begin (after
+/// spaces) with `--name VALUE`, VALUE in capitals, so that the text is the command's table.
+std::set<std::string> usageValueOptions(const std::string& usage);
+
 /// The largest --seed (the doubles of Args::number hold every integer up to it).
 constexpr long long kMaxSeed = 1LL << 53;
 

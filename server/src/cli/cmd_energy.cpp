@@ -35,8 +35,7 @@ whether the motion stays within the robot's torque limits.
 )";
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"robot", "path", "speed", "duration", "control-rate", "scenes-dir"},
-                  {"json"});
+  const Args args(argv, usageValueOptions(kUsage), {"json"});
   if (args.help(kUsage)) return 0;
   const std::string robot_id = args.required("robot");
   const std::string path_file = args.required("path");

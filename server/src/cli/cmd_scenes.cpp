@@ -212,7 +212,7 @@ int explorable(const io::Catalog& catalog, const std::string& id, const Args& ar
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"scenes-dir", "robot", "samples", "resolution"}, {"json"});
+  const Args args(argv, usageValueOptions(kUsage), {"json"});
   if (args.help(kUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(!pos.empty(), ErrorCode::kInvalidArgument, "scenes",

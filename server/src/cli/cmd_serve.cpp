@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <set>
 
 #include "cli/args.hpp"
 
@@ -97,43 +96,6 @@ queued ones run on the next start; experiments queued or running resume on the n
   --no-access-log          no access log
 )";
 
-/// The options of `tauex serve` that take a value.
-const std::set<std::string> kValueOptions = {"bind",
-                                             "port",
-                                             "data-dir",
-                                             "token",
-                                             "token-file",
-                                             "allowed-hosts",
-                                             "drain-timeout",
-                                             "max-connections",
-                                             "max-viewers",
-                                             "access-log",
-                                             "max-runs",
-                                             "threads",
-                                             "scenes-dir",
-                                             "web-dir",
-                                             "max-body",
-                                             "max-scene-body",
-                                             "max-header",
-                                             "idle-timeout",
-                                             "handshake-timeout",
-                                             "stream-queue",
-                                             "allow-origin",
-                                             "max-plan-iterations",
-                                             "max-plans",
-                                             "max-experiment-runs",
-                                             "max-experiments",
-                                             "run-cpus",
-                                             "io-cpus",
-                                             "executor",
-                                             "slurm-partition",
-                                             "slurm-shards",
-                                             "slurm-time",
-                                             "slurm-cpus-per-task",
-                                             "slurm-sbatch-args",
-                                             "slurm-tauex",
-                                             "slurm-poll"};
-
 /// The token: --token-file's first line, else --token, else $TAUEX_TOKEN, else none.
 std::string serverToken(const Args& args) {
   const auto file = args.option("token-file");
@@ -158,7 +120,8 @@ std::string serverToken(const Args& args) {
 }
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, kValueOptions, {"no-access-log"});
+  // Every option the usage lists with a value takes one.
+  const Args args(argv, usageValueOptions(kUsage), {"no-access-log"});
   if (args.help(kUsage)) return 0;
   TAUEX_CHECK(
       args.positionals().empty(), ErrorCode::kInvalidArgument, "serve",

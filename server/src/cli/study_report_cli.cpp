@@ -58,7 +58,7 @@ std::map<std::string, std::string> parseSceneAs(const std::string& list) {
 }  // namespace
 
 int runStudyReportCommand(const std::vector<std::string>& argv) {
-  const Args args(argv, {"out", "csv", "alpha", "scene-as"}, {});
+  const Args args(argv, usageValueOptions(kUsage), {});
   if (args.help(kUsage)) return 0;
   const auto& pos = args.positionals();
   TAUEX_CHECK(pos.size() >= 2, ErrorCode::kInvalidArgument, "report",
