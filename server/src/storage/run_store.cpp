@@ -185,11 +185,8 @@ std::vector<RunRecord> RunStore::list(std::size_t limit, std::int64_t before,
 void RunStore::remove(const std::string& id) {
   {
     const auto c = database_.writer();
-    Transaction transaction(c.db);
-    Statement(c.db, "DELETE FROM traces WHERE run_id=?").bind(1, id).step();
-    Statement(c.db, "DELETE FROM trajectories WHERE run_id=?").bind(1, id).step();
+    // Its trace and trajectory rows go with it (ON DELETE CASCADE).
     Statement(c.db, "DELETE FROM runs WHERE id=?").bind(1, id).step();
-    transaction.commit();
     std::lock_guard<std::mutex> cache_lock(cache_mutex_);
     ++cache_generation_;
     cache_.erase(id);
