@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,10 +23,8 @@ std::string newRunId() {
   static std::random_device device;
   static std::mt19937_64 engine(device());
   std::lock_guard<std::mutex> lock(mutex);
-  const std::uint64_t v = engine();
-  static const char* kHex = "0123456789abcdef";
-  std::string id(16, '0');
-  for (int i = 0; i < 16; ++i) id[i] = kHex[(v >> (4 * (15 - i))) & 0xf];
+  char id[17];
+  std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(engine()));
   return id;
 }
 
