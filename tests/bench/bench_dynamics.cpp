@@ -1,5 +1,6 @@
-// Dynamics on arm6, side by side: Simbody inverse dynamics, the fast RNEA kernel, one ISTA
-// edge, and the true-energy simulation (reported per simulated second).
+// Dynamics on arm6, side by side: Simbody inverse dynamics, the fast RNEA kernel, the mass
+// matrix and bias torques of forward dynamics, one ISTA edge, and the true-energy simulation
+// (reported per simulated second).
 
 #include <benchmark/benchmark.h>
 
@@ -62,6 +63,29 @@ void BM_FastInverseDynamics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FastInverseDynamics)->Unit(benchmark::kMicrosecond);
+
+// What forward dynamics evaluates four times per 1 kHz step: the mass matrix and the bias
+// torques, computed apart (arg 0) or at once with each joint's rotation shared (arg 1, what
+// ForwardDynamics does).
+void BM_MassMatrixAndBias(benchmark::State& state) {
+  const tauex::robot::Rnea rnea(*arm6());
+  const States s(*arm6());
+  tauex::robot::JointMat m;
+  tauex::robot::JointVec bias;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      rnea.massMatrix(s.q[k], m);
+      rnea.biasTorques(s.q[k], s.qd[k], bias);
+    } else {
+      rnea.massMatrixAndBias(s.q[k], s.qd[k], m, bias);
+    }
+    benchmark::DoNotOptimize(m.data());
+    benchmark::DoNotOptimize(bias.data());
+    k = (k + 1) % s.q.size();
+  }
+}
+BENCHMARK(BM_MassMatrixAndBias)->ArgName("shared")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_IstaEdge(benchmark::State& state) {
   const tauex::cost::IstaCost ista(arm6());

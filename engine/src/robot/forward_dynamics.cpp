@@ -11,9 +11,8 @@ void ForwardDynamics::accelerations(const Eigen::Ref<const VecX>& q,
                                     const Eigen::Ref<const VecX>& tau, JointVec& qdd) const {
   assert(q.size() == dof() && qd.size() == dof() && tau.size() == dof());
   JointMat m;
-  rnea_.massMatrix(q, m);
   JointVec bias;
-  rnea_.biasTorques(q, qd, bias);
+  rnea_.massMatrixAndBias(q, qd, m, bias);
   const Eigen::LLT<JointMat> llt(m);
   qdd = llt.solve(tau - bias);
 }

@@ -68,17 +68,29 @@ Rnea::Rnea(const RobotModel& model) : n_(model.dof()) {
   }
 }
 
+void Rnea::linkRotations(const double* q, Rotations& R) const {
+  for (int i = 0; i < n_; ++i) {
+    const Body& b = bodies_[static_cast<std::size_t>(i)];
+    R[static_cast<std::size_t>(i)] = b.R_PJ * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
+  }
+}
+
 void Rnea::rnea(const double* q, const double* qd, const double* qdd, double gravity,
                 double* tau) const {
-  // Per body, in its own link frame: rotation from the parent, angular velocity and
-  // acceleration, linear acceleration of the origin, force and moment exerted by the parent.
-  std::array<Mat3, kRneaMaxDof> R;  // R_PL: link axes in the parent body frame
+  Rotations R;
+  linkRotations(q, R);
+  rnea(R, qd, qdd, gravity, tau);
+}
+
+void Rnea::rnea(const Rotations& R, const double* qd, const double* qdd, double gravity,
+                double* tau) const {
+  // Per body, in its own link frame (R: link axes in the parent body frame): angular velocity
+  // and acceleration, linear acceleration of the origin, force and moment exerted by the parent.
   std::array<Vec3, kRneaMaxDof> w, dw, dv, f, n;
   const Vec3 dv_base(0.0, 0.0, gravity);  // base accelerating up = gravity pulling down
   for (int i = 0; i < n_; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     const auto u = static_cast<std::size_t>(i);
-    R[u] = b.R_PJ * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
     const Mat3 E = R[u].transpose();
     Vec3 w_p = Vec3::Zero(), dw_p = Vec3::Zero(), dv_p = dv_base;
     if (b.parent >= 0) {
@@ -158,8 +170,25 @@ void Rnea::biasTorques(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const V
   rnea(q.data(), qd.data(), zero.data(), kGravity, tau.data());
 }
 
+void Rnea::massMatrixAndBias(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& qd,
+                             JointMat& m, JointVec& tau) const {
+  assert(q.size() == n_ && qd.size() == n_);
+  Rotations R;
+  linkRotations(q.data(), R);
+  massMatrix(R, m);
+  std::array<double, kRneaMaxDof> zero{};
+  tau.resize(n_);
+  rnea(R, qd.data(), zero.data(), kGravity, tau.data());
+}
+
 void Rnea::massMatrix(const Eigen::Ref<const VecX>& q, JointMat& m) const {
   assert(q.size() == n_);
+  Rotations R;
+  linkRotations(q.data(), R);
+  massMatrix(R, m);
+}
+
+void Rnea::massMatrix(const Rotations& R_PL, JointMat& m) const {
   // Every quantity in the base frame B, about its origin. Per body: orientation, joint origin,
   // joint axis; the composite body (the body and its descendants): mass, first moment m·c and
   // rotational inertia about the origin. Parents come before their children.
@@ -170,13 +199,12 @@ void Rnea::massMatrix(const Eigen::Ref<const VecX>& q, JointMat& m) const {
   for (int i = 0; i < n_; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
     const auto u = static_cast<std::size_t>(i);
-    const Mat3 R_PL = b.R_PJ * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
     if (b.parent >= 0) {
       const auto a = static_cast<std::size_t>(b.parent);
-      R[u] = R[a] * R_PL;
+      R[u] = R[a] * R_PL[u];
       p[u] = p[a] + R[a] * b.p_PJ;
     } else {
-      R[u] = R_PL;
+      R[u] = R_PL[u];
       p[u] = b.p_PJ;
     }
     z[u] = R[u] * b.axis;

@@ -34,6 +34,24 @@ TEST_P(ForwardDynamicsTest, CompositeRigidBodyMassMatrixEqualsRneaColumns) {
   }
 }
 
+// The forward dynamics' shared evaluation is the two separate ones, bit for bit.
+TEST_P(ForwardDynamicsTest, MassMatrixAndBiasAtOnceAreTheSeparateOnes) {
+  const Rnea rnea(model_);
+  Rng rng(9);
+  const VecX vmax = VecX::Constant(model_.dof(), 3.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const VecX q = randomIn(rng, model_.lowerLimits(), model_.upperLimits());
+    const VecX qd = randomIn(rng, -vmax, vmax);
+    JointMat m, m_once;
+    JointVec bias, bias_once;
+    rnea.massMatrix(q, m);
+    rnea.biasTorques(q, qd, bias);
+    rnea.massMatrixAndBias(q, qd, m_once, bias_once);
+    ASSERT_EQ(m_once, m) << "trial " << trial;
+    ASSERT_EQ(bias_once, bias) << "trial " << trial;
+  }
+}
+
 TEST_P(ForwardDynamicsTest, AccelerationsEqualSimbody) {
   SimbodyModel sim(model_);
   const ForwardDynamics fd(model_);

@@ -58,6 +58,11 @@ class Rnea {
   void biasTorques(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& qd,
                    JointVec& tau) const;
 
+  /// massMatrix(q, m) and biasTorques(q, qd, tau) at once, each joint's rotation computed once
+  /// for both (the same values, bit for bit): what forward dynamics needs per evaluation.
+  void massMatrixAndBias(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& qd,
+                         JointMat& m, JointVec& tau) const;
+
   /// Kinetic energy ½ q̇ᵀ M(q) q̇ [J].
   double kineticEnergy(const VecX& q, const VecX& qd) const;
 
@@ -76,8 +81,16 @@ class Rnea {
     Mat3 inertia_com;         // [kg·m²] about com, link axes
   };
 
+  using Rotations = std::array<Mat3, kRneaMaxDof>;
+  /// Each body's orientation in its parent body frame at q: R_PJ · R(axis, q_i).
+  void linkRotations(const double* q, Rotations& R) const;
+  /// Inverse dynamics with the bodies' rotations R (linkRotations).
+  void rnea(const Rotations& R, const double* qd, const double* qdd, double gravity,
+            double* tau) const;
   void rnea(const double* q, const double* qd, const double* qdd, double gravity,
             double* tau) const;
+  /// M(q) with the bodies' rotations R (linkRotations).
+  void massMatrix(const Rotations& R, JointMat& m) const;
 
   int n_ = 0;
   std::array<Body, kRneaMaxDof> bodies_;
