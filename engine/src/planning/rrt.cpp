@@ -70,6 +70,11 @@ void TreePlanner::lookAhead(const VecX& sample, FirstMotion& m) const {
   m = firstMotion(sample);
 }
 
+TreePlanner::FirstMotion* TreePlanner::stillValid(const VecX& sample, FirstMotion* ahead) const {
+  return ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near ? ahead
+                                                                                   : nullptr;
+}
+
 GrowStatus TreePlanner::grow(const VecX& root, Rng& rng, const CancelToken* cancel) {
   TAUEX_CHECK(root.size() == dimension(), ErrorCode::kInvalidArgument, "root",
               "expected " + std::to_string(dimension()) + " joint values");
@@ -134,9 +139,10 @@ void TreePlanner::doSolve(const VecX& start, const VecX& goal, Rng& rng, const C
 // ---- RRT --------------------------------------------------------------------------------------
 
 int Rrt::extend(const VecX& sample, FirstMotion* ahead) {
-  const FirstMotion m = ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near
-                            ? *ahead
-                            : firstMotion(sample);
+  FirstMotion own;
+  const FirstMotion* known = stillValid(sample, ahead);
+  if (known == nullptr) known = &(own = firstMotion(sample));
+  const FirstMotion& m = *known;
   if (!m.valid) return -1;
   const double c = cost_->edgeCost(tree_.node(m.near).q, m.q_new);
   return addNode(m.q_new, m.near, c);
@@ -219,9 +225,7 @@ void RrtStar::lookAhead(const VecX& sample, FirstMotion& m) const {
 }
 
 int RrtStar::extend(const VecX& sample, FirstMotion* ahead) {
-  if (ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near) {
-    return ahead->valid ? connect(*ahead, ahead->memo, true) : -1;
-  }
+  if (FirstMotion* m = stillValid(sample, ahead)) return m->valid ? connect(*m, m->memo, true) : -1;
   const FirstMotion m = firstMotion(sample);
   if (!m.valid) return -1;
   memo_.clear();

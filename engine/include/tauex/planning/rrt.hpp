@@ -41,9 +41,9 @@ class TreePlanner : public Planner {
   /// it stands: its first motion, and for RRT* the edge costs and motion checks of the parent
   /// choice and the rewiring. Each extension then runs serially, in order, and uses those
   /// results if its nearest node is still the same (they depend only on the nodes' positions),
-  /// else computes them itself. So the tree,
-  /// and the random numbers drawn, never depend on the thread count (unless a cancel or a time
-  /// limit stops the growth inside a batch: the batch's samples were drawn).
+  /// else computes them itself. So the tree, and the random numbers drawn, never depend on the
+  /// thread count (unless a cancel or a time limit stops the growth inside a batch: the batch's
+  /// samples were drawn).
   void setThreads(int threads);
   static constexpr std::size_t kLookahead = 32;
   /// Whether grow() on several threads looks ahead (default) or extends one sample at a time,
@@ -77,6 +77,9 @@ class TreePlanner : public Planner {
   /// Computes ahead, in the current tree, what extending toward `sample` would compute (at least
   /// its first motion), without changing anything (thread-safe while the tree does not change).
   virtual void lookAhead(const VecX& sample, FirstMotion& m) const;
+  /// `ahead` if it was looked ahead for `sample` from the node that is still its nearest (so
+  /// what it holds is what extending would compute now), else null.
+  FirstMotion* stillValid(const VecX& sample, FirstMotion* ahead) const;
 
   /// Extends the tree toward `sample` and returns the new node, or -1 if none was added. With
   /// `ahead` (lookAhead of the same sample in an earlier tree) whose nearest node is still the
