@@ -32,6 +32,18 @@ bool isPlanRequest(const HttpRequest& request) {
   return routePath(toStd(request.target())) == kPlansPath;
 }
 
+/// Constant-time comparison of two secrets.
+bool secretsEqual(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  const std::size_t n = std::max(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+    diff = static_cast<unsigned char>(diff | (x ^ y));
+  }
+  return diff == 0;
+}
+
 }  // namespace
 
 std::string defaultWebDir() {
@@ -53,17 +65,6 @@ std::string defaultOpenapiFile() {
 }
 std::string buildType() {
   return TAUEX_BUILD_TYPE;
-}
-
-bool secretsEqual(const std::string& a, const std::string& b) {
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  const std::size_t n = std::max(a.size(), b.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
-    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
-    diff = static_cast<unsigned char>(diff | (x ^ y));
-  }
-  return diff == 0;
 }
 
 Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentManager* experiments)

@@ -116,7 +116,4 @@ std::string defaultOpenapiFile();
 /// The CMake build type tauex was built with.
 std::string buildType();
 
-/// Constant-time comparison of two secrets.
-bool secretsEqual(const std::string& a, const std::string& b);
-
 }  // namespace tauex::server

@@ -22,8 +22,9 @@
 #include "tauex/runs/run.hpp"
 
 namespace tauex::cli {
+namespace {
 
-const char* const kExplorationStudyUsage =
+constexpr const char* kExplorationStudyUsage =
     R"(usage: tauex experiment exploration --out DIR [--algorithms a,b,...] [--scenes E1,E2,...]
                         [--seeds 1-50 | 1,2,3] [--budgets 0:30:0.5 | 0,5,10]
                         [--energy-unit J] [--params name=value,...] [--robot ID]
@@ -84,8 +85,6 @@ scenes, seeds; the slowest shard's estimated cost over the mean). --measured DIR
 every run at the mean wall time of the runs of its algorithm and scene found in study
 directory DIR (e.g. a one-seed slice) and reports that balance too.
 )";
-
-namespace {
 
 namespace fs = std::filesystem;
 

@@ -5,9 +5,6 @@
 
 namespace tauex::cli {
 
-/// Usage text of `tauex experiment exploration` and `tauex experiment merge`.
-extern const char* const kExplorationStudyUsage;
-
 /// `tauex experiment exploration --out DIR [...]`: argv are the arguments after "experiment".
 int runExplorationStudyCommand(const std::vector<std::string>& argv);
 

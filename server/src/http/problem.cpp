@@ -4,15 +4,41 @@
 
 namespace tauex::server {
 
+namespace {
+
+/// The standard reason phrase of a status ("Not Found").
+std::string statusTitle(int status) {
+  switch (status) {
+    case 400: return "Bad Request";
+    case 401: return "Unauthorized";
+    case 403: return "Forbidden";
+    case 404: return "Not Found";
+    case 405: return "Method Not Allowed";
+    case 409: return "Conflict";
+    case 413: return "Content Too Large";
+    case 415: return "Unsupported Media Type";
+    case 422: return "Unprocessable Content";
+    case 426: return "Upgrade Required";
+    case 429: return "Too Many Requests";
+    case 431: return "Request Header Fields Too Large";
+    case 500: return "Internal Server Error";
+    case 503: return "Service Unavailable";
+    case 507: return "Insufficient Storage";
+    default: return "Error";
+  }
+}
+
+Problem makeProblem(int status, std::string code, std::string detail,
+                    std::vector<FieldError> errors = {}) {
+  return {status, std::move(code), statusTitle(status), std::move(detail), std::move(errors), {}};
+}
+
+}  // namespace
+
 HttpError::HttpError(int status, std::string code, const std::string& detail,
                      std::vector<FieldError> errors)
-    : std::runtime_error(detail) {
-  problem_.status = status;
-  problem_.code = std::move(code);
-  problem_.title = statusTitle(status);
-  problem_.detail = detail;
-  problem_.errors = std::move(errors);
-}
+    : std::runtime_error(detail),
+      problem_(makeProblem(status, std::move(code), detail, std::move(errors))) {}
 
 HttpError& HttpError::withHeader(std::string name, std::string value) {
   problem_.headers.emplace_back(std::move(name), std::move(value));
@@ -38,43 +64,15 @@ int statusForErrorCode(ErrorCode code) {
 
 Problem problemFromError(const Error& error) {
   if (error.code() == ErrorCode::kIoError) return internalProblem();
-  Problem p;
-  p.status = statusForErrorCode(error.code());
-  p.code = error.codeName();
-  p.title = statusTitle(p.status);
-  p.detail = error.where().empty() ? error.detail() : error.where() + ": " + error.detail();
-  if (!error.where().empty()) p.errors.push_back({error.where(), error.detail()});
-  return p;
+  const int status = statusForErrorCode(error.code());
+  if (error.where().empty()) return makeProblem(status, error.codeName(), error.detail());
+  return makeProblem(status, error.codeName(), error.where() + ": " + error.detail(),
+                     {{error.where(), error.detail()}});
 }
 
 Problem internalProblem() {
-  Problem p;
-  p.status = 500;
-  p.code = "internal_error";
-  p.title = statusTitle(500);
-  p.detail = "the server failed to handle the request; the log has the details";
-  return p;
-}
-
-std::string statusTitle(int status) {
-  switch (status) {
-    case 400: return "Bad Request";
-    case 401: return "Unauthorized";
-    case 403: return "Forbidden";
-    case 404: return "Not Found";
-    case 405: return "Method Not Allowed";
-    case 409: return "Conflict";
-    case 413: return "Content Too Large";
-    case 415: return "Unsupported Media Type";
-    case 422: return "Unprocessable Content";
-    case 426: return "Upgrade Required";
-    case 429: return "Too Many Requests";
-    case 431: return "Request Header Fields Too Large";
-    case 500: return "Internal Server Error";
-    case 503: return "Service Unavailable";
-    case 507: return "Insufficient Storage";
-    default: return "Error";
-  }
+  return makeProblem(500, "internal_error",
+                     "the server failed to handle the request; the log has the details");
 }
 
 nlohmann::json problemToJson(const Problem& problem) {

@@ -50,9 +50,6 @@ Problem problemFromError(const Error& error);
 /// A 500 problem that says nothing about the internals.
 Problem internalProblem();
 
-/// The standard reason phrase of a status ("Not Found").
-std::string statusTitle(int status);
-
 /// The problem as its JSON document {type, title, status, detail, code, errors}.
 nlohmann::json problemToJson(const Problem& problem);
 

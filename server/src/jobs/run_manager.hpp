@@ -114,9 +114,6 @@ class RunManager {
 /// A new run id: 16 hex digits from a random source.
 std::string newRunId();
 
-/// The run's request as POST /runs takes it (a budget that is not set is absent).
-nlohmann::json requestJson(const RunRecord& run);
-
 /// The record as the API reports it (GET /runs/{id}): its request, status and links.
 nlohmann::json runJson(const RunRecord& run);
 

@@ -60,8 +60,13 @@ bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
-}  // namespace
+/// The result of one command: exit status and what it wrote to stdout and stderr (joined).
+struct CommandResult {
+  int status = -1;  ///< exit code; -1 if it could not be started or died of a signal
+  std::string output;
+};
 
+/// Runs `argv` (argv[0] looked up in PATH) without a shell and waits for it.
 CommandResult runCommand(const std::vector<std::string>& argv) {
   CommandResult result;
   if (argv.empty()) return result;
@@ -100,6 +105,8 @@ CommandResult runCommand(const std::vector<std::string>& argv) {
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+}  // namespace
 
 std::vector<std::string> splitSbatchArgs(const std::string& text) {
   std::vector<std::string> out;

@@ -23,15 +23,6 @@ struct SlurmOptions {
   std::chrono::milliseconds poll{2000};  ///< how often squeue is asked
 };
 
-/// The result of one command: exit status and what it wrote to stdout and stderr (joined).
-struct CommandResult {
-  int status = -1;  ///< exit code; -1 if it could not be started or died of a signal
-  std::string output;
-};
-
-/// Runs `argv` (argv[0] looked up in PATH) without a shell and waits for it.
-CommandResult runCommand(const std::vector<std::string>& argv);
-
 /// Splits "--qos=long --account lab" at white space (no quoting).
 std::vector<std::string> splitSbatchArgs(const std::string& text);
 

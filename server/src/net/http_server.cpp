@@ -39,6 +39,9 @@ bool originAllowed(const std::string& origin, const std::string& host,
   return origin.substr(scheme + 3) == host;
 }
 
+namespace {
+
+/// The host name of a Host header value, lower-case, without port or IPv6 brackets.
 std::string hostName(std::string_view host) {
   std::string name;
   if (!host.empty() && host.front() == '[') {
@@ -54,6 +57,8 @@ std::string hostName(std::string_view host) {
   return name;
 }
 
+/// The Host allow-list a server bound to `bind` uses when none is given: the loopback names
+/// for a loopback address. \throws tauex::Error invalid_argument (--allowed-hosts) otherwise.
 std::vector<std::string> defaultAllowedHosts(const std::string& bind) {
   beast::error_code ec;
   const net::ip::address address = net::ip::make_address(bind, ec);
@@ -63,8 +68,6 @@ std::vector<std::string> defaultAllowedHosts(const std::string& bind) {
                   "--allowed-hosts lab.example.org,10.0.0.5), or '*' for any");
   return {"localhost", "127.0.0.1", "::1", hostName(bind)};
 }
-
-namespace {
 
 /// The 503 written to a connection over the cap before it is closed.
 constexpr std::string_view kBusyResponse =

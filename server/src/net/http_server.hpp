@@ -98,13 +98,6 @@ class HttpServer {
   std::atomic<bool> stopped_{false};
 };
 
-/// The Host allow-list a server bound to `bind` uses when none is given: the loopback names
-/// for a loopback address. \throws tauex::Error invalid_argument (--allowed-hosts) otherwise.
-std::vector<std::string> defaultAllowedHosts(const std::string& bind);
-
-/// The host name of a Host header value, lower-case, without port or IPv6 brackets.
-std::string hostName(std::string_view host);
-
 /// Whether a WebSocket upgrade from `origin` may proceed: no Origin (not a browser), an
 /// Origin whose host:port is `host` (same origin), or one of `allowed`.
 bool originAllowed(const std::string& origin, const std::string& host,
