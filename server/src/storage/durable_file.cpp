@@ -35,6 +35,12 @@ struct Descriptor {
 
 void writeFileDurably(const std::string& path, const std::string& bytes) {
   const std::string tmp = path + ".tmp";
+  // A step that fails removes the temporary file (which frees its space) and throws.
+  const auto abandon = [&](const char* what) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    fail(path, what, e);
+  };
   {
     Descriptor file;
     file.fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -43,24 +49,12 @@ void writeFileDurably(const std::string& path, const std::string& bytes) {
     while (written < bytes.size()) {
       const ssize_t n = ::write(file.fd, bytes.data() + written, bytes.size() - written);
       if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        const int e = errno;
-        ::unlink(tmp.c_str());
-        fail(path, "write failed", e);
-      }
+      if (n < 0) abandon("write failed");
       written += static_cast<std::size_t>(n);
     }
-    if (::fsync(file.fd) != 0) {
-      const int e = errno;
-      ::unlink(tmp.c_str());
-      fail(path, "fsync failed", e);
-    }
+    if (::fsync(file.fd) != 0) abandon("fsync failed");
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    fail(path, "cannot rename the temporary file", e);
-  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) abandon("cannot rename the temporary file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
   Descriptor directory;
   directory.fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

@@ -1,7 +1,5 @@
 #include "storage/experiment_store.hpp"
 
-#include "storage/store.hpp"
-
 namespace tauex::server {
 
 using sqlite::execSql;
@@ -49,9 +47,8 @@ ExperimentStore::ExperimentStore(sqlite::Database& database) : database_(databas
 void ExperimentStore::insert(ExperimentRecord& e) {
   const auto c = database_.writer();
   e.ordinal = sqlite::nextOrdinal(c.db, "experiments");
-  Statement s(c.db,
-              "INSERT INTO experiments (id, ordinal, created_at, started_at, finished_at, label, "
-              "definition, status, done, total, error) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  Statement s(c.db, std::string("INSERT INTO experiments (") + kExperimentColumns +
+                        ") VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   s.bindAll(e.id, e.ordinal, e.created_at, e.started_at, e.finished_at, e.label,
             e.definition.dump(), runStatusName(e.status), e.done, e.total, e.error)
       .step();
@@ -70,8 +67,7 @@ void ExperimentStore::update(const ExperimentRecord& e) {
 
 std::optional<ExperimentRecord> ExperimentStore::get(const std::string& id) const {
   const auto c = database_.reader();
-  Statement s(
-      c.db, (std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?").c_str());
+  Statement s(c.db, std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return readExperiment(s);
@@ -80,10 +76,9 @@ std::optional<ExperimentRecord> ExperimentStore::get(const std::string& id) cons
 std::vector<ExperimentRecord> ExperimentStore::list(std::size_t limit, std::int64_t before,
                                                     const std::string& status) const {
   const auto c = database_.reader();
-  const std::string sql = std::string("SELECT ") + kExperimentColumns +
-                          " FROM experiments WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR "
-                          "status = ?2) ORDER BY ordinal DESC LIMIT ?3";
-  Statement s(c.db, sql.c_str());
+  Statement s(c.db, std::string("SELECT ") + kExperimentColumns +
+                        " FROM experiments WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR "
+                        "status = ?2) ORDER BY ordinal DESC LIMIT ?3");
   s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
   std::vector<ExperimentRecord> out;
   while (s.step()) out.push_back(readExperiment(s));

@@ -35,15 +35,15 @@ sqlite3* open(const std::string& path, int flags, const std::string& what) {
   throw StorageError("database", sqlite3_errmsg(db), full);
 }
 
-void execSql(sqlite3* db, const char* sql) {
+void execSql(sqlite3* db, const std::string& sql) {
   char* message = nullptr;
-  const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &message);
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
   sqlite3_free(message);
   if (rc != SQLITE_OK) throwDatabaseError(db, rc);
 }
 
 std::int64_t nextOrdinal(sqlite3* db, const std::string& table) {
-  Statement next(db, ("SELECT COALESCE(MAX(ordinal), 0) + 1 FROM " + table).c_str());
+  Statement next(db, "SELECT COALESCE(MAX(ordinal), 0) + 1 FROM " + table);
   next.step();
   return next.integer(0);
 }

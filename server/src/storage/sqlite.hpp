@@ -19,7 +19,7 @@ namespace tauex::server::sqlite {
 [[noreturn]] void throwDatabaseError(sqlite3* db, int rc);
 
 /// Runs `sql`. \throws StorageError.
-void execSql(sqlite3* db, const char* sql);
+void execSql(sqlite3* db, const std::string& sql);
 
 /// BEGIN on construction; ROLLBACK on scope exit unless commit() succeeded, so that a failed
 /// write never leaves a transaction open for the statements after it.
@@ -47,8 +47,8 @@ class Transaction {
 /// A prepared statement, finalised on scope exit.
 class Statement {
  public:
-  Statement(sqlite3* db, const char* sql) : db_(db) {
-    const int rc = sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr);
+  Statement(sqlite3* db, const std::string& sql) : db_(db) {
+    const int rc = sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt_, nullptr);
     if (rc != SQLITE_OK) throwDatabaseError(db, rc);
   }
   ~Statement() { sqlite3_finalize(stmt_); }

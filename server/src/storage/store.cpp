@@ -27,44 +27,25 @@ Store::Store(const std::string& data_dir)
   const auto c = database_.writer();
   // The uploads of POST /scenes and (added later) POST /robots.
   for (const char* table : {"scenes", "robots"}) {
-    execSql(c.db, (std::string("CREATE TABLE IF NOT EXISTS ") + table +
-                   " (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, upload TEXT NOT NULL, "
-                   "created_at TEXT NOT NULL)")
-                      .c_str());
+    execSql(c.db, std::string("CREATE TABLE IF NOT EXISTS ") + table +
+                      " (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL, upload TEXT NOT NULL, "
+                      "created_at TEXT NOT NULL)");
   }
 }
 
 void Store::putUpload(const char* table, const std::string& id, const nlohmann::json& upload) {
   const auto c = database_.writer();
-  const std::string sql =
-      "INSERT INTO " + std::string(table) + " (id, ordinal, upload, created_at) VALUES (?,?,?,?)";
-  Statement s(c.db, sql.c_str());
+  Statement s(c.db, "INSERT INTO " + std::string(table) +
+                        " (id, ordinal, upload, created_at) VALUES (?,?,?,?)");
   s.bindAll(id, sqlite::nextOrdinal(c.db, table), upload.dump(), nowRfc3339()).step();
 }
 
-std::vector<std::pair<std::string, nlohmann::json>> Store::uploads(const char* table) const {
+Store::Uploads Store::uploads(const char* table) const {
   const auto c = database_.reader();
-  std::vector<std::pair<std::string, nlohmann::json>> out;
-  const std::string sql = "SELECT id, upload FROM " + std::string(table) + " ORDER BY ordinal";
-  Statement s(c.db, sql.c_str());
+  Uploads out;
+  Statement s(c.db, "SELECT id, upload FROM " + std::string(table) + " ORDER BY ordinal");
   while (s.step()) out.emplace_back(s.text(0), nlohmann::json::parse(s.text(1)));
   return out;
-}
-
-void Store::putScene(const std::string& id, const nlohmann::json& upload) {
-  putUpload("scenes", id, upload);
-}
-
-std::vector<std::pair<std::string, nlohmann::json>> Store::scenes() const {
-  return uploads("scenes");
-}
-
-void Store::putRobot(const std::string& id, const nlohmann::json& upload) {
-  putUpload("robots", id, upload);
-}
-
-std::vector<std::pair<std::string, nlohmann::json>> Store::robots() const {
-  return uploads("robots");
 }
 
 }  // namespace tauex::server

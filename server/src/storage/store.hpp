@@ -27,18 +27,21 @@ class Store {
   ExperimentStore& experiments() { return experiments_; }
   const ExperimentStore& experiments() const { return experiments_; }
 
-  void putScene(const std::string& id, const nlohmann::json& upload);
-  /// Uploaded scenes in upload order: (id, upload document).
-  std::vector<std::pair<std::string, nlohmann::json>> scenes() const;
-
-  void putRobot(const std::string& id, const nlohmann::json& upload);
-  /// Uploaded robots in upload order: (id, upload document).
-  std::vector<std::pair<std::string, nlohmann::json>> robots() const;
+  /// Uploaded scenes or robots in upload order: (id, upload document).
+  using Uploads = std::vector<std::pair<std::string, nlohmann::json>>;
+  void putScene(const std::string& id, const nlohmann::json& upload) {
+    putUpload("scenes", id, upload);
+  }
+  Uploads scenes() const { return uploads("scenes"); }
+  void putRobot(const std::string& id, const nlohmann::json& upload) {
+    putUpload("robots", id, upload);
+  }
+  Uploads robots() const { return uploads("robots"); }
 
  private:
   // An upload kept in `table` (scenes, robots), and all of them in upload order.
   void putUpload(const char* table, const std::string& id, const nlohmann::json& upload);
-  std::vector<std::pair<std::string, nlohmann::json>> uploads(const char* table) const;
+  Uploads uploads(const char* table) const;
 
   sqlite::Database database_;
   RunStore runs_;
