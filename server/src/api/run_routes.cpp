@@ -79,7 +79,7 @@ void Api::addRunRoutes() {
     const RunRecord run = runs_.get(ctx.param("id"));
     const auto samples = runs_.store().runs().trajectory(run.id);
     if (wantsCsv(ctx)) {
-      const auto robot = library_.robot(run.robot);
+      const auto robot = library_.robot(run.request.value("robot", ""));
       std::vector<std::string> names;
       for (int i = 0; i < robot->dof(); ++i) {
         names.push_back(robot->joints()[static_cast<std::size_t>(robot->planningJoint(i))].name);

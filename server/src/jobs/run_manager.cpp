@@ -1,7 +1,6 @@
 #include "jobs/run_manager.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,20 +27,19 @@ std::string newRunId() {
   return id;
 }
 
-nlohmann::json requestJson(const RunRecord& run) {
-  nlohmann::json budget = nlohmann::json::object();
-  if (run.energy_max > 0) budget["energy_max"] = run.energy_max;
-  if (run.time_max > 0) budget["time_max"] = run.time_max;
-  return {{"kind", run.kind},           {"robot", run.robot},   {"scene", run.scene},
-          {"algorithm", run.algorithm}, {"params", run.params}, {"budget", budget},
-          {"seed", run.seed},           {"label", run.label}};
-}
+namespace {
+
+// Files in a run's directory that keep what its stream showed when it ended.
+constexpr const char* kPictureState = "stream_state.json";
+constexpr const char* kPictureVoxels = "stream_voxels.bin";
+
+}  // namespace
 
 nlohmann::json runJson(const RunRecord& run) {
   const auto optional = [](const std::string& s) {
     return s.empty() ? nlohmann::json() : nlohmann::json(s);
   };
-  nlohmann::json j = requestJson(run);
+  nlohmann::json j = run.request;
   j.update({{"id", run.id},
             {"status", runStatusName(run.status)},
             {"progress", run.progress},
@@ -60,18 +58,6 @@ nlohmann::json runJson(const RunRecord& run) {
   return j;
 }
 
-namespace {
-
-// Files in a run's directory that keep what its stream showed when it ended.
-constexpr const char* kPictureState = "stream_state.json";
-constexpr const char* kPictureVoxels = "stream_voxels.bin";
-
-HttpError runNotFound(const std::string& id) {
-  return HttpError(404, "run_not_found", "no run with id '" + id + "'");
-}
-
-}  // namespace
-
 RunManager::RunManager(Store& store, SceneLibrary& library, std::vector<AlgorithmInfo> algorithms,
                        std::size_t max_runs, std::vector<int> cpus, RunExecutor executor)
     : store_(store),
@@ -86,21 +72,10 @@ RunManager::~RunManager() {
 }
 
 RunRecord RunManager::create(const nlohmann::json& body) {
-  const RunRequest request = library_.runRequest(body, algorithms_);
   RunRecord run;
-  run.kind = request.kind;
-  run.scene = request.scene;
-  run.robot = request.robot;
-  run.algorithm = request.algorithm;
-  run.params = io::paramsToJson(request.params);
-  run.energy_max = std::isfinite(request.budget.energy_max) ? request.budget.energy_max : 0.0;
-  run.time_max = std::isfinite(request.budget.time_max) ? request.budget.time_max : 0.0;
-  run.seed = request.seed;
-  run.label = request.label;
-
+  run.request = io::runRequestToJson(library_.runRequest(body, algorithms_));
   run.id = newRunId();
   run.created_at = nowRfc3339();
-  run.status = RunStatus::kQueued;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (shutting_down_) throw HttpError(503, "shutting_down", "the server is shutting down");
@@ -118,9 +93,9 @@ RunRecord RunManager::create(const nlohmann::json& body) {
 
 RunManager::Scenario RunManager::buildScenario(const RunRecord& record) const {
   Scenario s;
-  s.setup.request = library_.runRequest(requestJson(record), algorithms_);
-  s.setup.robot = library_.robot(record.robot);
-  const auto own = library_.scene(record.scene).scene;
+  s.setup.request = library_.runRequest(record.request, algorithms_);
+  s.setup.robot = library_.robot(s.setup.request.robot);
+  const auto own = library_.scene(s.setup.request.scene).scene;
   s.setup.scene = io::placeRobot(own, *s.setup.robot, ErrorCode::kInvalidScenario, "robot",
                                  io::kPlacementMargin, library_.robot(own->robot).get());
   // Several runs may share the machine: each scores its tree on one thread.
@@ -132,16 +107,16 @@ RunManager::Scenario RunManager::buildScenario(const RunRecord& record) const {
 std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
   StreamInfo info;
   info.run_id = record.id;
-  info.robot = record.robot;
-  info.scene = record.scene;
-  info.algorithm = record.algorithm;
+  info.robot = record.request.value("robot", "");
+  info.scene = record.request.value("scene", "");
+  info.algorithm = record.request.value("algorithm", "");
   try {
-    const auto scene = library_.scene(record.scene).scene;
+    const auto scene = library_.scene(info.scene).scene;
     // The run's octree cell size: its declared parameter when the algorithm has one.
-    const auto resolution = record.params.find("resolution");
-    info.map_resolution = resolution != record.params.end() && resolution->is_number()
-                              ? resolution->get<double>()
-                              : 0.04;
+    const nlohmann::json params = record.request.value("params", nlohmann::json::object());
+    const auto resolution = params.find("resolution");
+    info.map_resolution =
+        resolution != params.end() && resolution->is_number() ? resolution->get<double>() : 0.04;
     for (int i = 0; i < 3; ++i) {
       info.map_min[i] = scene->workspace.min[i];
       info.map_max[i] = scene->workspace.max[i];
@@ -292,8 +267,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     record.status = RunStatus::kCanceled;
     record.stop_reason = stopReasonName(StopReason::kCanceled);
     record.finished_at = nowRfc3339();
-    finish();
-    return;
+    return finish();
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -337,7 +311,7 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
 
 RunRecord RunManager::get(const std::string& id) const {
   std::optional<RunRecord> r = store_.runs().get(id);
-  if (!r) throw runNotFound(id);
+  if (!r) throw HttpError(404, "run_not_found", "no run with id '" + id + "'");
   return *r;
 }
 

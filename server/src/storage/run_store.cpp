@@ -12,8 +12,8 @@ using sqlite::Transaction;
 namespace {
 
 constexpr const char* kRunColumns =
-    "id, ordinal, created_at, started_at, finished_at, kind, robot, scene, algorithm, params, "
-    "energy_max, time_max, seed, label, status, progress, stop_reason, metrics, error";
+    "id, ordinal, created_at, started_at, finished_at, request, status, progress, stop_reason, "
+    "metrics, error";
 
 RunRecord readRun(const Statement& s) {
   RunRecord r;
@@ -22,21 +22,21 @@ RunRecord readRun(const Statement& s) {
   r.created_at = s.text(2);
   r.started_at = s.text(3);
   r.finished_at = s.text(4);
-  r.kind = s.text(5);
-  r.robot = s.text(6);
-  r.scene = s.text(7);
-  r.algorithm = s.text(8);
-  r.params = nlohmann::json::parse(s.text(9));
-  r.energy_max = s.real(10);
-  r.time_max = s.real(11);
-  r.seed = static_cast<std::uint64_t>(std::stoull(s.text(12)));
-  r.label = s.text(13);
-  r.status = statusColumn(s.text(14));
-  r.progress = s.real(15);
-  r.stop_reason = s.text(16);
-  r.metrics = nlohmann::json::parse(s.text(17));
-  r.error = s.text(18);
+  r.request = nlohmann::json::parse(s.text(5));
+  r.status = statusColumn(s.text(6));
+  r.progress = s.real(7);
+  r.stop_reason = s.text(8);
+  r.metrics = nlohmann::json::parse(s.text(9));
+  r.error = s.text(10);
   return r;
+}
+
+bool hasColumn(sqlite3* db, const std::string& table, const std::string& column) {
+  Statement columns(db, "PRAGMA table_info(" + table + ")");
+  while (columns.step()) {
+    if (columns.text(1) == column) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -46,10 +46,26 @@ RunStore::RunStore(sqlite::Database& database) : database_(database) {
   execSql(c.db,
           "CREATE TABLE IF NOT EXISTS runs (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL UNIQUE, "
           "created_at TEXT NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, "
-          "kind TEXT NOT NULL, robot TEXT NOT NULL, scene TEXT NOT NULL, algorithm TEXT NOT NULL, "
-          "params TEXT NOT NULL, energy_max REAL NOT NULL, time_max REAL NOT NULL, "
-          "seed TEXT NOT NULL, label TEXT NOT NULL, status TEXT NOT NULL, progress REAL NOT NULL, "
+          "request TEXT NOT NULL, status TEXT NOT NULL, progress REAL NOT NULL, "
           "stop_reason TEXT NOT NULL, metrics TEXT NOT NULL, error TEXT NOT NULL)");
+  // Databases from before the request was one document (a column per field, budgets of 0 for
+  // none): their rows' requests are made of those columns, which are then dropped.
+  if (!hasColumn(c.db, "runs", "request")) {
+    Transaction migration(c.db);
+    execSql(c.db, "ALTER TABLE runs ADD COLUMN request TEXT NOT NULL DEFAULT '{}'");
+    execSql(c.db,
+            "UPDATE runs SET request = json_object('kind', kind, 'robot', robot, 'scene', scene, "
+            "'algorithm', algorithm, 'params', json(params), 'budget', json_patch("
+            "CASE WHEN energy_max > 0 THEN json_object('energy_max', json(printf('%!.17g', "
+            "energy_max))) ELSE '{}' END, CASE WHEN time_max > 0 THEN json_object('time_max', "
+            "json(printf('%!.17g', time_max))) ELSE '{}' END), 'seed', CAST(seed AS INTEGER), "
+            "'label', label)");
+    for (const char* column : {"kind", "robot", "scene", "algorithm", "params", "energy_max",
+                               "time_max", "seed", "label"}) {
+      execSql(c.db, std::string("ALTER TABLE runs DROP COLUMN ") + column);
+    }
+    migration.commit();
+  }
   execSql(c.db, "CREATE INDEX IF NOT EXISTS runs_status ON runs(status, ordinal)");
   execSql(c.db,
           "CREATE TABLE IF NOT EXISTS traces (run_id TEXT NOT NULL REFERENCES runs(id) ON DELETE "
@@ -57,10 +73,7 @@ RunStore::RunStore(sqlite::Database& database) : database_(database) {
           "NOT NULL, unknown REAL NOT NULL)");
   execSql(c.db, "CREATE INDEX IF NOT EXISTS traces_run ON traces(run_id)");
   // Added with torque admissibility: older databases gain the column (0 for their rows).
-  bool has_torque_ratio = false;
-  Statement columns(c.db, "PRAGMA table_info(traces)");
-  while (columns.step()) has_torque_ratio |= columns.text(1) == "torque_ratio";
-  if (!has_torque_ratio) {
+  if (!hasColumn(c.db, "traces", "torque_ratio")) {
     execSql(c.db, "ALTER TABLE traces ADD COLUMN torque_ratio REAL NOT NULL DEFAULT 0");
   }
   execSql(c.db,
@@ -92,13 +105,10 @@ void RunStore::insert(RunRecord& run) {
   const auto c = database_.writer();
   run.ordinal = sqlite::nextOrdinal(c.db, "runs");
   Statement s(c.db,
-              "INSERT INTO runs (id, ordinal, created_at, started_at, finished_at, kind, robot, "
-              "scene, algorithm, params, energy_max, time_max, seed, label, status, progress, "
-              "stop_reason, metrics, error) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  s.bindAll(run.id, run.ordinal, run.created_at, run.started_at, run.finished_at, run.kind,
-            run.robot, run.scene, run.algorithm, run.params.dump(), run.energy_max, run.time_max,
-            std::to_string(run.seed), run.label, runStatusName(run.status), run.progress,
-            run.stop_reason, run.metrics.dump(), run.error)
+              std::string("INSERT INTO runs (") + kRunColumns + ") VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  s.bindAll(run.id, run.ordinal, run.created_at, run.started_at, run.finished_at,
+            run.request.dump(), runStatusName(run.status), run.progress, run.stop_reason,
+            run.metrics.dump(), run.error)
       .step();
   database_.holdReserve();
   std::lock_guard<std::mutex> cache_lock(cache_mutex_);
@@ -140,13 +150,6 @@ std::shared_ptr<const RunRecord> RunStore::cached(const std::string& id) const {
   return it == cache_.end() ? nullptr : it->second;
 }
 
-void RunStore::cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const {
-  std::lock_guard<std::mutex> lock(cache_mutex_);
-  if (generation != cache_generation_) return;
-  if (cache_.size() >= kMaxCachedRuns) cache_.clear();
-  cache_.emplace(record->id, std::move(record));
-}
-
 std::optional<RunRecord> RunStore::get(const std::string& id) const {
   if (auto hit = cached(id)) return *hit;
   std::uint64_t generation = 0;
@@ -157,12 +160,19 @@ std::optional<RunRecord> RunStore::get(const std::string& id) const {
   std::shared_ptr<const RunRecord> record;
   {
     const auto c = database_.reader();
-    Statement s(c.db, (std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?").c_str());
+    Statement s(c.db, std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?");
     s.bind(1, id);
     if (!s.step()) return std::nullopt;
     record = std::make_shared<const RunRecord>(readRun(s));
   }
-  cacheRead(record, generation);
+  {
+    // Cached unless a write happened since `generation` was read (the record may be stale).
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    if (generation == cache_generation_) {
+      if (cache_.size() >= kMaxCachedRuns) cache_.clear();
+      cache_.emplace(id, record);
+    }
+  }
   return *record;
 }
 
@@ -170,11 +180,11 @@ std::vector<RunRecord> RunStore::list(std::size_t limit, std::int64_t before,
                                       const std::string& status, const std::string& scene,
                                       const std::string& algorithm) const {
   const auto c = database_.reader();
-  const std::string sql = std::string("SELECT ") + kRunColumns +
-                          " FROM runs WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR status = ?2)"
-                          " AND (?4 = '' OR scene = ?4) AND (?5 = '' OR algorithm = ?5)"
-                          " ORDER BY ordinal DESC LIMIT ?3";
-  Statement s(c.db, sql.c_str());
+  Statement s(c.db, std::string("SELECT ") + kRunColumns +
+                        " FROM runs WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR status = ?2)"
+                        " AND (?4 = '' OR json_extract(request, '$.scene') = ?4)"
+                        " AND (?5 = '' OR json_extract(request, '$.algorithm') = ?5)"
+                        " ORDER BY ordinal DESC LIMIT ?3");
   s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
   s.bind(4, scene).bind(5, algorithm);
   std::vector<RunRecord> out;

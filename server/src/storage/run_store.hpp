@@ -23,15 +23,9 @@ struct RunRecord {
   std::string created_at;    ///< RFC 3339 UTC
   std::string started_at;    ///< "" until running
   std::string finished_at;   ///< "" until finished
-  std::string kind;          ///< exploration | coverage
-  std::string robot;
-  std::string scene;
-  std::string algorithm;
-  nlohmann::json params = nlohmann::json::object();
-  double energy_max = 0.0;  ///< budget J_max (0: none)
-  double time_max = 0.0;    ///< budget T_max [s] (0: none)
-  std::uint64_t seed = 0;
-  std::string label;
+  /// The request as POST /runs takes it (io::runRequestToJson): kind, robot, scene, algorithm,
+  /// params (every parameter of the algorithm), budget (the limits it sets), seed, label.
+  nlohmann::json request = nlohmann::json::object();
   RunStatus status = RunStatus::kQueued;
   double progress = 0.0;  ///< in [0, 1]
   std::string stop_reason;
@@ -92,9 +86,6 @@ class RunStore {
   std::vector<std::pair<double, std::vector<double>>> trajectory(const std::string& run_id) const;
 
  private:
-  /// Caches `record` unless a write happened since `generation` was read (it may be stale).
-  void cacheRead(std::shared_ptr<const RunRecord> record, std::uint64_t generation) const;
-
   static constexpr std::size_t kMaxCachedRuns = 4096;  ///< the cache is emptied beyond this
 
   sqlite::Database& database_;

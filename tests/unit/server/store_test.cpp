@@ -17,13 +17,13 @@ RunRecord runWith(const std::string& id, const std::string& status) {
   RunRecord r;
   r.id = id;
   r.created_at = nowRfc3339();
-  r.kind = "exploration";
-  r.robot = "arm6";
-  r.scene = "E1";
-  r.algorithm = "exp_tau_rrt_star";
-  r.params = {{"alpha", 0.5}};
-  r.energy_max = 100;
-  r.seed = 42;
+  r.request = {{"kind", "exploration"},
+               {"robot", "arm6"},
+               {"scene", "E1"},
+               {"algorithm", "exp_tau_rrt_star"},
+               {"params", {{"alpha", 0.5}}},
+               {"budget", {{"energy_max", 100.0}}},
+               {"seed", 42u}};
   r.status = parseRunStatus(status).value();
   return r;
 }
@@ -77,6 +77,41 @@ TEST(Store, TraceRowsKeepTheirTorqueRatioAndOlderDatabasesGainTheColumn) {
   EXPECT_EQ(store.runs().trace("new")[0].torque_ratio, 0.75);
 }
 
+TEST(Store, OlderDatabasesKeepTheirRunRequests) {
+  testing::TempDir dir;
+  std::filesystem::create_directories(dir.str());
+  {
+    // A database of an earlier version: the request in a column per field, 0 for no budget.
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((std::filesystem::path(dir.str()) / "tauex.db").string().c_str(), &db),
+              SQLITE_OK);
+    const char* sql =
+        "CREATE TABLE runs (id TEXT PRIMARY KEY, ordinal INTEGER NOT NULL UNIQUE, created_at TEXT "
+        "NOT NULL, started_at TEXT NOT NULL, finished_at TEXT NOT NULL, kind TEXT NOT NULL, robot "
+        "TEXT NOT NULL, scene TEXT NOT NULL, algorithm TEXT NOT NULL, params TEXT NOT NULL, "
+        "energy_max REAL NOT NULL, time_max REAL NOT NULL, seed TEXT NOT NULL, label TEXT NOT "
+        "NULL, status TEXT NOT NULL, progress REAL NOT NULL, stop_reason TEXT NOT NULL, metrics "
+        "TEXT NOT NULL, error TEXT NOT NULL); CREATE INDEX runs_status ON runs(status, ordinal); "
+        "INSERT INTO runs VALUES ('old', 1, 't0', 't1', 't2', 'exploration', 'arm6', 'E1', 'rf', "
+        "'{\"K\":30,\"alpha\":0.1}', 0.1, 0, '42', 'it''s \"old\"', 'succeeded', 1.0, 'budget', "
+        "'{\"energy\":1.5}', '');";
+    ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  Store store(dir.str());
+  const RunRecord r = *store.runs().get("old");
+  EXPECT_EQ(r.request, nlohmann::json::parse(R"({"kind": "exploration", "robot": "arm6",
+      "scene": "E1", "algorithm": "rf", "params": {"K": 30, "alpha": 0.1},
+      "budget": {"energy_max": 0.1}, "seed": 42, "label": "it's \"old\""})"));
+  EXPECT_EQ(r.request.at("budget").at("energy_max").get<double>(), 0.1);
+  EXPECT_EQ(r.status, RunStatus::kSucceeded);
+  EXPECT_EQ(r.metrics.at("energy"), 1.5);
+  EXPECT_EQ(store.runs().list(10, 0, "", "E1", "rf").size(), 1u);
+  RunRecord n = runWith("new", "queued");
+  store.runs().insert(n);
+  EXPECT_EQ(store.runs().get("new")->request, n.request);
+}
+
 TEST(Store, RecoveryInterruptsRunningAndRequeuesQueued) {
   testing::TempDir dir;
   {
@@ -99,8 +134,8 @@ TEST(Store, RecoveryInterruptsRunningAndRequeuesQueued) {
   // Finished runs and their data are untouched.
   const RunRecord a = *store.runs().get("a");
   EXPECT_EQ(a.status, RunStatus::kSucceeded);
-  EXPECT_EQ(a.params.at("alpha"), 0.5);
-  EXPECT_EQ(a.seed, 42u);
+  EXPECT_EQ(a.request.at("params").at("alpha"), 0.5);
+  EXPECT_EQ(a.request.at("seed"), 42u);
   ASSERT_EQ(store.runs().trace("a").size(), 2u);
   EXPECT_DOUBLE_EQ(store.runs().trace("a")[1].energy, 4.0);
   ASSERT_EQ(store.runs().trajectory("a").size(), 2u);
@@ -132,8 +167,8 @@ TEST(Store, RunsFilteredBySceneAndAlgorithmPageWithTheFilter) {
   Store store(dir.str());
   for (int i = 0; i < 8; ++i) {
     RunRecord r = runWith("r" + std::to_string(i), i % 2 == 0 ? "succeeded" : "failed");
-    r.scene = i < 4 ? "E1" : "E2";
-    r.algorithm = i % 4 < 2 ? "rf" : "exp_tau_rrt_star";
+    r.request["scene"] = i < 4 ? "E1" : "E2";
+    r.request["algorithm"] = i % 4 < 2 ? "rf" : "exp_tau_rrt_star";
     store.runs().insert(r);
   }
   std::vector<std::string> ids;
@@ -206,9 +241,9 @@ TEST(Store, CachedRecordsAreTheCommittedOnes) {
     EXPECT_EQ(m->status, RunStatus::kRunning);
     EXPECT_EQ(m->progress, 0.25);
     EXPECT_EQ(m->metrics, r.metrics);
-    EXPECT_EQ(m->params, r.params);
-    EXPECT_EQ(m->energy_max, 100);
-    EXPECT_EQ(m->seed, 42u);
+    EXPECT_EQ(m->request.at("params"), r.request.at("params"));
+    EXPECT_EQ(m->request.at("budget").at("energy_max"), 100);
+    EXPECT_EQ(m->request.at("seed"), 42u);
   }
   ASSERT_NE(reader.runs().cached("x"), nullptr);  // the read is cached
   store.runs().remove("x");
