@@ -6,10 +6,7 @@
 namespace tauex::server {
 
 HttpResponse jsonResponse(http::status status, const nlohmann::json& body, const char* type) {
-  HttpResponse res{status, 11};
-  res.set(http::field::content_type, type);
-  res.body() = body.dump();
-  return res;
+  return textResponse(status, body.dump(), type);
 }
 
 HttpResponse textResponse(http::status status, std::string body, const std::string& type) {

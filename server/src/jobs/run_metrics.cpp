@@ -1,5 +1,6 @@
 #include "jobs/run_metrics.hpp"
 
+#include "stream/stream_encoder.hpp"
 #include "tauex/coverage/tsp.hpp"
 
 namespace tauex::server {
@@ -33,17 +34,14 @@ nlohmann::json outcomeMetrics(const runs::RunOutcome& outcome) {
     return m;
   }
   const Finished& fin = outcome.finished;
-  nlohmann::json m = {{"explored_m3", fin.volumes.explored},
-                      {"unknown_m3", fin.volumes.unknown},
-                      {"free_m3", fin.volumes.free},
-                      {"occupied_m3", fin.volumes.occupied},
-                      {"energy", fin.energy},
-                      {"time_s", fin.t},
-                      {"steps", fin.steps},
-                      {"scans", fin.scans},
-                      {"max_torque_ratio", fin.max_torque_ratio},
-                      {"torque_exceeded", fin.max_torque_ratio > 1.0},
-                      {"wall_time_s", outcome.wall_time_s}};
+  nlohmann::json m = volumesJson(fin.volumes);
+  m.update({{"energy", fin.energy},
+            {"time_s", fin.t},
+            {"steps", fin.steps},
+            {"scans", fin.scans},
+            {"max_torque_ratio", fin.max_torque_ratio},
+            {"torque_exceeded", fin.max_torque_ratio > 1.0},
+            {"wall_time_s", outcome.wall_time_s}});
   for (const auto& [name, value] : fin.metrics) m[name] = value;
   return m;
 }

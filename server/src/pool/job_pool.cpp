@@ -6,8 +6,6 @@
 
 namespace tauex::server {
 
-JobPool::JobPool(std::size_t workers) : JobPool(workers, {}) {}
-
 JobPool::JobPool(std::size_t workers, std::vector<int> cpus)
     : threads_("tauex-job", workers, [this, cpus](std::size_t) {
         if (!pinCurrentThread(cpus)) {

@@ -14,9 +14,8 @@ namespace tauex::server {
 /// scene validation, volume computation) happens here, never on the I/O threads.
 class JobPool {
  public:
-  explicit JobPool(std::size_t workers);
   /// Workers restricted to `cpus` (pinCurrentThread; empty: wherever the OS puts them).
-  JobPool(std::size_t workers, std::vector<int> cpus);
+  explicit JobPool(std::size_t workers, std::vector<int> cpus = {});
   ~JobPool();
   JobPool(const JobPool&) = delete;
   JobPool& operator=(const JobPool&) = delete;

@@ -75,27 +75,20 @@ void notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready) {
 
 RunHub::RunHub(StreamInfo info) : info_(std::move(info)) {}
 
-nlohmann::json RunHub::helloLocked() const {
-  return {{"type", "hello"},
-          {"protocol", kStreamProtocolVersion},
-          {"seq", seq_},
-          {"run_id", info_.run_id},
-          {"robot", info_.robot},
-          {"scene", info_.scene},
-          {"algorithm", info_.algorithm},
-          {"map",
-           {{"resolution_m", info_.map_resolution},
-            {"min", {info_.map_min[0], info_.map_min[1], info_.map_min[2]}},
-            {"max", {info_.map_max[0], info_.map_max[1], info_.map_max[2]}}}}};
-}
-
 std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
-  std::vector<FramePtr> frames;
+  nlohmann::json first = {{"type", first_type}, {"seq", seq_}};
   if (std::string(first_type) == "hello") {
-    frames.push_back(textFrame(helloLocked()));
-  } else {
-    frames.push_back(textFrame({{"type", "resync"}, {"seq", seq_}}));
+    first.update({{"protocol", kStreamProtocolVersion},
+                  {"run_id", info_.run_id},
+                  {"robot", info_.robot},
+                  {"scene", info_.scene},
+                  {"algorithm", info_.algorithm},
+                  {"map",
+                   {{"resolution_m", info_.map_resolution},
+                    {"min", {info_.map_min[0], info_.map_min[1], info_.map_min[2]}},
+                    {"max", {info_.map_max[0], info_.map_max[1], info_.map_max[2]}}}}});
   }
+  std::vector<FramePtr> frames = {textFrame(first)};
   frames.push_back(textFrame({{"type", "snapshot"},
                               {"seq", seq_},
                               {"status", runStatusName(status_)},

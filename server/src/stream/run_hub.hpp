@@ -117,7 +117,6 @@ class RunHub : public EventSink {
   std::vector<FramePtr> snapshotLocked(const char* first_type) const;
   void publishLocked(std::vector<FramePtr> frames,
                      std::vector<std::shared_ptr<ClientQueue>>& ready);
-  nlohmann::json helloLocked() const;
   std::vector<VoxelChange> voxelsLocked() const;
 
   StreamInfo info_;

@@ -11,24 +11,16 @@ FramePtr textFrame(const nlohmann::json& message) {
 
 namespace {
 
-void putU16(std::string& out, std::uint16_t v) {
-  out.push_back(static_cast<char>(v & 0xff));
-  out.push_back(static_cast<char>((v >> 8) & 0xff));
+// Little-endian unsigned integers of `bytes` bytes.
+void put(std::string& out, std::uint32_t v, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
 }
 
-void putU32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
-
-std::uint32_t getU32(std::string_view b, std::size_t at) {
+std::uint32_t get(std::string_view b, std::size_t at, int bytes) {
   std::uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v |= std::uint32_t(static_cast<unsigned char>(b[at + i])) << (8 * i);
+  for (int i = 0; i < bytes; ++i)
+    v |= std::uint32_t(static_cast<unsigned char>(b[at + i])) << (8 * i);
   return v;
-}
-
-std::uint16_t getU16(std::string_view b, std::size_t at) {
-  return static_cast<std::uint16_t>(static_cast<unsigned char>(b[at]) |
-                                    (static_cast<unsigned char>(b[at + 1]) << 8));
 }
 
 }  // namespace
@@ -38,12 +30,10 @@ std::string encodeVoxelFrame(FrameKind kind, std::uint32_t seq,
   std::string out;
   out.reserve(kVoxelFrameHeaderBytes + kVoxelRecordBytes * voxels.size());
   out.push_back(static_cast<char>(kind));
-  putU32(out, seq);
-  putU32(out, static_cast<std::uint32_t>(voxels.size()));
+  put(out, seq, 4);
+  put(out, static_cast<std::uint32_t>(voxels.size()), 4);
   for (const auto& v : voxels) {
-    putU16(out, v.key[0]);
-    putU16(out, v.key[1]);
-    putU16(out, v.key[2]);
+    for (const std::uint16_t k : v.key) put(out, k, 2);
     out.push_back(static_cast<char>(v.state));
   }
   return out;
@@ -57,8 +47,8 @@ VoxelFrame decodeVoxelFrame(std::string_view bytes) {
   TAUEX_CHECK(kind == 1 || kind == 2, ErrorCode::kInvalidArgument, "frame.kind",
               "unknown frame kind " + std::to_string(kind));
   f.kind = static_cast<FrameKind>(kind);
-  f.seq = getU32(bytes, 1);
-  const std::uint32_t count = getU32(bytes, 5);
+  f.seq = get(bytes, 1, 4);
+  const std::uint32_t count = get(bytes, 5, 4);
   TAUEX_CHECK(bytes.size() == kVoxelFrameHeaderBytes + std::size_t(count) * kVoxelRecordBytes,
               ErrorCode::kInvalidArgument, "frame.count",
               "count " + std::to_string(count) + " does not match the frame size " +
@@ -67,9 +57,7 @@ VoxelFrame decodeVoxelFrame(std::string_view bytes) {
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::size_t at = kVoxelFrameHeaderBytes + std::size_t(i) * kVoxelRecordBytes;
     VoxelChange& v = f.voxels[i];
-    v.key[0] = getU16(bytes, at);
-    v.key[1] = getU16(bytes, at + 2);
-    v.key[2] = getU16(bytes, at + 4);
+    for (int k = 0; k < 3; ++k) v.key[k] = static_cast<std::uint16_t>(get(bytes, at + 2 * k, 2));
     const auto state = static_cast<unsigned char>(bytes[at + 6]);
     TAUEX_CHECK(state <= 2, ErrorCode::kInvalidArgument,
                 "frame.voxels[" + std::to_string(i) + "].state",
