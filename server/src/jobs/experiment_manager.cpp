@@ -22,10 +22,6 @@ namespace {
 // Nice increment of the experiment worker: a study's runs yield to interactive runs and I/O.
 constexpr int kExperimentNice = 10;
 
-HttpError experimentNotFound(const std::string& id) {
-  return HttpError(404, "experiment_not_found", "no experiment with id '" + id + "'");
-}
-
 void lowerThreadPriority() {
   // Linux: the nice value of one thread (a failure only leaves the priority as it was).
   const auto tid = static_cast<id_t>(::syscall(SYS_gettid));
@@ -245,7 +241,7 @@ void ExperimentManager::execute(ExperimentRecord record,
 
 ExperimentRecord ExperimentManager::get(const std::string& id) const {
   std::optional<ExperimentRecord> e = store_.experiments().get(id);
-  if (!e) throw experimentNotFound(id);
+  if (!e) throw HttpError(404, "experiment_not_found", "no experiment with id '" + id + "'");
   return *e;
 }
 

@@ -16,6 +16,9 @@ namespace {
 constexpr auto kBad = ErrorCode::kInvalidArgument;
 constexpr std::size_t kMaxNames = 1000;
 constexpr std::size_t kMaxBudgets = 10000;
+// Defaults of an experiment body, those of `tauex experiment exploration`.
+constexpr const char* kDefaultExperimentSeeds = "1-50";
+constexpr const char* kDefaultExperimentBudgets = "0:30:0.5";
 
 std::vector<std::string> names(io::JsonReader& r, const std::string& key,
                                const std::vector<std::string>& fallback) {

@@ -23,11 +23,6 @@ struct ExperimentRequest {
 using EnergyUnitOfScenes =
     std::function<double(const experiments::ExplorationStudyDefinition& definition)>;
 
-/// Defaults of an experiment body, those of `tauex experiment exploration`.
-constexpr const char* kDefaultExperimentScenes = "E1,E2,E3";
-constexpr const char* kDefaultExperimentSeeds = "1-50";
-constexpr const char* kDefaultExperimentBudgets = "0:30:0.5";
-
 /// Reads and checks an experiment body {algorithms?, scenes?, seeds?, budgets?, energy_unit?,
 /// params?, robot?, label?} (robot: an id run in every scene instead of the scene's own; the
 /// caller checks that it exists and fits): algorithms and scenes are arrays of names (default:

@@ -60,13 +60,8 @@ bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
-/// The result of one command: exit status and what it wrote to stdout and stderr (joined).
-struct CommandResult {
-  int status = -1;  ///< exit code; -1 if it could not be started or died of a signal
-  std::string output;
-};
+}  // namespace
 
-/// Runs `argv` (argv[0] looked up in PATH) without a shell and waits for it.
 CommandResult runCommand(const std::vector<std::string>& argv) {
   CommandResult result;
   if (argv.empty()) return result;
@@ -105,8 +100,6 @@ CommandResult runCommand(const std::vector<std::string>& argv) {
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
-
-}  // namespace
 
 std::vector<std::string> splitSbatchArgs(const std::string& text) {
   std::vector<std::string> out;
@@ -233,11 +226,10 @@ std::string SlurmExecutor::taskSummary(const std::string& job_id) const {
   return out;
 }
 
-SlurmExecutor::Outcome SlurmExecutor::run(const std::string& id,
-                                          const experiments::ExplorationStudyDefinition& d,
-                                          const std::string& study_dir, const CancelToken& cancel,
-                                          const std::function<bool()>& detach,
-                                          const std::function<void(long, long)>& progress) {
+void SlurmExecutor::run(const std::string& id, const experiments::ExplorationStudyDefinition& d,
+                        const std::string& study_dir, const CancelToken& cancel,
+                        const std::function<bool()>& detach,
+                        const std::function<void(long, long)>& progress) {
   const std::string dir = fs::absolute(study_dir).string();
   const long total = static_cast<long>(experiments::studyRuns(d).size());
   const auto report = [&] {
@@ -248,21 +240,20 @@ SlurmExecutor::Outcome SlurmExecutor::run(const std::string& id,
   const nlohmann::json jobs = store_.experiments().jobs(id);
   std::string job = jobs.value("array_job", std::string());
   if (job.empty()) {
-    if (cancel.canceled()) return detach && detach() ? Outcome::kDetached : Outcome::kCanceled;
+    if (cancel.canceled()) return;
     job = submit(id, d, dir);
   }
   auto next = std::chrono::steady_clock::now();
   for (;;) {
     if (cancel.canceled()) {
-      if (detach && detach()) return Outcome::kDetached;
+      if (detach && detach()) return;
       runCommand({"scancel", job});
-      report();
-      return Outcome::kCanceled;
+      return report();
     }
     if (std::chrono::steady_clock::now() >= next) {
       const bool still = active(job);
       report();
-      if (!still) return Outcome::kEnded;
+      if (!still) return;
       next = std::chrono::steady_clock::now() + options_.poll;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

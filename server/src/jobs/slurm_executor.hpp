@@ -23,6 +23,15 @@ struct SlurmOptions {
   std::chrono::milliseconds poll{2000};  ///< how often squeue is asked
 };
 
+/// The result of one command: exit status and what it wrote to stdout and stderr (joined).
+struct CommandResult {
+  int status = -1;  ///< exit code; -1 if it could not be started or died of a signal
+  std::string output;
+};
+
+/// Runs `argv` (argv[0] looked up in PATH) without a shell and waits for it.
+CommandResult runCommand(const std::vector<std::string>& argv);
+
 /// Splits "--qos=long --account lab" at white space (no quoting).
 std::vector<std::string> splitSbatchArgs(const std::string& text);
 
@@ -35,22 +44,16 @@ std::vector<std::string> splitSbatchArgs(const std::string& text);
 /// submitting again.
 class SlurmExecutor {
  public:
-  enum class Outcome {
-    kEnded,     ///< no task of the array is left in the queue (the runs may be complete or not)
-    kCanceled,  ///< `cancel` fired: the array was scancel'ed
-    kDetached,  ///< `cancel` fired while `detach()` was true: the array was left running
-  };
-
   SlurmExecutor(SlurmOptions options, Store& store);
 
   /// Submits the study of experiment `id` (or finds its array in the store) and waits until
-  /// the array has ended, calling `progress(done, total)` with the runs present in `dir` on
-  /// every poll.
+  /// no task of the array is left in the queue (the runs may be complete or not), calling
+  /// `progress(done, total)` with the runs present in `dir` on every poll. When `cancel` fires
+  /// the array is scancel'ed, or left running while `detach()` is true.
   /// \throws tauex::Error (io_error) if sbatch fails, with its message.
-  Outcome run(const std::string& id, const experiments::ExplorationStudyDefinition& definition,
-              const std::string& dir, const CancelToken& cancel,
-              const std::function<bool()>& detach,
-              const std::function<void(long done, long total)>& progress);
+  void run(const std::string& id, const experiments::ExplorationStudyDefinition& definition,
+           const std::string& dir, const CancelToken& cancel, const std::function<bool()>& detach,
+           const std::function<void(long done, long total)>& progress);
 
   /// What the array's tasks ended as, e.g. "3 COMPLETED, 1 CANCELLED (task 2)" (from
   /// `scontrol show job`; "" when Slurm no longer knows the job).
