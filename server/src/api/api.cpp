@@ -294,19 +294,23 @@ void Api::addRoutes() {
   router_.add(V::get, base + "/health", [this](const RequestContext&) {
     const double uptime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    return jsonResponse(http::status::ok,
-                        {{"status", "ok"},
-                         {"version", kVersion},
-                         {"git_revision", kGitRevision},
-                         {"build",
-                          {{"type", config_.build_type},
-                           {"compiler", std::string("g++ ") + __VERSION__},
-                           {"boost", BOOST_LIB_VERSION},
-                           {"sqlite", sqlite3_libversion()}}},
-                         {"uptime_s", uptime},
-                         {"runs", {{"active", runs_.activeRuns()}, {"max", runs_.maxRuns()}}},
-                         {"experiments", experimentsHealth(experiments_)},
-                         {"auth", tokenRequired() ? "token" : "none"}});
+    // Experiments queued or running, and how many may be; 0 and 0 without the resource.
+    const std::size_t experiments_active = experiments_ ? experiments_->activeExperiments() : 0;
+    const std::size_t experiments_max = experiments_ ? experiments_->limits().max_active : 0;
+    return jsonResponse(
+        http::status::ok,
+        {{"status", "ok"},
+         {"version", kVersion},
+         {"git_revision", kGitRevision},
+         {"build",
+          {{"type", config_.build_type},
+           {"compiler", std::string("g++ ") + __VERSION__},
+           {"boost", BOOST_LIB_VERSION},
+           {"sqlite", sqlite3_libversion()}}},
+         {"uptime_s", uptime},
+         {"runs", {{"active", runs_.activeRuns()}, {"max", runs_.maxRuns()}}},
+         {"experiments", {{"active", experiments_active}, {"max", experiments_max}}},
+         {"auth", tokenRequired() ? "token" : "none"}});
   });
 
   router_.add(V::get, base + "/openapi.yaml", [this](const RequestContext&) {

@@ -22,11 +22,6 @@ std::string readFile(const std::string& path, const std::string& missing) {
 
 }  // namespace
 
-nlohmann::json experimentsHealth(const ExperimentManager* experiments) {
-  if (experiments == nullptr) return {{"active", 0}, {"max", 0}};
-  return {{"active", experiments->activeExperiments()}, {"max", experiments->limits().max_active}};
-}
-
 void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
   using V = http::verb;
   const std::string base = "/api/v1/experiments";

@@ -13,8 +13,4 @@ namespace tauex::server {
 /// Token checks and the error mapping are the Api's, as for every route.
 void addExperimentRoutes(Router& router, ExperimentManager& experiments);
 
-/// The experiments part of GET /health: {active: experiments queued or running, max: how many
-/// may be (--max-experiments)}; both 0 when the server has no experiments resource (nullptr).
-nlohmann::json experimentsHealth(const ExperimentManager* experiments);
-
 }  // namespace tauex::server

@@ -138,8 +138,7 @@ StaticFile resolveStatic(const std::string& web_dir, std::string_view target) {
   fs::path file = rel->empty() ? index : root / *rel;
   if (fs::is_directory(file, ec)) file /= "index.html";
   if (!fs::is_regular_file(file, ec)) {
-    const bool has_extension = fs::path(*rel).has_extension();
-    if (has_extension) return out;
+    if (fs::path(*rel).has_extension()) return out;
     file = index;
   }
   if (!isInside(root, file) || !readFile(file.string(), out.body)) {

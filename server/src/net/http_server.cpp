@@ -260,7 +260,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void problemAndClose(int status, const std::string& code, const std::string& detail) {
     HttpRequest dummy{http::verb::get, "/", 11};
-    dummy.keep_alive(false);
     HttpResponse res = Api::problemResponse(HttpError(status, code, detail).problem(), dummy);
     res.keep_alive(false);
     linger_ = true;
@@ -494,7 +493,10 @@ void HttpServer::accept() {
           ec == net::error::no_buffer_space) {
         // Out of descriptors: accepting again at once would spin; the pending connections
         // wait in the backlog until some close.
-        return acceptLater();
+        accept_timer_.expires_after(std::chrono::milliseconds(50));
+        return accept_timer_.async_wait([this](beast::error_code timer_ec) {
+          if (!timer_ec && acceptor_.is_open()) accept();
+        });
       }
     } else if (connections_.load() >= max_connections_) {
       beast::error_code ignored;
@@ -505,14 +507,6 @@ void HttpServer::accept() {
     } else {
       std::make_shared<HttpSession>(std::move(socket), *this)->run();
     }
-    accept();
-  });
-}
-
-void HttpServer::acceptLater() {
-  accept_timer_.expires_after(std::chrono::milliseconds(50));
-  accept_timer_.async_wait([this](beast::error_code ec) {
-    if (ec || !acceptor_.is_open()) return;
     accept();
   });
 }

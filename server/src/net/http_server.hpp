@@ -80,7 +80,6 @@ class HttpServer {
 
  private:
   void accept();
-  void acceptLater();
 
   ServerConfig config_;
   Api& api_;
