@@ -94,14 +94,20 @@ cost::ExecutionOptions::Dynamics plantOption(const Args& args) {
   return cost::ExecutionOptions::Dynamics::kFast;
 }
 
-// --ista-m M and --ista-dt S: ISTA's samples per edge and time step (an edge lasts (m−1)Δt).
-void istaOptions(const Args& args, int& samples, double& dt) {
-  samples = static_cast<int>(positiveInteger(args, "ista-m", samples));
+// The options ista-quality and energy-table share: --ista-m M and --ista-dt S (ISTA's samples
+// per edge and time step; an edge lasts (m−1)Δt), --dynamics, --speeds, the seed and threads.
+template <typename Options>
+void sharedOptions(const Args& args, std::uint64_t seed, int threads, Options& o) {
+  o.ista_samples = static_cast<int>(positiveInteger(args, "ista-m", o.ista_samples));
   if (auto v = args.number("ista-dt")) {
     TAUEX_CHECK(std::isfinite(*v) && *v > 0.0, ErrorCode::kInvalidArgument, "ista-dt",
                 "must be a positive time step [s]");
-    dt = *v;
+    o.ista_dt = *v;
   }
+  o.dynamics = plantOption(args);
+  o.seed = seed;
+  o.threads = threads;
+  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {
@@ -145,11 +151,7 @@ int runIstaQuality(const Args& args, const std::shared_ptr<const robot::RobotMod
   experiments::IstaQualityOptions o;
   o.paths = positiveInteger(args, "paths", 5000);
   o.rrt_iterations = positiveInteger(args, "iterations", 3000);
-  istaOptions(args, o.ista_samples, o.ista_dt);
-  o.dynamics = plantOption(args);
-  o.seed = seed;
-  o.threads = threads;
-  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
+  sharedOptions(args, seed, threads, o);
   if (auto v = args.number("max-speed")) o.max_speed = *v;
   StageProgress progress(!args.flag("quiet"));
   const experiments::IstaQualityResult r =
@@ -237,11 +239,7 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   experiments::EnergyTableOptions o;
   o.instances = positiveInteger(args, "instances", 100);
   o.iterations = positiveInteger(args, "iterations", 3000);
-  istaOptions(args, o.ista_samples, o.ista_dt);
-  o.dynamics = plantOption(args);
-  o.seed = seed;
-  o.threads = threads;
-  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
+  sharedOptions(args, seed, threads, o);
   StageProgress progress(!args.flag("quiet"));
   const experiments::EnergyTableResult r =
       experiments::runEnergyTable(model, scene, o, std::ref(progress));

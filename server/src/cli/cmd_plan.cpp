@@ -73,21 +73,19 @@ int run(const std::vector<std::string>& argv) {
   TAUEX_CHECK(speed > 0, ErrorCode::kInvalidArgument, "--speed", "must be positive [rad/s]");
   query.speed = speed;
   query.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, kMaxSeed));
-  if (auto text = args.option("start")) {
+  if (auto text = args.option("start"))
     query.start = parseConfiguration(*text, model->dof(), "--start");
-  }
   if (auto text = args.option("goal"))
     query.goal = parseConfiguration(*text, model->dof(), "--goal");
 
   const nlohmann::json out = server::motionPlanJson(query, server::planMotion(query));
   const bool found = out["found"].get<bool>();
-  const auto seed = query.seed;
   if (args.flag("json")) {
     std::cout << out.dump(2) << "\n";
     return found ? 0 : 2;
   }
   std::cout << planner_name << " with " << cost_name << " in " << scene_ptr->id << " ("
-            << model->id() << "), seed " << seed << ": " << out["status"].get<std::string>()
+            << model->id() << "), seed " << query.seed << ": " << out["status"].get<std::string>()
             << " after " << out["iterations"] << " iterations, " << out["tree_size"] << " nodes, "
             << fixed(out["planning_time_s"].get<double>(), 3) << " s\n";
   if (found) {
