@@ -86,9 +86,7 @@ Api::~Api() {
 
 bool Api::authorized(const HttpRequest& request) const {
   if (config_.token.empty()) return true;
-  const auto it = request.find(http::field::authorization);
-  if (it == request.end()) return false;
-  const std::string value(it->value());
+  const std::string value(request[http::field::authorization]);
   const std::string prefix = "Bearer ";
   if (value.size() <= prefix.size() || value.compare(0, prefix.size(), prefix) != 0) return false;
   return secretsEqual(value.substr(prefix.size()), config_.token);

@@ -57,15 +57,12 @@ void addExperimentRoutes(Router& router, ExperimentManager& experiments) {
 
   router.add(V::get, base + "/{id}/results", [&experiments](const RequestContext& ctx) {
     const std::string dir = experiments.resultsDir(ctx.param("id"));
-    const std::string accept = ctx.header(http::field::accept);
     const std::string format = ctx.queryOr("format", "");
     if (format != "" && format != "json" && format != "csv") {
       throw HttpError(400, "invalid_request", "format must be json or csv",
                       {{"format", "unknown format '" + format + "'"}});
     }
-    const bool csv =
-        format == "csv" || (format.empty() && accept.find("text/csv") != std::string::npos);
-    if (csv) {
+    if (format.empty() ? wantsCsv(ctx) : format == "csv") {
       return textResponse(http::status::ok,
                           readFile(dir + "/curves.csv", "the experiment's curves.csv is missing"),
                           "text/csv; charset=utf-8");

@@ -17,6 +17,10 @@ std::size_t displayWidth(const std::string& s) {
   for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0U) != 0x80U ? 1 : 0;
   return n;
 }
+
+double nowSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 }  // namespace
 
 void Table::print(std::ostream& os) const {
@@ -44,12 +48,6 @@ std::string fixed(double v, int decimals) {
   os << std::fixed << std::setprecision(decimals) << v;
   return os.str();
 }
-
-namespace {
-double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
 
 ProgressBar::ProgressBar(std::string label, long total, bool enabled)
     : label_(std::move(label)),

@@ -10,6 +10,9 @@ namespace tauex::server {
 
 namespace {
 
+constexpr const char* kAlphabet =
+    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
 HttpError badForm(const std::string& detail) {
   return HttpError(400, "invalid_request", "multipart/form-data body: " + detail);
 }
@@ -105,11 +108,6 @@ std::vector<FormPart> parseMultipart(std::string_view content_type, std::string_
   }
   return parts;
 }
-
-namespace {
-constexpr const char* kAlphabet =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-}  // namespace
 
 std::string base64Encode(std::string_view bytes) {
   std::string out;

@@ -19,8 +19,7 @@ std::string RequestContext::queryOr(const std::string& name, const std::string& 
 }
 
 std::string RequestContext::header(http::field name) const {
-  const auto it = request.find(name);
-  return it == request.end() ? std::string() : std::string(it->value());
+  return std::string(request[name]);
 }
 
 namespace {

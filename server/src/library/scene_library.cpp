@@ -205,14 +205,6 @@ geometry::Scene SceneLibrary::parseUpload(const nlohmann::json& upload) const {
 }
 
 std::string SceneLibrary::addUpload(const nlohmann::json& body) {
-  const auto clash = [this](const std::string& id) {
-    if (!catalog_.hasScene(id)) return;
-    const bool builtin = catalog_.scene(id).builtin;
-    throw HttpError(409, "scene_exists",
-                    "a " + std::string(builtin ? "built-in" : "stored") + " scene with id '" + id +
-                        "' exists already",
-                    {{"id", "already taken"}});
-  };
   geometry::Scene scene = parseUpload(body);
   const std::string id = scene.id;
   // The cell count from the extents, in floating point (no int overflow), before any grid.
@@ -230,7 +222,12 @@ std::string SceneLibrary::addUpload(const nlohmann::json& body) {
   // The whole scene is checked, against its robot too, before its id is: a bad upload is
   // told what is wrong with it even when its id is taken.
   catalog_.checkScene(scene);
-  clash(id);
+  if (catalog_.hasScene(id)) {
+    throw HttpError(409, "scene_exists",
+                    "a " + std::string(catalog_.scene(id).builtin ? "built-in" : "stored") +
+                        " scene with id '" + id + "' exists already",
+                    {{"id", "already taken"}});
+  }
   store_.putScene(id, body);
   catalog_.addScene(std::move(scene), "upload:" + id, false);
   lock.unlock();

@@ -30,9 +30,8 @@ using tcp = net::ip::tcp;
 
 bool originAllowed(const std::string& origin, const std::string& host,
                    const std::vector<std::string>& allowed) {
-  if (origin.empty()) return true;
-  for (const auto& a : allowed) {
-    if (a == origin) return true;
+  if (origin.empty() || std::find(allowed.begin(), allowed.end(), origin) != allowed.end()) {
+    return true;
   }
   const std::size_t scheme = origin.find("://");
   if (scheme == std::string::npos) return false;
