@@ -79,7 +79,7 @@ CoverageRunSummary runCoverage(std::shared_ptr<const robot::RobotModel> robot,
   }
   out.goal_volume = static_cast<double>(out.result.goal_cells) * cell;
 
-  Finished fin;
+  Finished& fin = out.finished;
   fin.steps = 1;
   if (!r.success) {
     fin.reason = r.message == "canceled" ? StopReason::kCanceled : StopReason::kFailed;

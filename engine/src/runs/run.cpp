@@ -34,20 +34,6 @@ const std::vector<ExplorationRunEntry>& explorationRunEntries() {
   return all;
 }
 
-// Keeps the Finished event a run sends on to `next`.
-class FinishedTap final : public EventSink {
- public:
-  explicit FinishedTap(EventSink& next) : next_(next) {}
-  void onEvent(const Event& event) override {
-    if (const auto* f = std::get_if<Finished>(&event)) finished = *f;
-    next_.onEvent(event);
-  }
-  Finished finished;
-
- private:
-  EventSink& next_;
-};
-
 }  // namespace
 
 const std::vector<AlgorithmInfo>& explorationRunAlgorithms() {
@@ -76,9 +62,8 @@ RunOutcome execute(const session::RunSetup& setup, EventSink& sink, const Cancel
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome out;
   if (setup.request.kind == "coverage") {
-    FinishedTap tap(sink);
-    out.coverage = coverage::runCoverage(setup.robot, setup.scene, setup.request, tap, cancel);
-    out.finished = tap.finished;
+    out.coverage = coverage::runCoverage(setup.robot, setup.scene, setup.request, sink, cancel);
+    out.finished = out.coverage->finished;
   } else {
     const auto run = makeExplorationRun(setup);
     out.finished = run->run(sink, cancel);

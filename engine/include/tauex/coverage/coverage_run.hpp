@@ -22,6 +22,7 @@ struct CoverageRunSummary {
   double goal_volume = 0;     ///< goal cells × resolution³ [m³]
   double covered_volume = 0;  ///< covered cells × resolution³ [m³]
   double wall_time_s = 0;     ///< planning and execution [s]
+  Finished finished;          ///< the Finished event the run emitted
 };
 
 /// Runs "cover_rrt" or "cover_optimal" on the scene's coverage_goal from scene.start with the
