@@ -129,22 +129,9 @@ void correct(std::vector<Test>& family) {
 }
 
 // "better explores more than worse in scene", from their samples of volumes.
-Comparison compare(std::string scene, std::string better, std::string worse,
+Comparison compare(const std::string& scene, const std::string& better, const std::string& worse,
                    const std::vector<double>& a, const std::vector<double>& b) {
-  Comparison c;
-  c.scene = std::move(scene);
-  c.better = std::move(better);
-  c.worse = std::move(worse);
-  c.mean_better = mean(a);
-  c.mean_worse = mean(b);
-  c.test = mannWhitneyU(a, b);
-  return c;
-}
-
-Comparison compareRange(const StudyView& v, const std::string& scene, const std::string& better,
-                        const std::string& worse, double range) {
-  return compare(scene, better, worse, v.rangeMeans(better, scene, range),
-                 v.rangeMeans(worse, scene, range));
+  return {scene, better, worse, mean(a), mean(b), mannWhitneyU(a, b), 1.0};
 }
 
 // Verdict and evidence of a family of comparisons: reproduced if all hold, partly if some do.
@@ -172,7 +159,8 @@ std::vector<Comparison> pairsInEveryScene(
   std::vector<Comparison> family;
   for (const auto& scene : v.definition().scenes) {
     for (const auto& [better, worse] : pairs) {
-      family.push_back(compareRange(v, scene, better, worse, range));
+      family.push_back(compare(scene, better, worse, v.rangeMeans(better, scene, range),
+                               v.rangeMeans(worse, scene, range)));
     }
   }
   return family;
@@ -346,15 +334,8 @@ std::vector<BudgetTest> budgetTests(const StudyView& v, const std::string& refer
       const std::vector<double> ref = v.volumesAt(reference, scene, b);
       for (const auto& a : d.algorithms) {
         if (a == reference) continue;
-        BudgetTest t;
-        t.scene = scene;
-        t.algorithm = a;
-        t.budget = b;
         const std::vector<double> other = v.volumesAt(a, scene, b);
-        t.mean_reference = mean(ref);
-        t.mean_other = mean(other);
-        t.test = mannWhitneyU(ref, other);
-        at.push_back(t);
+        at.push_back({scene, a, b, mean(ref), mean(other), mannWhitneyU(ref, other), 1.0});
       }
       correct(at);
       tests.insert(tests.end(), at.begin(), at.end());
@@ -435,8 +416,6 @@ std::string cell(std::string text) {
   return text;
 }
 
-}  // namespace
-
 std::string verdictName(Verdict verdict) {
   switch (verdict) {
     case Verdict::kReproduced: return "reproduced";
@@ -447,6 +426,8 @@ std::string verdictName(Verdict verdict) {
   return "n/a";
 }
 
+}  // namespace
+
 StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
                              const ReportOptions& options) {
   TAUEX_CHECK(!studies.empty(), ErrorCode::kInvalidArgument, "studies",
@@ -455,12 +436,7 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
   report.options = options;
   const double alpha = options.alpha;
   const std::string& ref = options.reference;
-  struct Definition {
-    const char* id;
-    const char* claim;
-    const char* dissertation;
-  };
-  const std::vector<Definition> claims = {
+  const char* const claims[][3] = {
       {"C1", "the algorithms rank the same in every scene (mean volume over the whole axis)",
        "5.6.2: \"the relative efficiency of the algorithms is consistent among the three "
        "environments\""},
@@ -484,13 +460,8 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
       {"C9", "E1's explorable volume is about 0.5 m³ (within a factor 2)",
        "5.6.2: \"approximately equal 0.5 cubic meter\""},
   };
-  for (const auto& c : claims) {
-    ClaimResult r;
-    r.id = c.id;
-    r.claim = c.claim;
-    r.dissertation = c.dissertation;
-    report.claims.push_back(r);
-  }
+  for (const auto& c : claims)
+    report.claims.push_back({c[0], c[1], c[2], {}, Verdict::kNotApplicable});
 
   for (const auto& study : studies) {
     const StudyView v(study.results, options.scene_as);
@@ -498,7 +469,7 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
     std::vector<BudgetTest> tests = budgetTests(v, ref);
     std::vector<SignificanceOnset> on = onsets(v, tests, ref, alpha);
     const double vr = variantRange(v);
-    std::vector<ClaimOutcome> o(claims.size());
+    std::vector<ClaimOutcome> o(report.claims.size());
     o[0] = consistentRanking(v);
     o[1] = smallestInE3(v, alpha);
     if (v.has({kTauRrtStar, kDRrtStar, kTauRrt, kTauRrtStarV})) {
@@ -521,7 +492,7 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
     o[6] = aheadOfBaselines(v, on, ref);
     o[7] = convergence(v);
     o[8] = explorableE1(v, study.results);
-    for (std::size_t i = 0; i < claims.size(); ++i) report.claims[i].outcomes.push_back(o[i]);
+    for (std::size_t i = 0; i < o.size(); ++i) report.claims[i].outcomes.push_back(o[i]);
     report.onsets.push_back(std::move(on));
     report.budget_tests.push_back(std::move(tests));
   }

@@ -40,9 +40,6 @@ struct SignificanceOnset {
 /// How a claim of the dissertation fares in one study, or over all of them.
 enum class Verdict { kReproduced, kPartly, kNotReproduced, kNotApplicable };
 
-/// "reproduced", "partly", "not reproduced", "n/a".
-std::string verdictName(Verdict verdict);
-
 /// A claim's outcome in one study: a verdict with the numbers and tests behind it.
 struct ClaimOutcome {
   Verdict verdict = Verdict::kNotApplicable;
