@@ -20,18 +20,6 @@ namespace fs = std::filesystem;
 
 constexpr std::array<double, 3> kFractions = {0.90, 0.95, 0.99};
 
-// Table 5.1's variants of Algorithm 5, in the dissertation's legend order.
-const std::vector<std::string>& algorithm5Variants() {
-  static const std::vector<std::string> v = {"exp_tau_rrt_star", "exp_d_rrt_star",
-                                             "exp_tau_rrt_star_v", "exp_tau_rrt"};
-  return v;
-}
-
-bool isVariant(const std::string& algorithm) {
-  const auto& v = algorithm5Variants();
-  return std::find(v.begin(), v.end(), algorithm) != v.end();
-}
-
 std::string num(double v) {
   if (!std::isfinite(v)) return "";
   char buf[40];
@@ -171,16 +159,11 @@ StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
     const auto known = explorable.find(scene);
     if (known != explorable.end()) {
       r.explorable[scene] = known->second;
-      r.reference_volume[scene] = known->second.volume.explored_m3;
-      r.reference_basis[scene] = "explorable";
-    } else {
-      r.reference_volume[scene] = reference;
-      r.reference_basis[scene] = "largest_mean";
+      reference = known->second.volume.explored_m3;
     }
-  }
-  // Thresholds, after every algorithm of the scene is known.
-  for (const auto& scene : d.scenes) {
-    const double reference = r.reference_volume[scene];
+    r.reference_volume[scene] = reference;
+    r.reference_basis[scene] = known != explorable.end() ? "explorable" : "largest_mean";
+    // Thresholds, after every algorithm of the scene is known.
     for (const auto& algorithm : d.algorithms) {
       const std::vector<const StudyRunTrace*> cell = runsOf(r, algorithm, scene);
       std::set<double> breaks = {0.0};
@@ -243,17 +226,20 @@ StudyResults loadStudyResults(const ExplorationStudyDefinition& d, const std::st
 }
 
 std::vector<StudyFigure> studyFigures(const ExplorationStudyDefinition& d) {
+  // Table 5.1's variants of Algorithm 5, in the dissertation's legend order.
+  const std::vector<std::string> algorithm5 = {"exp_tau_rrt_star", "exp_d_rrt_star",
+                                               "exp_tau_rrt_star_v", "exp_tau_rrt"};
+  const auto in = [](const std::vector<std::string>& list, const std::string& a) {
+    return std::find(list.begin(), list.end(), a) != list.end();
+  };
   std::vector<std::string> variants, others;
-  for (const auto& v : algorithm5Variants()) {
-    if (std::find(d.algorithms.begin(), d.algorithms.end(), v) != d.algorithms.end()) {
-      variants.push_back(v);
-    }
+  for (const auto& v : algorithm5) {
+    if (in(d.algorithms, v)) variants.push_back(v);
   }
   for (const auto& a : d.algorithms) {
-    if (!isVariant(a)) others.push_back(a);
+    if (!in(algorithm5, a)) others.push_back(a);
   }
-  const bool has_reference =
-      std::find(d.algorithms.begin(), d.algorithms.end(), "exp_tau_rrt_star") != d.algorithms.end();
+  const bool has_reference = in(d.algorithms, "exp_tau_rrt_star");
   std::vector<StudyFigure> figures;
   for (const auto& scene : d.scenes) {
     if (!variants.empty()) {
