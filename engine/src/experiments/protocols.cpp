@@ -45,6 +45,20 @@ void checkSpeeds(const std::vector<double>& speeds, const char* where) {
   }
 }
 
+// A configuration drawn uniformly in the joint-limit box until `checker` finds it valid (at most
+// 100000 draws). \throws tauex::Error (invalid_scenario) if none is found.
+VecX sampleValid(const robot::RobotModel& model, const planning::ValidityChecker& checker,
+                 Rng& rng) {
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    VecX q(model.dof());
+    for (int i = 0; i < model.dof(); ++i) {
+      q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
+    }
+    if (checker.isValid(q)) return q;
+  }
+  throw Error(ErrorCode::kInvalidScenario, "scene", "found no valid configuration");
+}
+
 // The three scores of a path: ED, ISTA with m samples of Δt, and that ISTA's static part.
 struct PathScorer {
   PathScorer(const std::shared_ptr<const robot::RobotModel>& model, int samples, double dt)
@@ -93,18 +107,6 @@ void parallelFor(long count, int threads, const std::function<void(long)>& body,
   });
 }
 
-VecX sampleValid(const robot::RobotModel& model, const std::function<bool(const VecX&)>& valid,
-                 Rng& rng) {
-  for (int attempt = 0; attempt < 100000; ++attempt) {
-    VecX q(model.dof());
-    for (int i = 0; i < model.dof(); ++i) {
-      q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
-    }
-    if (valid(q)) return q;
-  }
-  throw Error(ErrorCode::kInvalidScenario, "scene", "found no valid configuration");
-}
-
 IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
                                  std::shared_ptr<const geometry::Scene> scene,
                                  const IstaQualityOptions& options,
@@ -133,13 +135,10 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
       n, options.threads,
       [&](long i) {
         Rng rng = Rng(options.seed).split(static_cast<std::uint64_t>(i));
-        auto valid = [&](const VecX& q) {
-          return checker->isValid(q);
-        };
         for (int attempt = 0; attempt < 1000; ++attempt) {
           ++attempts[static_cast<std::size_t>(i)];
-          const VecX start = sampleValid(*model, valid, rng);
-          const VecX goal = sampleValid(*model, valid, rng);
+          const VecX start = sampleValid(*model, *checker, rng);
+          const VecX goal = sampleValid(*model, *checker, rng);
           auto planner = planning::makePlanner("rrt", checker, scorer.ed, model->lowerLimits(),
                                                model->upperLimits(), settings);
           Rng plan_rng = rng.split(1);
@@ -230,11 +229,8 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
       [&](long i) {
         EnergyTableInstance& inst = result.instances[static_cast<std::size_t>(i)];
         Rng rng = Rng(options.seed).split(static_cast<std::uint64_t>(i));
-        auto valid = [&](const VecX& q) {
-          return checker->isValid(q);
-        };
-        const VecX start = sampleValid(*model, valid, rng);
-        const VecX goal = sampleValid(*model, valid, rng);
+        const VecX start = sampleValid(*model, *checker, rng);
+        const VecX goal = sampleValid(*model, *checker, rng);
         const Rng plan_rng = rng.split(1);
         auto plan = [&](const std::shared_ptr<const cost::EdgeCost>& cost, bool& found,
                         PathScores& scores, std::vector<double>& energies,

@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "tauex/core/random.hpp"
-#include "tauex/core/types.hpp"
 #include "tauex/cost/energy.hpp"
 #include "tauex/geometry/scene.hpp"
 #include "tauex/robot/robot_model.hpp"
@@ -144,10 +142,5 @@ EnergyTableResult runEnergyTable(std::shared_ptr<const robot::RobotModel> model,
                                  std::shared_ptr<const geometry::Scene> scene,
                                  const EnergyTableOptions& options,
                                  const ExperimentProgress& progress = {});
-
-/// A configuration drawn uniformly in the joint-limit box until `valid(q)` (at most 100000
-/// draws). \throws tauex::Error (invalid_scenario) if none is found.
-VecX sampleValid(const robot::RobotModel& model, const std::function<bool(const VecX&)>& valid,
-                 Rng& rng);
 
 }  // namespace tauex::experiments

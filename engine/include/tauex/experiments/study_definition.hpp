@@ -46,7 +46,6 @@ struct ExplorationStudyDefinition {
   std::vector<std::pair<std::string, double>> params;
 
   bool operator==(const ExplorationStudyDefinition& other) const;
-  bool operator!=(const ExplorationStudyDefinition& other) const { return !(*this == other); }
 };
 
 /// Joint-space travel between two scans along every executed path of a study run [rad] unless
