@@ -133,6 +133,46 @@ bool sameTraceApartFromTiming(StudyRunTrace a, StudyRunTrace b) {
   return traceText(a) == traceText(b);
 }
 
+// The [lo, hi] ranges of a seed list, each item checked.
+std::vector<std::pair<std::uint64_t, std::uint64_t>> seedRanges(const std::string& text,
+                                                                const std::string& where) {
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
+  for (const std::string& item : splitOn(text, ',')) {
+    const auto dash = item.find('-');
+    std::uint64_t lo = 0, hi = 0;
+    if (dash == std::string::npos) {
+      lo = hi = parseSeed(item, where);
+    } else {
+      lo = parseSeed(item.substr(0, dash), where);
+      hi = parseSeed(item.substr(dash + 1), where);
+      TAUEX_CHECK(lo <= hi, ErrorCode::kInvalidArgument, where,
+                  "range '" + item + "' runs backwards");
+      TAUEX_CHECK(hi - lo < 100000, ErrorCode::kInvalidArgument, where,
+                  "range '" + item + "' has more than 100000 seeds");
+    }
+    ranges.emplace_back(lo, hi);
+  }
+  return ranges;
+}
+
+// The canonical text of a request (robot, scene, algorithm, seed, budgets, every parameter with
+// 17 significant digits) that a run file records.
+std::string requestFingerprint(const RunRequest& r) {
+  std::ostringstream os;
+  os << "robot=" << r.robot << ";scene=" << r.scene << ";algorithm=" << r.algorithm
+     << ";seed=" << r.seed << ";energy_max=" << exact(r.budget.energy_max)
+     << ";time_max=" << exact(r.budget.time_max);
+  for (const auto& spec : r.params.specs()) {
+    os << ';' << spec.name << '=';
+    switch (spec.type) {
+      case ParamType::kString: os << r.params.getString(spec.name); break;
+      case ParamType::kBool: os << (r.params.getBool(spec.name) ? "true" : "false"); break;
+      default: os << exact(r.params.getDouble(spec.name));
+    }
+  }
+  return os.str();
+}
+
 }  // namespace
 
 bool ExplorationStudyDefinition::operator==(const ExplorationStudyDefinition& o) const {
@@ -159,32 +199,6 @@ std::vector<std::string> studyAlgorithms(const std::vector<AlgorithmInfo>& avail
   }
   return out;
 }
-
-namespace {
-
-// The [lo, hi] ranges of a seed list, each item checked.
-std::vector<std::pair<std::uint64_t, std::uint64_t>> seedRanges(const std::string& text,
-                                                                const std::string& where) {
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> ranges;
-  for (const std::string& item : splitOn(text, ',')) {
-    const auto dash = item.find('-');
-    std::uint64_t lo = 0, hi = 0;
-    if (dash == std::string::npos) {
-      lo = hi = parseSeed(item, where);
-    } else {
-      lo = parseSeed(item.substr(0, dash), where);
-      hi = parseSeed(item.substr(dash + 1), where);
-      TAUEX_CHECK(lo <= hi, ErrorCode::kInvalidArgument, where,
-                  "range '" + item + "' runs backwards");
-      TAUEX_CHECK(hi - lo < 100000, ErrorCode::kInvalidArgument, where,
-                  "range '" + item + "' has more than 100000 seeds");
-    }
-    ranges.emplace_back(lo, hi);
-  }
-  return ranges;
-}
-
-}  // namespace
 
 std::uint64_t countSeedList(const std::string& text, const std::string& where) {
   std::uint64_t count = 0;
@@ -439,22 +453,6 @@ RunRequest studyRequest(const ExplorationStudyDefinition& d,
   return r;
 }
 
-std::string requestFingerprint(const RunRequest& r) {
-  std::ostringstream os;
-  os << "robot=" << r.robot << ";scene=" << r.scene << ";algorithm=" << r.algorithm
-     << ";seed=" << r.seed << ";energy_max=" << exact(r.budget.energy_max)
-     << ";time_max=" << exact(r.budget.time_max);
-  for (const auto& spec : r.params.specs()) {
-    os << ';' << spec.name << '=';
-    switch (spec.type) {
-      case ParamType::kString: os << r.params.getString(spec.name); break;
-      case ParamType::kBool: os << (r.params.getBool(spec.name) ? "true" : "false"); break;
-      default: os << exact(r.params.getDouble(spec.name));
-    }
-  }
-  return os.str();
-}
-
 std::string runFilePath(const std::string& dir, const StudyRunKey& key) {
   return (fs::path(dir) / "runs" / key.algorithm / key.scene / (std::to_string(key.seed) + ".csv"))
       .string();
@@ -601,11 +599,9 @@ StudyRunSummary runStudy(const ExplorationStudyDefinition& d, const StudyShard& 
     const auto& scene = env.scenes.at(name);
     const RunRequest first =
         studyRequest(d, env.algorithms, {d.algorithms.front(), name, 0}, scene->robot);
-    StudyExplorable e;
-    e.scene = name;
-    e.robot = scene->robot;
-    e.resolution = first.params.has("resolution") ? first.params.getDouble("resolution") : 0.04;
-    e.samples = d.explorable_samples;
+    const double resolution =
+        first.params.has("resolution") ? first.params.getDouble("resolution") : 0.04;
+    StudyExplorable e{name, scene->robot, resolution, d.explorable_samples, {}};
     const std::string path = explorableFilePath(dir, name);
     if (fs::exists(path)) {
       const StudyExplorable done = readExplorable(path);

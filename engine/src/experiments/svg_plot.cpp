@@ -34,8 +34,7 @@ std::string tickLabel(double v, double step) {
   return os.str();
 }
 
-}  // namespace
-
+// `text` with &, <, >, " escaped for XML.
 std::string xmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -49,6 +48,8 @@ std::string xmlEscape(const std::string& text) {
   }
   return out;
 }
+
+}  // namespace
 
 std::vector<double> niceTicks(double lo, double hi, int target) {
   if (!(hi > lo)) return {lo};
@@ -160,31 +161,28 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& op
       return std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
     };
     os << "<g class=\"series\" clip-path=\"url(#plot-area)\">\n";
-    if (s.style == PlotSeries::Style::kSegments) {
+    if (s.style != PlotSeries::Style::kScatter) {
       os << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << num(s.width)
          << "\" d=\"";
-      for (std::size_t i = 0; i + 1 < s.x.size(); i += 2) {
-        if (!finite(i) || !finite(i + 1)) continue;
-        os << 'M' << px(sx(s.x[i])) << ' ' << px(sy(s.y[i])) << 'L' << px(sx(s.x[i + 1])) << ' '
-           << px(sy(s.y[i + 1]));
-      }
-      os << "\"/>\n";
-    } else {
-      if (s.style == PlotSeries::Style::kLine) {
-        os << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << num(s.width)
-           << "\" d=\"";
+      if (s.style == PlotSeries::Style::kSegments) {
+        for (std::size_t i = 0; i + 1 < s.x.size(); i += 2) {
+          if (!finite(i) || !finite(i + 1)) continue;
+          os << 'M' << px(sx(s.x[i])) << ' ' << px(sy(s.y[i])) << 'L' << px(sx(s.x[i + 1])) << ' '
+             << px(sy(s.y[i + 1]));
+        }
+      } else {
         bool pen_down = false;
         for (std::size_t i = 0; i < s.x.size(); ++i) {
           if (finite(i)) os << (pen_down ? 'L' : 'M') << px(sx(s.x[i])) << ' ' << px(sy(s.y[i]));
           pen_down = finite(i);
         }
-        os << "\"/>\n";
       }
-      for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (!finite(i)) continue;
-        os << "<circle cx=\"" << px(sx(s.x[i])) << "\" cy=\"" << px(sy(s.y[i])) << "\" r=\""
-           << num(s.marker_radius) << "\" fill=\"" << color << "\"/>\n";
-      }
+      os << "\"/>\n";
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (s.style == PlotSeries::Style::kSegments || !finite(i)) continue;  // markers
+      os << "<circle cx=\"" << px(sx(s.x[i])) << "\" cy=\"" << px(sy(s.y[i])) << "\" r=\""
+         << num(s.marker_radius) << "\" fill=\"" << color << "\"/>\n";
     }
     os << "</g>\n";
     if (!s.label.empty()) legend.emplace_back(s.label, color);

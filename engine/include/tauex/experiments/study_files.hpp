@@ -41,10 +41,6 @@ struct StudyRunTrace {
   std::vector<TracePoint> points;         ///< every sensing, in order
 };
 
-/// The canonical text of a request (robot, scene, algorithm, seed, budgets, every parameter
-/// with 17 significant digits) that a run file records.
-std::string requestFingerprint(const RunRequest& request);
-
 /// DIR/runs/<algorithm>/<scene>/<seed>.csv
 std::string runFilePath(const std::string& dir, const StudyRunKey& key);
 

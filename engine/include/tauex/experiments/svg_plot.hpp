@@ -54,7 +54,4 @@ std::vector<double> niceTicks(double lo, double hi, int target = 6);
 ///         size is odd for kSegments, or width/height are below 100 px.
 std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& options);
 
-/// `text` with &, <, >, " escaped for XML.
-std::string xmlEscape(const std::string& text);
-
 }  // namespace tauex::experiments
