@@ -76,13 +76,9 @@ std::vector<std::size_t> patchedAssignmentTour(const MatX& w, TourKind kind) {
   // and it leads only to node 0. Forbidden arcs (the diagonal, end → j ≠ 0) cost more than
   // any whole tour, so no optimal assignment uses one while another exists.
   const std::size_t m = kind == TourKind::kOpen ? n + 1 : n;
-  double largest = 0.0;
-  for (Eigen::Index i = 0; i < w.rows(); ++i) {
-    for (Eigen::Index j = 0; j < w.cols(); ++j) {
-      if (i != j) largest = std::max(largest, w(i, j));
-    }
-  }
-  const double forbidden = 2.0 * static_cast<double>(m) * largest + 1.0;
+  MatX arcs = w;
+  arcs.diagonal().setZero();  // never read
+  const double forbidden = 2.0 * static_cast<double>(m) * arcs.maxCoeff() + 1.0;
   MatX c = MatX::Constant(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m), forbidden);
   c.topLeftCorner(w.rows(), w.cols()) = w;
   for (std::size_t i = 0; i < m; ++i) {

@@ -83,11 +83,6 @@ std::vector<ElementId> GoalRegion::coverableCells(const geometry::Scene& scene) 
 }
 
 namespace {
-void sortUnique(std::vector<ElementId>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
 std::atomic<bool> g_marked_cells{true};
 }  // namespace
 
@@ -147,11 +142,8 @@ std::vector<ElementId> SensorCoverage::covered(const VecX& q) const {
       samples.clear();
     }
   }
-  if (marked) {
-    std::sort(out.begin(), out.end());
-  } else {
-    sortUnique(out);
-  }
+  std::sort(out.begin(), out.end());
+  if (!marked) out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 

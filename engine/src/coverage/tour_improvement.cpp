@@ -18,14 +18,10 @@ class CyclicView {
  public:
   CyclicView(const MatX& w, const std::vector<std::size_t>& order, TourKind kind)
       : w_(w), order_(order), kind_(kind), n_(order.size()) {
-    double scale = 0.0;
-    for (Eigen::Index i = 0; i < w.rows(); ++i) {
-      for (Eigen::Index j = 0; j < w.cols(); ++j) {
-        if (i != j) scale = std::max(scale, w(i, j));
-      }
-    }
+    MatX arcs = w;
+    arcs.diagonal().setZero();  // never read
     // A move must gain more than rounding noise, so that the searches terminate.
-    min_gain_ = 1e-12 * std::max(scale, 1e-300);
+    min_gain_ = 1e-12 * std::max(arcs.maxCoeff(), 1e-300);
   }
 
   std::size_t size() const { return n_; }

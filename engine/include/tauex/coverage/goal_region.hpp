@@ -49,8 +49,6 @@ class CoverageFunction {
   virtual ~CoverageFunction() = default;
   /// Ids of the goal cells covered at planning configuration q [rad], ascending and distinct.
   virtual std::vector<ElementId> covered(const VecX& q) const = 0;
-  /// "sensor" or "tool".
-  virtual const char* kind() const = 0;
 };
 
 /// F(q) = what the wrist range sensor sees in the known scene: one RangeSensor scan at q (the
@@ -62,7 +60,6 @@ class SensorCoverage final : public CoverageFunction {
   SensorCoverage(std::shared_ptr<const sensor::RangeSensor> sensor,
                  std::shared_ptr<const GoalRegion> goal);
   std::vector<ElementId> covered(const VecX& q) const override;
-  const char* kind() const override { return "sensor"; }
 
   /// How covered() makes its cells distinct, for every SensorCoverage of the process: marking
   /// each cell the first time a ray sample falls in it, then sorting the distinct cells (on, the
@@ -83,7 +80,6 @@ class ToolCoverage final : public CoverageFunction {
   ToolCoverage(std::shared_ptr<const robot::RobotModel> model, const Pose& X_WB,
                std::shared_ptr<const GoalRegion> goal, double radius);
   std::vector<ElementId> covered(const VecX& q) const override;
-  const char* kind() const override { return "tool"; }
 
  private:
   std::shared_ptr<const robot::RobotModel> model_;
