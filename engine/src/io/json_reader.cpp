@@ -29,14 +29,10 @@ bool JsonReader::has(const std::string& key) const {
   return value_.contains(key) && !value_.at(key).is_null();
 }
 
-const json& JsonReader::get(const std::string& key) {
+const json& JsonReader::raw(const std::string& key) {
   read_.insert(key);
   TAUEX_CHECK(value_.contains(key), code_, pathOf(key), "is required");
   return value_.at(key);
-}
-
-const json& JsonReader::raw(const std::string& key) {
-  return get(key);
 }
 
 namespace {
@@ -49,7 +45,7 @@ double asNumber(const json& v, const std::string& where, ErrorCode code) {
 }  // namespace
 
 double JsonReader::number(const std::string& key) {
-  return asNumber(get(key), pathOf(key), code_);
+  return asNumber(raw(key), pathOf(key), code_);
 }
 
 double JsonReader::number(const std::string& key, double fallback) {
@@ -57,7 +53,7 @@ double JsonReader::number(const std::string& key, double fallback) {
 }
 
 long long JsonReader::integer(const std::string& key) {
-  const json& v = get(key);
+  const json& v = raw(key);
   TAUEX_CHECK(
       v.is_number_integer() || (v.is_number() && v.get<double>() == std::floor(v.get<double>())),
       code_, pathOf(key), std::string("must be an integer, got ") + v.type_name());
@@ -77,7 +73,7 @@ bool JsonReader::boolean(const std::string& key, bool fallback) {
 }
 
 std::string JsonReader::string(const std::string& key) {
-  const json& v = get(key);
+  const json& v = raw(key);
   TAUEX_CHECK(v.is_string(), code_, pathOf(key),
               std::string("must be a string, got ") + v.type_name());
   return v.get<std::string>();
@@ -88,7 +84,7 @@ std::string JsonReader::string(const std::string& key, const std::string& fallba
 }
 
 std::vector<double> JsonReader::numbers(const std::string& key) {
-  const json& v = get(key);
+  const json& v = raw(key);
   TAUEX_CHECK(v.is_array(), code_, pathOf(key),
               std::string("must be an array of numbers, got ") + v.type_name());
   std::vector<double> out;
@@ -119,11 +115,11 @@ Pose JsonReader::pose(const std::string& key) {
 }
 
 JsonReader JsonReader::object(const std::string& key) {
-  return JsonReader(get(key), pathOf(key), code_);
+  return JsonReader(raw(key), pathOf(key), code_);
 }
 
 std::vector<std::pair<const json*, std::string>> JsonReader::array(const std::string& key) {
-  const json& v = get(key);
+  const json& v = raw(key);
   TAUEX_CHECK(v.is_array(), code_, pathOf(key),
               std::string("must be an array, got ") + v.type_name());
   std::vector<std::pair<const json*, std::string>> out;

@@ -50,13 +50,10 @@ class JsonReader {
   /// Path of a key below this object.
   std::string pathOf(const std::string& key) const;
   const std::string& path() const { return path_; }
-  ErrorCode code() const { return code_; }
   /// Throws if any key was not read.
   void finish() const;
 
  private:
-  const nlohmann::json& get(const std::string& key);
-
   const nlohmann::json& value_;
   std::string path_;
   ErrorCode code_;

@@ -27,7 +27,6 @@ class CubicSplineTrajectory {
 
   /// Total time T [s].
   double duration() const { return times_.size() > 1 ? times_.back() : hold_duration_; }
-  int dof() const { return static_cast<int>(points_.cols()); }
   /// Joint-space length Σ |q_{k+1} − q_k| of the path [rad].
   double length() const { return length_; }
   /// Time [s] at which the reference reaches each input path vertex (size = path size).

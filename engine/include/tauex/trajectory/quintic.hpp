@@ -34,8 +34,6 @@ class QuinticTrajectory {
   QuinticTrajectory(VecX q0, VecX q1, double duration);
 
   double duration() const { return tf_; }
-  const VecX& start() const { return q0_; }
-  const VecX& end() const { return q1_; }
 
   /// Position [rad], velocity [rad/s] and acceleration [rad/s²] at time t [s] (clamped to
   /// [0, duration()]); outputs are resized.
