@@ -48,10 +48,8 @@ std::vector<ParamSpec> coverageParams(bool optimal) {
                       "workspace cells the sensor sees from some sampled valid configuration)"),
       sharedParam("explorable_samples"),
   };
-  if (optimal) {
-    for (const char* name : {"K_prime", "goal_radius", "rewire_factor"}) {
-      p.push_back(sharedParam(name));
-    }
+  for (const char* name : {"K_prime", "goal_radius", "rewire_factor"}) {
+    if (optimal) p.push_back(sharedParam(name));
   }
   return p;
 }

@@ -78,14 +78,12 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
   }
   std::sort(ct.tree_union.begin(), ct.tree_union.end());
   r.tree_covered_cells = ct.tree_union.size();
-  const double frac =
-      p.coverable.empty() ? 0.0 : static_cast<double>(ct.tree_union.size()) / p.coverable.size();
   if (p.coverable.empty()) {
-    std::ostringstream m;
-    m << "no coverable goal cell: all " << r.goal_cells << " cells lie inside obstacles";
-    r.message = m.str();
+    r.message = "no coverable goal cell: all " + std::to_string(r.goal_cells) +
+                " cells lie inside obstacles";
     return ct;
   }
+  const double frac = static_cast<double>(ct.tree_union.size()) / p.coverable.size();
   if (!s.target_of_tree && frac + 1e-12 < s.coverage_target) {
     std::ostringstream m;
     m << p.coverable.size() - ct.tree_union.size() << " of " << p.coverable.size()
