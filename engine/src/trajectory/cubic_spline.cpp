@@ -58,7 +58,6 @@ CubicSplineTrajectory CubicSplineTrajectory::build(const std::vector<VecX>& path
     s.points_.row(static_cast<Eigen::Index>(i)) = path[knots[i]].transpose();
   }
   s.hold_duration_ = s.length_ > 0.0 ? 0.0 : total;
-  if (s.length_ == 0.0) std::fill(s.vertex_times_.begin(), s.vertex_times_.end(), 0.0);
   s.solveSecondDerivatives();
   return s;
 }
