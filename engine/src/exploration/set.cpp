@@ -18,15 +18,14 @@ struct EstNode {
 // Whether some free cell with an unknown face neighbour lies within `radius` of p.
 bool frontierWithin(const map::DenseGrid& grid, const Vec3& p, double radius) {
   const double res = grid.resolution();
-  map::CellIndex lo{}, hi{};
   const Vec3 a = (p - Vec3::Constant(radius) - grid.origin()) / res;
   const Vec3 b = (p + Vec3::Constant(radius) - grid.origin()) / res;
-  lo = {std::max(0, static_cast<int>(std::floor(a.x()))),
-        std::max(0, static_cast<int>(std::floor(a.y()))),
-        std::max(0, static_cast<int>(std::floor(a.z())))};
-  hi = {std::min(grid.size(0) - 1, static_cast<int>(std::floor(b.x()))),
-        std::min(grid.size(1) - 1, static_cast<int>(std::floor(b.y()))),
-        std::min(grid.size(2) - 1, static_cast<int>(std::floor(b.z())))};
+  const map::CellIndex lo{std::max(0, static_cast<int>(std::floor(a.x()))),
+                          std::max(0, static_cast<int>(std::floor(a.y()))),
+                          std::max(0, static_cast<int>(std::floor(a.z())))};
+  const map::CellIndex hi{std::min(grid.size(0) - 1, static_cast<int>(std::floor(b.x()))),
+                          std::min(grid.size(1) - 1, static_cast<int>(std::floor(b.y()))),
+                          std::min(grid.size(2) - 1, static_cast<int>(std::floor(b.z())))};
   const double r2 = radius * radius;
   static const int kNbr[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                  {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
