@@ -154,11 +154,10 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
       report("plan paths", n));
 
   IstaQualityResult result;
-  result.paths.resize(static_cast<std::size_t>(n));
-  for (long i = 0; i < n; ++i) {
-    static_cast<PathScores&>(result.paths[static_cast<std::size_t>(i)]) =
-        scorer.score(paths[static_cast<std::size_t>(i)]);
-    result.attempts += attempts[static_cast<std::size_t>(i)];
+  result.paths.resize(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    static_cast<PathScores&>(result.paths[i]) = scorer.score(paths[i]);
+    result.attempts += attempts[i];
   }
 
   std::vector<double> speeds = options.speeds;
@@ -176,11 +175,11 @@ IstaQualityResult runIstaQuality(std::shared_ptr<const robot::RobotModel> model,
         },
         report("simulate at " + speedLabel(speed) + " rad/s", n));
     std::vector<double> e, s_ista, s_ed, s_static;
-    for (long i = 0; i < n; ++i) {
-      auto& p = result.paths[static_cast<std::size_t>(i)];
-      p.energy.push_back(energy[static_cast<std::size_t>(i)]);
-      if (std::isnan(energy[static_cast<std::size_t>(i)])) continue;
-      e.push_back(energy[static_cast<std::size_t>(i)]);
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      auto& p = result.paths[i];
+      p.energy.push_back(energy[i]);
+      if (std::isnan(energy[i])) continue;
+      e.push_back(energy[i]);
       s_ista.push_back(p.ista);
       s_ed.push_back(p.ed);
       s_static.push_back(p.ista_static);

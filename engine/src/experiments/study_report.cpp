@@ -48,10 +48,6 @@ class StudyView {
       return std::find(a.begin(), a.end(), n) != a.end();
     });
   }
-  bool hasScene(const std::string& scene) const {
-    const auto& s = r_.definition.scenes;
-    return std::find(s.begin(), s.end(), scene) != s.end();
-  }
   // The id of the study's scene that stands for the dissertation's scene `name` (E1, E2, E3),
   // or "" when none does.
   std::string sceneFor(const std::string& name) const {
