@@ -1,6 +1,7 @@
 #include "tauex/map/occupancy_map.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <fstream>
@@ -35,6 +36,44 @@ void checkConfig(const MapConfig& c) {
   checkProbability(c.prob_miss, 0.0, 0.5, "prob_miss");
   checkProbability(c.clamping_min, 0.0, 0.5, "clamping_min");
   checkProbability(c.clamping_max, 0.5, 1.0, "clamping_max");
+}
+
+// OccupancyMap::setIncrementalInnerUpdate.
+std::atomic<bool> g_incremental_inner{true};
+
+// A key's child indices from the root (bits 45–47) down to the last level (bits 0–2), each as
+// OctoMap's computeChildIdx gives it: the keys below one node have codes that agree on its
+// level and above, so sorted codes list them in one run.
+std::uint64_t childPath(const octomap::OcTreeKey& key, int levels) {
+  std::uint64_t code = 0;
+  for (int level = levels - 1; level >= 0; --level) {
+    code = code << 3 | octomap::computeChildIdx(key, level);
+  }
+  return code;
+}
+
+// Sets every inner node above paths[begin, end) (sorted child paths that all pass through
+// `node`, at `level`) to the largest occupancy of its children, children first, as
+// OcTree::updateInnerOccupancy does for the whole tree.
+void updateInnerRecurs(octomap::OcTree& tree, octomap::OcTreeNode* node, int level,
+                       const std::vector<std::uint64_t>& paths, std::size_t begin,
+                       std::size_t end) {
+  if (!tree.nodeHasChildren(node)) return;
+  if (level > 0) {
+    const auto childOf = [&](std::size_t i) {
+      return static_cast<unsigned>(paths[i] >> (3 * level) & 7);
+    };
+    for (std::size_t b = begin; b < end;) {
+      const unsigned child = childOf(b);
+      std::size_t e = b + 1;
+      while (e < end && childOf(e) == child) ++e;
+      if (tree.nodeChildExists(node, child)) {
+        updateInnerRecurs(tree, tree.getNodeChild(node, child), level - 1, paths, b, e);
+      }
+      b = e;
+    }
+  }
+  node->updateOccupancyChildren();
 }
 
 std::string extension(const std::string& path) {
@@ -154,8 +193,29 @@ std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan) {
                       mark_[static_cast<std::size_t>(li)] == 2, true);
     mark_[static_cast<std::size_t>(li)] = 0;
   }
-  tree_->updateInnerOccupancy();
+  if (inner_current_ && g_incremental_inner.load(std::memory_order_relaxed)) {
+    updateInnerAboveTouched();
+  } else {
+    tree_->updateInnerOccupancy();
+    inner_current_ = true;
+  }
   return collectChanges();
+}
+
+void OccupancyMap::setIncrementalInnerUpdate(bool on) {
+  g_incremental_inner.store(on);
+}
+
+void OccupancyMap::updateInnerAboveTouched() {
+  if (touched_.empty() || tree_->getRoot() == nullptr) return;
+  const int levels = static_cast<int>(tree_->getTreeDepth());
+  paths_.clear();
+  for (const int li : touched_) {
+    const auto k = grid_.key(grid_.unravel(li));
+    paths_.push_back(childPath(octomap::OcTreeKey(k[0], k[1], k[2]), levels));
+  }
+  std::sort(paths_.begin(), paths_.end());
+  updateInnerRecurs(*tree_, tree_->getRoot(), levels - 1, paths_, 0, paths_.size());
 }
 
 std::vector<VoxelChange> OccupancyMap::applyChanges(const std::vector<VoxelChange>& changes) {
@@ -268,6 +328,7 @@ OccupancyMap OccupancyMap::read(const std::string& path, const MapConfig& config
   tree->setOccupancyThres(0.5);
   tree->enableChangeDetection(true);
   map.tree_ = std::move(tree);
+  map.inner_current_ = false;  // a file's inner nodes are refreshed on the first scan
   map.rebuildGridFromTree();
   return map;
 }

@@ -1,6 +1,7 @@
 #include "tauex/map/occupancy_map.hpp"
 
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -176,6 +177,42 @@ TEST(OccupancyMapTest, BinaryAndFullFilesRoundTrip) {
     EXPECT_NEAR(back.volumes().explored, m.volumes().explored, 1e-9);
     expectVolumesConsistent(back);
     std::remove(path.c_str());
+  }
+}
+
+// Every node of the tree, inner ones with their log-odds: the .ot stream.
+std::string fullTree(const OccupancyMap& m) {
+  std::ostringstream out;
+  m.octree().write(out);
+  return out.str();
+}
+
+TEST(OccupancyMapTest, InnerNodesAboveTheTouchedCellsAreTheWholeTreesUpdate) {
+  // Two maps take the same scans, one refreshing every inner node after each, one only those
+  // above the cells the scan touched; then both read back a file and take more scans.
+  OccupancyMap whole(config()), above(config());
+  Rng rng(11);
+  const auto integrate = [&](OccupancyMap& m, bool incremental, const Scan& scan) {
+    OccupancyMap::setIncrementalInnerUpdate(incremental);
+    const auto changes = m.integrateScan(scan);
+    OccupancyMap::setIncrementalInnerUpdate(true);
+    return changes;
+  };
+  for (int scan = 0; scan < 12; ++scan) {
+    const Scan s = randomScan(rng);
+    EXPECT_EQ(integrate(whole, false, s).size(), integrate(above, true, s).size());
+    ASSERT_EQ(fullTree(whole), fullTree(above)) << "after scan " << scan;
+  }
+  const std::string path = tempPath("inner.bt");
+  whole.writeBinary(path);
+  OccupancyMap whole_back = OccupancyMap::read(path, config());
+  OccupancyMap above_back = OccupancyMap::read(path, config());
+  std::remove(path.c_str());
+  for (int scan = 0; scan < 4; ++scan) {
+    const Scan s = randomScan(rng);
+    integrate(whole_back, false, s);
+    integrate(above_back, true, s);
+    ASSERT_EQ(fullTree(whole_back), fullTree(above_back)) << "after scan " << scan << " read back";
   }
 }
 

@@ -116,10 +116,19 @@ class OccupancyMap {
   ///         file's resolution differs from config.resolution).
   static OccupancyMap read(const std::string& path, const MapConfig& config);
 
+  /// Whether integrateScan() refreshes only the inner nodes above the cells a scan touched
+  /// (default) or every inner node of the tree, process-wide. Every node holds the same value
+  /// either way: an inner node's occupancy is the largest of its children's, and the others'
+  /// children did not change.
+  static void setIncrementalInnerUpdate(bool on);
+
  private:
   void rebuildGridFromTree();
   VoxelState nodeState(const octomap::OcTreeNode* node) const;
   std::vector<VoxelChange> collectChanges();
+  /// Sets the occupancy of every inner node above touched_ to the largest of its children's,
+  /// bottom-up.
+  void updateInnerAboveTouched();
 
   MapConfig config_;
   std::unique_ptr<octomap::OcTree> tree_;
@@ -127,6 +136,8 @@ class OccupancyMap {
   double initial_unknown_ = 0.0;
   std::vector<std::uint8_t> mark_;  ///< per-cell scratch for one scan (0 none, 1 miss, 2 hit)
   std::vector<int> touched_;
+  std::vector<std::uint64_t> paths_;  ///< scratch: the touched cells' child paths
+  bool inner_current_ = true;         ///< every inner node holds its children's largest occupancy
 };
 
 }  // namespace tauex::map
