@@ -39,6 +39,7 @@ Rnea::Rnea(const RobotModel& model) : n_(model.dof()) {
       Body& b = bodies_[static_cast<std::size_t>(k)];
       b.parent = parent_body;
       b.R_PJ = X_PJ.linear();
+      b.turns_only = b.R_PJ == Mat3::Identity();
       b.p_PJ = X_PJ.translation();
       b.axis = jt.axis.normalized();
       body_of[j] = k;
@@ -71,7 +72,8 @@ Rnea::Rnea(const RobotModel& model) : n_(model.dof()) {
 void Rnea::linkRotations(const double* q, Rotations& R) const {
   for (int i = 0; i < n_; ++i) {
     const Body& b = bodies_[static_cast<std::size_t>(i)];
-    R[static_cast<std::size_t>(i)] = b.R_PJ * Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
+    const Mat3 turn = Eigen::AngleAxisd(q[i], b.axis).toRotationMatrix();
+    R[static_cast<std::size_t>(i)] = b.turns_only ? turn : Mat3(b.R_PJ * turn);
   }
 }
 

@@ -132,6 +132,16 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
               "must have one value per non-fixed joint (" + std::to_string(n) + ")");
   home_ = Eigen::Map<const VecX>(d_.home.data(), n);
   checkConfiguration(home_, "home", kBad);
+
+  for (const Joint& j : d_.joints) {
+    LinkPlacement& place = placements_.emplace_back();
+    place.constant = j.fixed;
+    place.turns_only = j.X_PJ.linear() == Mat3::Identity();
+    if (j.fixed) {
+      place.X_PL = j.X_PJ;
+      place.X_PL.rotate(Eigen::AngleAxisd(j.fixed_position, j.axis));
+    }
+  }
 }
 
 bool RobotModel::selfCollisionIgnored(int a, int b) const {

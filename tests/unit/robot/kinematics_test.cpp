@@ -49,6 +49,35 @@ TEST_F(KinematicsTest, LinkDistancesAreRigid) {
   }
 }
 
+TEST(KinematicsChainTest, LinkPosesAreEachJointsTransformChainedBitwise) {
+  // The chain X_BL[j] = X_BL[parent] · X_PJ · R(axis, q_j), written with Eigen's Transform
+  // operations: the robots with joint frames that only translate (arm6) and that also rotate
+  // (the URDF-imported UR5e and Panda).
+  for (const std::string robot : {"arm6", "ur5e", "panda"}) {
+    SCOPED_TRACE(robot);
+    const RobotModel model = io::loadRobot(testing::scenesDir() + "/robots/" + robot + ".json");
+    Rng rng(3);
+    std::vector<Pose> X_BL;
+    for (int k = 0; k < 200; ++k) {
+      VecX q(model.dof());
+      for (int i = 0; i < model.dof(); ++i) {
+        q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
+      }
+      if (k == 0) q.setZero();
+      linkPoses(model, q, X_BL);
+      std::vector<Pose> chain(model.joints().size());
+      for (std::size_t j = 0; j < chain.size(); ++j) {
+        const Joint& jt = model.joints()[j];
+        const int i = model.planningIndex(static_cast<int>(j));
+        Pose X_PL = jt.X_PJ;
+        X_PL.rotate(Eigen::AngleAxisd(i >= 0 ? q[i] : jt.fixed_position, jt.axis));
+        chain[j] = jt.parent < 0 ? X_PL : chain[static_cast<std::size_t>(jt.parent)] * X_PL;
+        ASSERT_TRUE(X_BL[j].matrix() == chain[j].matrix()) << "link " << j << ", sample " << k;
+      }
+    }
+  }
+}
+
 TEST_F(KinematicsTest, SensorJacobianMatchesFiniteDifferences) {
   Rng rng(2);
   constexpr double kH = 1e-6;

@@ -74,6 +74,7 @@ class Rnea {
   struct Body {
     int parent = -1;          // planning index of the parent body, -1 = base
     Mat3 R_PJ;                // joint frame orientation in the parent body frame
+    bool turns_only = false;  // R_PJ is the identity
     Vec3 p_PJ;                // joint frame origin in the parent body frame [m]
     Vec3 axis;                // unit axis in the joint (= link) frame
     double mass = 0.0;        // [kg], welded links merged

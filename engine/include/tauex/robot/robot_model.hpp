@@ -126,6 +126,16 @@ class RobotModel {
   /// \throws tauex::Error (invalid_argument) if q.size() != dof().
   VecX fullConfiguration(const VecX& q) const;
 
+  /// How forward kinematics places joint j's link in its parent's, worked out once: a fixed
+  /// joint's link frame (X_PJ turned by fixed_position) is constant, and a joint frame whose
+  /// rotation is exactly the identity leaves the joint's rotation as it is.
+  struct LinkPlacement {
+    bool constant = false;         ///< a fixed joint: the link frame is X_PL
+    bool turns_only = false;       ///< X_PJ's rotation is the identity
+    Pose X_PL = Pose::Identity();  ///< the link frame of a fixed joint
+  };
+  const LinkPlacement& placement(int j) const { return placements_[static_cast<std::size_t>(j)]; }
+
   /// Whether q has dof() finite entries within the joint limits.
   bool withinLimits(const VecX& q) const;
 
@@ -138,6 +148,7 @@ class RobotModel {
   RobotDescription d_;
   std::vector<int> planning_;
   std::vector<int> planning_index_;
+  std::vector<LinkPlacement> placements_;
   VecX lower_, upper_, vmax_, taumax_, home_;
 };
 
