@@ -27,6 +27,7 @@
 #include "tauex/sensor/gain_predictor.hpp"
 #include "tauex/sensor/range_sensor.hpp"
 #include "tauex/session/map_validity_checker.hpp"
+#include "tauex/session/run_session.hpp"
 
 namespace {
 
@@ -465,9 +466,9 @@ BENCHMARK(BM_CovRunE3)
 // every optimisation off (arg 0: dynamics = simbody, prune_gain = false, no motion
 // certificates, the coarse gain bound alone, one ray at a time), then each added in turn: the
 // fast plant and pruning (1), motion certificates (2), the occlusion-aware gain bound (3) and
-// the fast bound march (4), on several threads the tree's look-ahead (5), and the refresh of
-// only the octree's inner nodes above each scan's cells (6: every optimisation on), on 1 or 2
-// threads: wall time (real_time), CPU
+// the fast bound march (4), on several threads the tree's look-ahead (5), the refresh of only
+// the octree's inner nodes above each scan's cells (6) and, on several threads, sensing during
+// the motion (7: every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
 // time of the process, the outcome, and the peak resident memory of the process (run one case
 // alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
 // peak).
@@ -478,6 +479,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   sensor::GainPredictor::setFastBoundMarch(level >= 4);
   planning::TreePlanner::setLookAhead(level >= 5);
   map::OccupancyMap::setIncrementalInnerUpdate(level >= 6);
+  session::RunSession::setSensingDuringMotion(level >= 7);
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -493,6 +495,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   sensor::GainPredictor::setFastBoundMarch(true);
   planning::TreePlanner::setLookAhead(true);
   map::OccupancyMap::setIncrementalInnerUpdate(true);
+  session::RunSession::setSensingDuringMotion(true);
   state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);
@@ -503,7 +506,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_ExplorationRunE1)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 2}})
     ->ArgNames({"optimised", "threads"})
     ->Iterations(1)
     ->UseRealTime()

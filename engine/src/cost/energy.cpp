@@ -217,17 +217,33 @@ ExecutionOptions::Dynamics dynamicsByName(const std::string& name) {
               "'" + name + "' is not a plant (fast or simbody)");
 }
 
-ExecutionResult executePath(const robot::RobotModel& model, const std::vector<VecX>& path,
-                            const ExecutionOptions& options) {
+namespace {
+
+// The reference executePath tracks, after checking what it is given.
+trajectory::CubicSplineTrajectory checkedReference(const robot::RobotModel& model,
+                                                   const std::vector<VecX>& path,
+                                                   const ExecutionOptions& options) {
   checkOptions(options);
   TAUEX_CHECK(!path.empty(), ErrorCode::kInvalidPath, "path", "the path is empty");
   for (std::size_t k = 0; k < path.size(); ++k) {
     model.checkConfiguration(path[k], "path[" + std::to_string(k) + "]", ErrorCode::kInvalidPath);
   }
-  const trajectory::CubicSplineTrajectory reference =
-      options.duration > 0.0
-          ? trajectory::CubicSplineTrajectory::withDuration(path, options.duration)
-          : trajectory::CubicSplineTrajectory::withAverageSpeed(path, options.speed);
+  return options.duration > 0.0
+             ? trajectory::CubicSplineTrajectory::withDuration(path, options.duration)
+             : trajectory::CubicSplineTrajectory::withAverageSpeed(path, options.speed);
+}
+
+}  // namespace
+
+std::vector<double> referenceVertexTimes(const robot::RobotModel& model,
+                                         const std::vector<VecX>& path,
+                                         const ExecutionOptions& options) {
+  return checkedReference(model, path, options).vertexTimes();
+}
+
+ExecutionResult executePath(const robot::RobotModel& model, const std::vector<VecX>& path,
+                            const ExecutionOptions& options) {
+  const trajectory::CubicSplineTrajectory reference = checkedReference(model, path, options);
   const robot::Rnea rnea(model);
   ControlLoop loop;
   loop.init(model, rnea, reference, options, path.front());

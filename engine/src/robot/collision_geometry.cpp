@@ -17,8 +17,10 @@ void worldCapsules(const RobotModel& model, const Pose& X_WB, const std::vector<
                    std::vector<WorldCapsule>& out) {
   out.clear();
   for (int j = 0; j < model.numJoints(); ++j) {
+    const auto& capsules = model.joints()[static_cast<std::size_t>(j)].collision;
+    if (capsules.empty()) continue;
     const Pose X_WL = X_WB * X_BL[static_cast<std::size_t>(j)];
-    for (const Capsule& c : model.joints()[static_cast<std::size_t>(j)].collision) {
+    for (const Capsule& c : capsules) {
       out.push_back({j, X_WL * c.p0, X_WL * c.p1, c.radius});
     }
   }

@@ -1,7 +1,12 @@
 #include "tauex/session/run_session.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
 
 #include "tauex/cost/energy.hpp"
 
@@ -15,7 +20,54 @@ sensor::GainOptions gainOptions(const RunSetup& s) {
                                                          : sensor::kDefaultGainStride);
 }
 
+// RunSession::setSensingDuringMotion.
+std::atomic<bool> g_sense_during_motion{true};
+
+// The scans due during a motion, handed from the thread simulating it to the thread taking
+// them, in order.
+class ScanQueue {
+ public:
+  // Another configuration to sense at (sample `index` of the motion).
+  void push(std::size_t index, const VecX& q) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      pending_.push_back({index, q});
+    }
+    ready_.notify_one();
+  }
+  // No more configurations will come.
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    ready_.notify_one();
+  }
+  // The next configuration, or false once closed and drained.
+  bool pop(std::size_t& index, VecX& q) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [&] {
+      return closed_ || !pending_.empty();
+    });
+    if (pending_.empty()) return false;
+    index = pending_.front().first;
+    q = std::move(pending_.front().second);
+    pending_.pop_front();
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::pair<std::size_t, VecX>> pending_;
+  bool closed_ = false;
+};
+
 }  // namespace
+
+void RunSession::setSensingDuringMotion(bool on) {
+  g_sense_during_motion.store(on);
+}
 
 RunSession::RunSession(RunSetup s)
     : setup_(std::move(s)),
@@ -31,15 +83,27 @@ RunSession::RunSession(RunSetup s)
 }
 
 void RunSession::sense(double predicted_gain) {
+  emitScan(takeScan(q_), predicted_gain);
+}
+
+RunSession::Sensed RunSession::takeScan(const VecX& q) {
   const double explored_before = map_.volumes().explored;
+  Sensed out;
+  out.changes = map_.integrateScan(sensor_.scan(q));
+  ++scans_;
+  out.volumes = map_.volumes();
+  out.obtained_gain = out.volumes.explored - explored_before;
+  return out;
+}
+
+void RunSession::emitScan(Sensed sensed, double predicted_gain) {
   ScanApplied e;
   e.step = step_;
   e.t = t_;
-  e.changes = map_.integrateScan(sensor_.scan(q_));
-  ++scans_;
-  e.volumes = map_.volumes();
+  e.changes = std::move(sensed.changes);
+  e.volumes = sensed.volumes;
   e.predicted_gain = predicted_gain;
-  e.obtained_gain = e.volumes.explored - explored_before;
+  e.obtained_gain = sensed.obtained_gain;
   e.energy = energy_;
   emit(e);
 }
@@ -80,8 +144,36 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
   opt.on_torque = [&](double, const VecX& tau) {
     torque_ratio = (tau.array().abs() / limits.array()).maxCoeff();
   };
+  // Sensing times along the reference: every sense_step of travel and every vertex.
+  const std::vector<double> vertex_times = cost::referenceVertexTimes(*setup_.robot, path, opt);
+  const double sense_step = p().getDouble("sense_step");
+  std::vector<double> sense_times;
+  for (std::size_t k = 1; k < vertex_times.size() && k < path.size(); ++k) {
+    const double ta = vertex_times[k - 1], tb = vertex_times[k];
+    const double len = (path[k] - path[k - 1]).norm();
+    if (sense_step > 0 && len > sense_step) {
+      const int n = static_cast<int>(std::ceil(len / sense_step)) - 1;
+      for (int i = 1; i <= n; ++i) sense_times.push_back(ta + (tb - ta) * i / (n + 1));
+    }
+    sense_times.push_back(tb);
+  }
+  // A sample is due for sensing when it reaches the next sensing times.
+  const auto due = [&](std::size_t& next, double t) {
+    bool reached = false;
+    while (next < sense_times.size() && sense_times[next] <= t + 1e-9) {
+      reached = true;
+      ++next;
+    }
+    return reached;
+  };
+
+  // Sensing during the motion: the samples due as they are simulated go to `ahead`.
+  const bool during = threadCount() > 1 && g_sense_during_motion.load(std::memory_order_relaxed);
+  ScanQueue ahead;
+  std::size_t ahead_next = 0;
   opt.on_step = [&](double ts, const VecX& qs, double es) {
     samples.push_back({ts, qs, es, torque_ratio});
+    if (during && due(ahead_next, ts)) ahead.push(samples.size() - 1, qs);
     if (e0 + es >= budget.energy_max) {
       stop = StopReason::kEnergyBudget;
       return false;
@@ -96,31 +188,46 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
     }
     return true;
   };
-  const cost::ExecutionResult r = cost::executePath(*setup_.robot, path, opt);
+  cost::ExecutionResult r;
+  std::vector<std::pair<std::size_t, Sensed>> sensed;  // (sample, scan) taken during the motion
+  std::exception_ptr sensing_error;
+  if (!during) {
+    r = cost::executePath(*setup_.robot, path, opt);
+  } else {
+    tauex::parallelFor(2, 2, [&](std::size_t task) {
+      if (task == 0) {
+        struct Closer {
+          ScanQueue& queue;
+          ~Closer() { queue.close(); }
+        } closer{ahead};
+        r = cost::executePath(*setup_.robot, path, opt);
+        return;
+      }
+      std::size_t index = 0;
+      VecX q;
+      while (ahead.pop(index, q)) {
+        try {
+          sensed.emplace_back(index, takeScan(q));
+        } catch (...) {
+          sensing_error = std::current_exception();
+          return;
+        }
+      }
+    });
+  }
   // The controller reports each step before it acts; the state the motion ends in (at
   // end_time, where the last vertex is reached) comes with the result.
   if (samples.empty() || r.end_time > samples.back().t) {
     samples.push_back({r.end_time, r.final_q, r.energy, 0.0});
   }
 
-  // Sensing times along the reference: every sense_step of travel and every vertex.
-  const double sense_step = p().getDouble("sense_step");
-  std::vector<double> sense_times;
-  for (std::size_t k = 1; k < r.vertex_times.size() && k < path.size(); ++k) {
-    const double ta = r.vertex_times[k - 1], tb = r.vertex_times[k];
-    const double len = (path[k] - path[k - 1]).norm();
-    if (sense_step > 0 && len > sense_step) {
-      const int n = static_cast<int>(std::ceil(len / sense_step)) - 1;
-      for (int i = 1; i <= n; ++i) sense_times.push_back(ta + (tb - ta) * i / (n + 1));
-    }
-    sense_times.push_back(tb);
-  }
   // Stream about 50 joint samples per simulated second.
   const double sample_period = 0.02;
   RobotMoved moved;
   double stretch_ratio = 0.0;  // of the control steps since the last sensing
   double last_sample_t = -1.0;
   std::size_t next = 0;
+  std::size_t taken = 0;  // scans of `sensed` emitted
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& s = samples[i];
     const bool last = i + 1 == samples.size();
@@ -133,14 +240,8 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
       moved.q.push_back(q_);
       last_sample_t = s.t;
     }
-    bool due = false;
-    while (next < sense_times.size() && sense_times[next] <= s.t + 1e-9) {
-      due = true;
-      ++next;
-    }
     // An interrupted motion senses where it stopped.
-    if (last && stop) due = true;
-    if (!due) continue;
+    if (!due(next, s.t) && !(last && stop)) continue;
     if (moved.t.empty() || moved.t.back() != t_) {
       moved.t.push_back(t_);
       moved.q.push_back(q_);
@@ -157,8 +258,13 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
     stretch_ratio = 0.0;
     emit(spent);
     // The prediction was made for the end of the path.
-    const bool at_end = next >= sense_times.size();
-    sense(at_end ? predicted_gain : 0.0);
+    const double predicted = next >= sense_times.size() ? predicted_gain : 0.0;
+    if (taken < sensed.size() && sensed[taken].first == i) {
+      emitScan(std::move(sensed[taken++].second), predicted);
+    } else {
+      if (sensing_error) std::rethrow_exception(sensing_error);
+      sense(predicted);
+    }
   }
   return stop;
 }

@@ -4,6 +4,7 @@
 
 #include "tauex/core/random.hpp"
 #include "tauex/io/robot_io.hpp"
+#include "tauex/robot/collision_geometry.hpp"
 #include "testing/matchers.hpp"
 
 namespace tauex::robot {
@@ -74,6 +75,23 @@ TEST(KinematicsChainTest, LinkPosesAreEachJointsTransformChainedBitwise) {
         chain[j] = jt.parent < 0 ? X_PL : chain[static_cast<std::size_t>(jt.parent)] * X_PL;
         ASSERT_TRUE(X_BL[j].matrix() == chain[j].matrix()) << "link " << j << ", sample " << k;
       }
+      // The capsules in W: each link's pose in W applied to its capsule's ends.
+      const Pose X_WB =
+          Eigen::Translation3d(0.1, -0.2, 0.3) * Eigen::AngleAxisd(0.4, Vec3::UnitZ());
+      std::vector<WorldCapsule> capsules;
+      worldCapsules(model, X_WB, q, capsules);
+      std::size_t c = 0;
+      for (std::size_t j = 0; j < chain.size(); ++j) {
+        const Pose X_WL = X_WB * chain[j];
+        for (const Capsule& cap : model.joints()[j].collision) {
+          ASSERT_LT(c, capsules.size());
+          EXPECT_EQ(capsules[c].joint, static_cast<int>(j));
+          ASSERT_TRUE(capsules[c].p0 == X_WL * cap.p0 && capsules[c].p1 == X_WL * cap.p1)
+              << "capsule " << c << ", sample " << k;
+          ++c;
+        }
+      }
+      EXPECT_EQ(c, capsules.size());
     }
   }
 }

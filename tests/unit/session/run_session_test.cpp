@@ -1,11 +1,16 @@
 #include "tauex/session/run_session.hpp"
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "tauex/io/event_json.hpp"
 #include "testing/exploration_fixtures.hpp"
 #include "testing/matchers.hpp"
 
@@ -121,6 +126,47 @@ TEST_F(RunSessionTest, AnEnergyBudgetStopsThePathMidway) {
   const Finished fin = run.finish(StopReason::kEnergyBudget);
   EXPECT_GE(fin.energy, 1.0);
   EXPECT_EQ(rec.all<ScanApplied>().back().energy, fin.energy);
+}
+
+// On two threads the scans due during a motion are taken while it is simulated: the same events,
+// byte for byte, as on one thread and as on two with that off, for a path run to its end and for
+// one stopped midway by the energy budget.
+TEST_F(RunSessionTest, SensingDuringTheMotionEmitsTheSameEvents) {
+  for (const double energy_max : {std::numeric_limits<double>::infinity(), 40.0}) {
+    std::vector<std::string> reference;
+    for (const auto& [threads, during] : {std::pair{1, true}, {2, true}, {2, false}}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, energy_max " + std::to_string(energy_max));
+      RunSetup st = setup(10);
+      st.request.params.setNumber("sense_step", 0.15);
+      st.request.budget.energy_max = energy_max;
+      st.threads = threads;
+      RunSession::setSensingDuringMotion(during);
+      RunSession run(st);
+      tauex::testing::RecordingSink rec;
+      run.bind(rec, nullptr);
+      run.beginSingleStep();
+      VecX a = run.q(), b = run.q();
+      a[0] += 0.4;
+      a[3] -= 0.3;
+      b[1] -= 0.5;
+      PlanChosen plan;
+      plan.path = {run.q(), a, b};
+      plan.predicted_gain = 0.25;
+      const std::optional<StopReason> stop = run.execute(plan);
+      RunSession::setSensingDuringMotion(true);
+      EXPECT_EQ(stop.has_value(), std::isfinite(energy_max));
+      run.finish(stop.value_or(StopReason::kNoInformativeConfiguration));
+      std::vector<std::string> dumped;
+      for (const auto& e : rec.events) dumped.push_back(io::eventToJson(e).dump());
+      EXPECT_GT(rec.all<ScanApplied>().size(), 4u);
+      if (reference.empty()) {
+        reference = dumped;
+        continue;
+      }
+      ASSERT_EQ(dumped.size(), reference.size());
+      for (std::size_t i = 0; i < dumped.size(); ++i) EXPECT_EQ(dumped[i], reference[i]) << i;
+    }
+  }
 }
 
 }  // namespace

@@ -93,6 +93,13 @@ ExecutionOptions::Dynamics dynamicsByName(const std::string& name);
 ExecutionResult executePath(const robot::RobotModel& model, const std::vector<VecX>& path,
                             const ExecutionOptions& options = {});
 
+/// The reference time of each vertex of `path` [s] in executePath(model, path, options)
+/// (ExecutionResult::vertex_times), known before the path is executed.
+/// \throws tauex::Error as executePath does for the same arguments.
+std::vector<double> referenceVertexTimes(const robot::RobotModel& model,
+                                         const std::vector<VecX>& path,
+                                         const ExecutionOptions& options);
+
 /// The true energy as an edge cost ("energy"): each edge executed alone, from rest to rest, by
 /// executePath. Slow (a simulation per edge); asymmetric. Thread-safe.
 class EnergyCost final : public EdgeCost {

@@ -69,8 +69,15 @@ class RunSession {
   /// every sense_step of travel) and where a budget or cancellation stops it mid-path. Emits,
   /// per stretch of motion up to a sensing point: RobotMoved, EnergySpent, ScanApplied (the last
   /// one carries predicted_gain). Returns the stop reason (kEnergyBudget, kTimeBudget,
-  /// kCanceled) or std::nullopt when the path was executed to its end.
+  /// kCanceled) or std::nullopt when the path was executed to its end. On several threads
+  /// (threadCount() > 1, setSensingDuringMotion), the scans due during the motion are taken and
+  /// integrated on a second thread while the motion is still being simulated: each depends only
+  /// on the configuration reached and on the scans before it, so the map and every event are
+  /// the same.
   std::optional<StopReason> executeAndSense(const std::vector<VecX>& path, double predicted_gain);
+  /// Whether executeAndSense senses during the motion on several threads (default on),
+  /// process-wide.
+  static void setSensingDuringMotion(bool on);
   /// One iteration's move: emits `plan` (its step set to this one), executes and senses its
   /// path, counts the step as completed and records the path's end as the planned target.
   std::optional<StopReason> execute(PlanChosen plan);
@@ -109,6 +116,16 @@ class RunSession {
   std::vector<double> predictGains(const std::vector<VecX>& qs) const;
 
  private:
+  /// What sense() emits beyond the clock: the scan's changes and the volumes after it.
+  struct Sensed {
+    std::vector<VoxelChange> changes;
+    MapVolumes volumes;
+    double obtained_gain = 0.0;
+  };
+  /// Takes the scan at q and integrates it.
+  Sensed takeScan(const VecX& q);
+  /// Emits ScanApplied for `sensed`, at the current step, time and energy.
+  void emitScan(Sensed sensed, double predicted_gain);
   bool planningRoot(const MapValidityChecker& checker, VecX& root) const;
 
   RunSetup setup_;
