@@ -318,8 +318,9 @@ bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
   // The states of ValidityChecker::isMotionValid, computed the same way (the same roundings).
   const double d = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(d / resolution())));
-  const auto state = [&](int i) -> VecX {
-    return a + (b - a) * (static_cast<double>(i) / n);
+  // State i into `q`, evaluated in place (no allocation per state).
+  const auto state = [&](int i, VecX& q) {
+    q = a + (b - a) * (static_cast<double>(i) / n);
   };
   // Each joint's value is monotone in the state index (every rounding step is), so all states
   // are within the limits (and finite) iff both ends are.
@@ -327,8 +328,8 @@ bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
   thread_local std::vector<robot::WorldCapsule> caps;
   thread_local std::vector<double> inflate, travel;
   thread_local std::vector<std::pair<int, int>> runs;
-  q_lo = state(0);
-  q_hi = state(n);
+  state(0, q_lo);
+  state(n, q_hi);
   if (!model_->withinLimits(q_hi) || !model_->withinLimits(q_lo)) return false;
   robot::worldCapsules(*model_, X_WB_, q_hi, caps);
   if (!collisionFree(caps)) return false;  // the far end first, as the base class
@@ -357,11 +358,11 @@ bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
     runs.pop_back();
     if (hi < lo) continue;
     const int m = lo + (hi - lo) / 2;
-    q_m = state(m);
+    state(m, q_m);
     robot::worldCapsules(*model_, X_WB_, q_m, caps);
     if (hi - lo + 1 > kShortRun && static_cast<int>(caps.size()) == num_capsules_) {
-      q_lo = state(lo);
-      q_hi = state(hi);
+      state(lo, q_lo);
+      state(hi, q_hi);
       travel.assign(nj, 0.0);
       for (std::size_t j = 0; j < nj; ++j) {
         const int k = model_->planningIndex(static_cast<int>(j));
