@@ -17,24 +17,13 @@ const char* paramTypeName(ParamType type) {
   return "unknown";
 }
 
-ParamSpec ParamSpec::integer(std::string name, long long def, long long lo, long long hi,
-                             std::string doc, std::string unit) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::kInt;
-  s.default_number = static_cast<double>(def);
-  s.min = static_cast<double>(lo);
-  s.max = static_cast<double>(hi);
-  s.doc = std::move(doc);
-  s.unit = std::move(unit);
-  return s;
-}
+namespace {
 
-ParamSpec ParamSpec::real(std::string name, double def, double lo, double hi, std::string doc,
-                          std::string unit) {
+ParamSpec numeric(std::string name, ParamType type, double def, double lo, double hi,
+                  std::string doc, std::string unit) {
   ParamSpec s;
   s.name = std::move(name);
-  s.type = ParamType::kDouble;
+  s.type = type;
   s.default_number = def;
   s.min = lo;
   s.max = hi;
@@ -43,15 +32,21 @@ ParamSpec ParamSpec::real(std::string name, double def, double lo, double hi, st
   return s;
 }
 
+}  // namespace
+
+ParamSpec ParamSpec::integer(std::string name, long long def, long long lo, long long hi,
+                             std::string doc, std::string unit) {
+  return numeric(std::move(name), ParamType::kInt, static_cast<double>(def),
+                 static_cast<double>(lo), static_cast<double>(hi), std::move(doc), std::move(unit));
+}
+
+ParamSpec ParamSpec::real(std::string name, double def, double lo, double hi, std::string doc,
+                          std::string unit) {
+  return numeric(std::move(name), ParamType::kDouble, def, lo, hi, std::move(doc), std::move(unit));
+}
+
 ParamSpec ParamSpec::boolean(std::string name, bool def, std::string doc) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = ParamType::kBool;
-  s.default_number = def ? 1.0 : 0.0;
-  s.min = 0.0;
-  s.max = 1.0;
-  s.doc = std::move(doc);
-  return s;
+  return numeric(std::move(name), ParamType::kBool, def ? 1.0 : 0.0, 0.0, 1.0, std::move(doc), "");
 }
 
 ParamSpec ParamSpec::text(std::string name, std::string def, std::vector<std::string> choices,
