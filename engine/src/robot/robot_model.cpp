@@ -36,44 +36,41 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
   std::set<std::string> link_names;
   for (std::size_t i = 0; i < d_.joints.size(); ++i) {
     Joint& j = d_.joints[i];
-    TAUEX_CHECK(!j.name.empty(), kBad, at("joints", i, "name"), "must not be empty");
-    TAUEX_CHECK(names.insert(j.name).second, kBad, at("joints", i, "name"),
-                "duplicate joint name '" + j.name + "'");
-    TAUEX_CHECK(!j.link_name.empty(), kBad, at("joints", i, "link.name"), "must not be empty");
-    TAUEX_CHECK(link_names.insert(j.link_name).second, kBad, at("joints", i, "link.name"),
-                "duplicate link name '" + j.link_name + "'");
-    TAUEX_CHECK(j.parent >= -1 && j.parent < static_cast<int>(i), kBad, at("joints", i, "parent"),
-                "must name an earlier joint (or the base)");
-    TAUEX_CHECK(j.X_PJ.matrix().allFinite(), kBad, at("joints", i, "origin"), "must be finite");
-    TAUEX_CHECK(finite(j.axis) && j.axis.norm() > 1e-9, kBad, at("joints", i, "axis"),
-                "must be a finite, non-zero vector");
+    const auto check = [&](bool ok, const char* field, const std::string& what) {
+      TAUEX_CHECK(ok, kBad, at("joints", i, field), what);
+    };
+    check(!j.name.empty(), "name", "must not be empty");
+    check(names.insert(j.name).second, "name", "duplicate joint name '" + j.name + "'");
+    check(!j.link_name.empty(), "link.name", "must not be empty");
+    check(link_names.insert(j.link_name).second, "link.name",
+          "duplicate link name '" + j.link_name + "'");
+    check(j.parent >= -1 && j.parent < static_cast<int>(i), "parent",
+          "must name an earlier joint (or the base)");
+    check(j.X_PJ.matrix().allFinite(), "origin", "must be finite");
+    check(finite(j.axis) && j.axis.norm() > 1e-9, "axis", "must be a finite, non-zero vector");
     j.axis.normalize();
-    TAUEX_CHECK(std::isfinite(j.position_min) && std::isfinite(j.position_max), kBad,
-                at("joints", i, "limits.position"), "must be finite");
-    TAUEX_CHECK(j.position_min <= j.position_max, kBad, at("joints", i, "limits.position"),
-                "min > max");
-    TAUEX_CHECK(std::isfinite(j.velocity_max) && j.velocity_max > 0, kBad,
-                at("joints", i, "limits.velocity"), "must be positive");
-    TAUEX_CHECK(std::isfinite(j.torque_max) && j.torque_max > 0, kBad,
-                at("joints", i, "limits.torque"), "must be positive");
+    check(std::isfinite(j.position_min) && std::isfinite(j.position_max), "limits.position",
+          "must be finite");
+    check(j.position_min <= j.position_max, "limits.position", "min > max");
+    check(std::isfinite(j.velocity_max) && j.velocity_max > 0, "limits.velocity",
+          "must be positive");
+    check(std::isfinite(j.torque_max) && j.torque_max > 0, "limits.torque", "must be positive");
     if (j.fixed) {
-      TAUEX_CHECK(std::isfinite(j.fixed_position) && j.fixed_position >= j.position_min &&
-                      j.fixed_position <= j.position_max,
-                  kBad, at("joints", i, "fixed_position"), "must lie within the position limits");
+      check(std::isfinite(j.fixed_position) && j.fixed_position >= j.position_min &&
+                j.fixed_position <= j.position_max,
+            "fixed_position", "must lie within the position limits");
     }
     const LinkInertia& m = j.inertia;
-    TAUEX_CHECK(std::isfinite(m.mass) && m.mass > 0, kBad, at("joints", i, "link.mass"),
-                "must be positive");
-    TAUEX_CHECK(finite(m.com), kBad, at("joints", i, "link.com"), "must be finite");
-    TAUEX_CHECK(m.inertia_com.allFinite(), kBad, at("joints", i, "link.inertia"), "must be finite");
-    TAUEX_CHECK((m.inertia_com - m.inertia_com.transpose()).norm() <= 1e-12, kBad,
-                at("joints", i, "link.inertia"), "must be symmetric");
+    check(std::isfinite(m.mass) && m.mass > 0, "link.mass", "must be positive");
+    check(finite(m.com), "link.com", "must be finite");
+    check(m.inertia_com.allFinite(), "link.inertia", "must be finite");
+    check((m.inertia_com - m.inertia_com.transpose()).norm() <= 1e-12, "link.inertia",
+          "must be symmetric");
     const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(m.inertia_com).eigenvalues();
-    TAUEX_CHECK(ev.minCoeff() > 0, kBad, at("joints", i, "link.inertia"),
-                "must be positive definite");
+    check(ev.minCoeff() > 0, "link.inertia", "must be positive definite");
     // The triangle inequality of principal moments: any physical body satisfies it.
-    TAUEX_CHECK(ev[0] + ev[1] >= ev[2] * (1 - 1e-9), kBad, at("joints", i, "link.inertia"),
-                "principal moments violate the triangle inequality (not a physical body)");
+    check(ev[0] + ev[1] >= ev[2] * (1 - 1e-9), "link.inertia",
+          "principal moments violate the triangle inequality (not a physical body)");
     for (std::size_t c = 0; c < j.collision.size(); ++c) {
       const Capsule& cap = j.collision[c];
       const std::string w = at("joints", i, "link") + at(".collision", c, "");
