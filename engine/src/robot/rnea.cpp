@@ -138,9 +138,7 @@ VecX Rnea::inverseDynamics(const VecX& q, const VecX& qd, const VecX& qdd) const
 
 VecX Rnea::gravity(const VecX& q) const {
   const VecX zero = VecX::Zero(n_);
-  VecX tau(n_);
-  rnea(q.data(), zero.data(), zero.data(), kGravity, tau.data());
-  return tau;
+  return inverseDynamics(q, zero, zero);
 }
 
 VecX Rnea::coriolis(const VecX& q, const VecX& qd) const {

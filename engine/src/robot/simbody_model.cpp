@@ -12,22 +12,23 @@ SimTK::Vec3 toSimTK(const Vec3& v) {
   return SimTK::Vec3(v.x(), v.y(), v.z());
 }
 
-SimTK::Transform toSimTK(const Pose& X) {
-  const Mat3& r = X.linear();
+SimTK::Mat33 toSimTK(const Mat3& r) {
   SimTK::Mat33 m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
   }
-  return SimTK::Transform(SimTK::Rotation(m, true), toSimTK(Vec3(X.translation())));
+  return m;
+}
+
+SimTK::Transform toSimTK(const Pose& X) {
+  return SimTK::Transform(SimTK::Rotation(toSimTK(Mat3(X.linear())), true),
+                          toSimTK(Vec3(X.translation())));
 }
 
 SimTK::Body::Rigid rigidBody(const LinkInertia& in) {
-  SimTK::Mat33 ic;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) ic(i, j) = in.inertia_com(i, j);
-  }
   const SimTK::Vec3 com = toSimTK(in.com);
-  const SimTK::Inertia about_origin = SimTK::Inertia(ic).shiftFromMassCenter(-com, in.mass);
+  const SimTK::Inertia about_origin =
+      SimTK::Inertia(toSimTK(in.inertia_com)).shiftFromMassCenter(-com, in.mass);
   return SimTK::Body::Rigid(SimTK::MassProperties(in.mass, com, about_origin));
 }
 
@@ -68,8 +69,6 @@ void SimbodyModel::realizeTopology() {
   state_ = system_.realizeTopology();
   system_.realizeModel(state_);
   const int n = dof();
-  scratch_q_.resize(n);
-  scratch_u_.resize(n);
   scratch_udot_.resize(n);
   scratch_tau_.resize(n);
 }

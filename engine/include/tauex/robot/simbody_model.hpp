@@ -72,7 +72,7 @@ class SimbodyModel {
   SimTK::Force::Gravity gravity_;
   std::vector<SimTK::MobilizedBody> pins_;
   SimTK::State state_;
-  SimTK::Vector scratch_q_, scratch_u_, scratch_udot_, scratch_tau_;
+  SimTK::Vector scratch_udot_, scratch_tau_;
 };
 
 }  // namespace tauex::robot
