@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cassert>
 #include <cmath>
 #include <fstream>
 
@@ -76,6 +75,16 @@ void updateInnerRecurs(octomap::OcTree& tree, octomap::OcTreeNode* node, int lev
   node->updateOccupancyChildren();
 }
 
+// The sensor model of `c` and change detection, on a tree of the map.
+void configureTree(octomap::OcTree& tree, const MapConfig& c) {
+  tree.setProbHit(c.prob_hit);
+  tree.setProbMiss(c.prob_miss);
+  tree.setClampingThresMin(c.clamping_min);
+  tree.setClampingThresMax(c.clamping_max);
+  tree.setOccupancyThres(0.5);
+  tree.enableChangeDetection(true);
+}
+
 std::string extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   return dot == std::string::npos ? "" : path.substr(dot);
@@ -86,12 +95,7 @@ std::string extension(const std::string& path) {
 OccupancyMap::OccupancyMap(const MapConfig& config) : config_(config) {
   checkConfig(config_);
   tree_ = std::make_unique<octomap::OcTree>(config_.resolution);
-  tree_->setProbHit(config_.prob_hit);
-  tree_->setProbMiss(config_.prob_miss);
-  tree_->setClampingThresMin(config_.clamping_min);
-  tree_->setClampingThresMax(config_.clamping_max);
-  tree_->setOccupancyThres(0.5);
-  tree_->enableChangeDetection(true);
+  configureTree(*tree_, config_);
 
   // The grid spans the keys of the cells that meet the box (half-open at the top).
   const double res = config_.resolution;
@@ -283,10 +287,8 @@ MapVolumes OccupancyMap::octreeVolumes() const {
 }
 
 void OccupancyMap::rebuildGridFromTree() {
-  for (int i = 0; i < grid_.numCells(); ++i) {
-    const auto k = grid_.key(grid_.unravel(i));
-    grid_.set(i, nodeState(tree_->search(octomap::OcTreeKey(k[0], k[1], k[2]))));
-  }
+  for (int i = 0; i < grid_.numCells(); ++i)
+    grid_.set(i, octreeState(grid_.key(grid_.unravel(i)).data()));
 }
 
 void OccupancyMap::writeBinary(const std::string& path) const {
@@ -321,12 +323,7 @@ OccupancyMap OccupancyMap::read(const std::string& path, const MapConfig& config
               ErrorCode::kInvalidArgument, "resolution",
               "the file's resolution " + std::to_string(tree->getResolution()) +
                   " m differs from the configured " + std::to_string(config.resolution) + " m");
-  tree->setProbHit(config.prob_hit);
-  tree->setProbMiss(config.prob_miss);
-  tree->setClampingThresMin(config.clamping_min);
-  tree->setClampingThresMax(config.clamping_max);
-  tree->setOccupancyThres(0.5);
-  tree->enableChangeDetection(true);
+  configureTree(*tree, config);
   map.tree_ = std::move(tree);
   map.inner_current_ = false;  // a file's inner nodes are refreshed on the first scan
   map.rebuildGridFromTree();
