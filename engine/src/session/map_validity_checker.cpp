@@ -7,6 +7,15 @@
 #include "tauex/core/error.hpp"
 
 namespace tauex::session {
+namespace {
+
+void checkSize(const robot::RobotModel& model, const VecX& q, const char* where) {
+  TAUEX_CHECK(q.size() == model.dof(), ErrorCode::kInvalidArgument, where,
+              "has " + std::to_string(q.size()) + " entries, the robot has " +
+                  std::to_string(model.dof()) + " planning joints");
+}
+
+}  // namespace
 
 double segmentBoxDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& box_min,
                                  const Vec3& box_max) {
@@ -71,10 +80,7 @@ MapValidityChecker::MapValidityChecker(std::shared_ptr<const robot::RobotModel> 
       resolution_(grid.resolution()),
       size_{grid.size(0), grid.size(1), grid.size(2)} {
   TAUEX_CHECK(model_ != nullptr, ErrorCode::kInvalidArgument, "model", "is null");
-  TAUEX_CHECK(q_body == nullptr || q_body->size() == model_->dof(), ErrorCode::kInvalidArgument,
-              "q_body",
-              "has " + std::to_string(q_body ? q_body->size() : 0) + " entries, the robot has " +
-                  std::to_string(model_->dof()) + " planning joints");
+  if (q_body != nullptr) checkSize(*model_, *q_body, "q_body");
   blocked_.resize(static_cast<std::size_t>(grid.numCells()));
   for (int i = 0; i < grid.numCells(); ++i) {
     blocked_[static_cast<std::size_t>(i)] = grid.state(i) != VoxelState::kFree ? 1 : 0;
@@ -267,9 +273,7 @@ bool MapValidityChecker::collisionFree(const std::vector<robot::WorldCapsule>& c
 }
 
 bool MapValidityChecker::isValid(const VecX& q) const {
-  TAUEX_CHECK(q.size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
-              "has " + std::to_string(q.size()) + " entries, the robot has " +
-                  std::to_string(model_->dof()) + " planning joints");
+  checkSize(*model_, q, "q");
   if (!model_->withinLimits(q)) return false;
   thread_local std::vector<robot::WorldCapsule> capsules;
   robot::worldCapsules(*model_, X_WB_, q, capsules);
@@ -310,11 +314,8 @@ bool MapValidityChecker::inflatedFree(const std::vector<robot::WorldCapsule>& ca
 
 bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
   if (!certify_ || num_capsules_ < 0) return planning::ValidityChecker::isMotionValid(a, b);
-  for (const VecX* q : {&a, &b}) {
-    TAUEX_CHECK(q->size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
-                "has " + std::to_string(q->size()) + " entries, the robot has " +
-                    std::to_string(model_->dof()) + " planning joints");
-  }
+  checkSize(*model_, a, "q");
+  checkSize(*model_, b, "q");
   // The states of ValidityChecker::isMotionValid, computed the same way (the same roundings).
   const double d = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(d / resolution())));

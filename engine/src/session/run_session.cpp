@@ -182,7 +182,7 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
       stop = StopReason::kTimeBudget;
       return false;
     }
-    if (cancel_ != nullptr && cancel_->canceled()) {
+    if (canceled()) {
       stop = StopReason::kCanceled;
       return false;
     }
@@ -326,20 +326,14 @@ void RunSession::beginSingleStep() {
 }
 
 bool RunSession::planningRoot(const MapValidityChecker& checker, VecX& root) const {
-  if (checker.isValid(q_)) {
-    root = q_;
+  const auto take = [&](const VecX& q) {
+    if (!checker.isValid(q)) return false;
+    root = q;
     return true;
-  }
-  if (target_.size() == q_.size() && (target_ - q_).norm() <= 0.05 && checker.isValid(target_)) {
-    root = target_;
-    return true;
-  }
-  const VecX projected = q_.cwiseMax(robot().lowerLimits()).cwiseMin(robot().upperLimits());
-  if (checker.isValid(projected)) {
-    root = projected;
-    return true;
-  }
-  return false;
+  };
+  return take(q_) ||
+         (target_.size() == q_.size() && (target_ - q_).norm() <= 0.05 && take(target_)) ||
+         take(q_.cwiseMax(robot().lowerLimits()).cwiseMin(robot().upperLimits()));
 }
 
 }  // namespace tauex::session
