@@ -16,18 +16,10 @@ std::string knownList() {
   return list;
 }
 
-double numberOr(const ParamSet& params, const std::string& name, double fallback) {
-  const ParamSpec* spec = params.find(name);
-  if (spec == nullptr) return fallback;
-  return spec->type == ParamType::kInt ? static_cast<double>(params.getInt(name))
-                                       : params.getDouble(name);
-}
-
 // Re-checks a value against its declared spec, for ParamSets built from other specs.
 double checkedNumber(const ParamSet& params, const std::string& cost, const std::string& name) {
   ParamSet own(costParams(cost));
-  const double fallback = own.find(name)->default_number;
-  const double value = numberOr(params, name, fallback);
+  const double value = params.has(name) ? params.getDouble(name) : own.find(name)->default_number;
   own.setNumber(name, value, "params");
   return value;
 }

@@ -1,6 +1,5 @@
 #include "tauex/geometry/collision.hpp"
 
-#include <cmath>
 #include <limits>
 
 #include <fcl/geometry/bvh/BVH_model.h>

@@ -1,7 +1,5 @@
 #include "tauex/geometry/volume.hpp"
 
-#include <cmath>
-
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

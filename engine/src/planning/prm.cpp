@@ -1,7 +1,6 @@
 #include "tauex/planning/prm.hpp"
 
 #include <limits>
-#include <numeric>
 #include <queue>
 
 #include "tauex/planning/nearest_neighbors.hpp"

@@ -21,6 +21,8 @@ using Point = Kernel::Point_3;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 Point toPoint(const Vec3& v) {
   return Point(v.x(), v.y(), v.z());
 }
@@ -32,7 +34,6 @@ Vec3 toVec(const Point& p) {
 /// Distance along the unit ray to the triangle (Möller–Trumbore), +inf if it misses; a ray in
 /// the triangle's plane counts as missing it (its edges are shared with neighbours).
 double rayTriangleDistance(const Vec3& o, const Vec3& u, const Triangle& tri) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const Vec3 a = toVec(tri.vertex(0));
   const Vec3 e1 = toVec(tri.vertex(1)) - a;
   const Vec3 e2 = toVec(tri.vertex(2)) - a;
@@ -82,7 +83,6 @@ std::size_t SceneRayCaster::numTriangles() const {
 
 double SceneRayCaster::castRay(const Vec3& origin, const Vec3& direction,
                                double max_distance) const {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   if (impl_->triangles.empty()) return kInf;
   const Kernel::Ray_3 ray(toPoint(origin),
                           Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
