@@ -40,8 +40,8 @@ trace.csv (simulated time, energy, volumes per sensing, torque ratio per step), 
 events.jsonl, map.ot and map.bt (open them with octovis). Progress goes to stderr.
 
   --out DIR         output directory (created)
-  --threads N       threads that grow the tree and score its nodes (default: all cores;
-                    results do not depend on it)
+  --threads N       threads that grow the tree, score its nodes and sense during each motion
+                    (default: all cores; results do not depend on it)
   --quiet           no progress bar
   --json            print summary.json on stdout instead of the text summary
   --scenes-dir DIR  where robots/ and scenes live (default: the built-in scenes directory)
