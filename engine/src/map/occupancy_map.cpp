@@ -191,13 +191,17 @@ std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan) {
       m = 2;
     }
   }
+  const bool above_touched = inner_current_ && g_incremental_inner.load(std::memory_order_relaxed);
+  const int levels = static_cast<int>(tree_->getTreeDepth());
+  paths_.clear();
   for (const int li : touched_) {
     const auto k = grid_.key(grid_.unravel(li));
-    tree_->updateNode(octomap::OcTreeKey(k[0], k[1], k[2]),
-                      mark_[static_cast<std::size_t>(li)] == 2, true);
+    const octomap::OcTreeKey key(k[0], k[1], k[2]);
+    tree_->updateNode(key, mark_[static_cast<std::size_t>(li)] == 2, true);
     mark_[static_cast<std::size_t>(li)] = 0;
+    if (above_touched) paths_.push_back(childPath(key, levels));
   }
-  if (inner_current_ && g_incremental_inner.load(std::memory_order_relaxed)) {
+  if (above_touched) {
     updateInnerAboveTouched();
   } else {
     tree_->updateInnerOccupancy();
@@ -211,13 +215,8 @@ void OccupancyMap::setIncrementalInnerUpdate(bool on) {
 }
 
 void OccupancyMap::updateInnerAboveTouched() {
-  if (touched_.empty() || tree_->getRoot() == nullptr) return;
+  if (paths_.empty() || tree_->getRoot() == nullptr) return;
   const int levels = static_cast<int>(tree_->getTreeDepth());
-  paths_.clear();
-  for (const int li : touched_) {
-    const auto k = grid_.key(grid_.unravel(li));
-    paths_.push_back(childPath(octomap::OcTreeKey(k[0], k[1], k[2]), levels));
-  }
   std::sort(paths_.begin(), paths_.end());
   updateInnerRecurs(*tree_, tree_->getRoot(), levels - 1, paths_, 0, paths_.size());
 }

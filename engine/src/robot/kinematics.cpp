@@ -26,7 +26,7 @@ void linkPoses(const RobotModel& model, const VecX& q, std::vector<Pose>& X_BL) 
                             .toRotationMatrix();
       R_PL = place.turns_only ? turn : Mat3(jt.X_PJ.linear() * turn);
     }
-    const Vec3& p_PL = place.constant ? place.X_PL.translation() : jt.X_PJ.translation();
+    const Vec3 p_PL = place.constant ? place.X_PL.translation() : jt.X_PJ.translation();
     Pose& X = X_BL[j];
     if (jt.parent < 0) {
       X.linear() = R_PL;

@@ -126,8 +126,8 @@ class OccupancyMap {
   void rebuildGridFromTree();
   VoxelState nodeState(const octomap::OcTreeNode* node) const;
   std::vector<VoxelChange> collectChanges();
-  /// Sets the occupancy of every inner node above touched_ to the largest of its children's,
-  /// bottom-up.
+  /// Sets the occupancy of every inner node above the touched cells (their child paths in
+  /// paths_, filled by integrateScan) to the largest of its children's, bottom-up.
   void updateInnerAboveTouched();
 
   MapConfig config_;
