@@ -6,11 +6,12 @@
 #   UPDATE=1 tests/cli/run_checksums.sh [TAUEX_BINARY]   rewrite the list
 #
 # The runs: `tauex run` on E1, E2, E3 × exp_tau_rrt_star, rf, mer, set, cov × seeds 1 and 2, with
-# "budget": {"energy_max": 1500} and every other parameter at its default, one thread each
+# "budget": {"energy_max": 1500} and every other parameter at its default, one thread each by default
 # (the files do not depend on the thread count). The files compared: trace.csv, trajectory.csv,
 # events.jsonl and map.bt (summary.json and map.ot are left out: summary.json holds wall times,
 # map.ot carries the same tree as map.bt). Environment: SCENES, ALGORITHMS, SEEDS (space
-# separated) select a subset; JOBS (default 2) runs in parallel. Takes about 5 minutes on 2 cores
+# separated) select a subset; JOBS (default 2) runs in parallel; THREADS (default 1) is each run's
+# --threads. Takes about 5 minutes on 2 cores
 # (COV runs its whole path, whatever the budget). The checksums hold for one build of one
 # compiler on one CPU family: floating-point results may differ elsewhere, and a list written
 # on another machine is compared there.
@@ -25,6 +26,7 @@ scenes=${SCENES:-"E1 E2 E3"}
 algorithms=${ALGORITHMS:-"exp_tau_rrt_star rf mer set cov"}
 seeds=${SEEDS:-"1 2"}
 jobs=${JOBS:-2}
+threads=${THREADS:-1}
 files="trace.csv trajectory.csv events.jsonl map.bt"
 
 die() { echo "run_checksums.sh: $*" >&2; exit 1; }
@@ -39,14 +41,14 @@ one_run() {
   mkdir -p "$dir"
   printf '{"scene": "%s", "algorithm": "%s", "seed": %s, "budget": {"energy_max": 1500}}\n' \
     "$scene" "$algorithm" "$seed" >"$dir/run.json"
-  "$tauex" run "$dir/run.json" --out "$dir/out" --threads 1 --quiet >"$dir/log" 2>&1 ||
+  "$tauex" run "$dir/run.json" --out "$dir/out" --threads "$threads" --quiet >"$dir/log" 2>&1 ||
     { cat "$dir/log" >&2; die "$scene $algorithm seed $seed failed"; }
   for f in $files; do
     echo "$(sha256sum <"$dir/out/$f" | cut -d' ' -f1)  $scene/$algorithm/$seed/$f"
   done >"$dir/sums"
 }
 export -f one_run die
-export tauex work files
+export tauex work files threads
 
 for scene in $scenes; do
   for algorithm in $algorithms; do

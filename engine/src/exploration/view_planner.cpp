@@ -1,6 +1,7 @@
 #include "tauex/exploration/view_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,9 @@
 
 namespace tauex::exploration {
 namespace {
+
+// ViewPlanner::setAdaptiveBoundOrder.
+std::atomic<bool> g_adaptive_bound_order{true};
 
 // The registry's variant of `algorithm`, which must be one of Algorithm 5's.
 const Algorithm5Variant& variantOf(const std::string& algorithm) {
@@ -149,14 +153,21 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
     if (utility_) v = alpha_ > 0.0 ? std::pow(u * std::pow(c, 1.0 - alpha_), 1.0 / alpha_) : 0.0;
     return std::max(v, min_gain_) * (1.0 - 1e-6);
   };
-  enum : std::uint8_t { kPruned, kBounded, kPredicted };
-  std::vector<std::uint8_t> what(kMaxBatch);
+  enum : std::uint8_t { kPruned, kRuledOutCoarse, kBounded, kPredicted };
+  std::vector<std::uint8_t> what(kMaxBatch), coarse_tried(kMaxBatch);
+  // Either bound rules a node out exactly, so which goes first is a matter of speed: the coarse
+  // one is cheaper but rules out fewer nodes (late in a run hardly any). Once it has ruled out
+  // fewer than half the nodes it was tried on, a batch tries it first only on every
+  // kCoarseProbe-th node, which keeps the count up to date.
+  long coarse_count = 0, coarse_ruled_out = 0;
   std::size_t batch = kFirstBatch;
   for (std::size_t start = 0; start < order.size();
        start += batch, batch = std::min(2 * batch, kMaxBatch)) {
     if (first_bound[order[start]] < best_u) break;  // every later node is bounded lower
     const std::size_t count = std::min(batch, order.size() - start);
     const double u_floor = best_u;
+    const bool coarse_first =
+        !occlusion_bound_ || !g_adaptive_bound_order.load() || 2 * coarse_ruled_out >= coarse_count;
     parallelFor(
         count, threads_,
         [&](std::size_t k) {
@@ -168,7 +179,12 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
           what[k] = kBounded;
           // A bound below the needed gain (a bound stopped early is not) rules the node out.
           const double needed = neededGain(u_floor, costOf(i));
-          if (widened(predictor_.upperBound(blocks, pose.X_WS, needed)) < needed) return;
+          coarse_tried[k] = coarse_first || k % kCoarseProbe == 0;
+          if (coarse_tried[k] &&
+              widened(predictor_.upperBound(blocks, pose.X_WS, needed)) < needed) {
+            what[k] = kRuledOutCoarse;
+            return;
+          }
           if (occlusion_bound_ &&
               widened(predictor_.occlusionBound(grid, blocks, pose.X_WS, needed)) < needed) {
             return;
@@ -179,6 +195,8 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
         2);
     for (std::size_t k = 0; k < count; ++k) {
       out.gains_bounded += what[k] != kPruned ? 1 : 0;
+      coarse_count += what[k] != kPruned && coarse_tried[k] ? 1 : 0;
+      coarse_ruled_out += what[k] == kRuledOutCoarse ? 1 : 0;
       if (what[k] == kPredicted) {
         ++out.gains_predicted;
         consider(order[start + k]);
@@ -186,6 +204,10 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
     }
   }
   return best;
+}
+
+void ViewPlanner::setAdaptiveBoundOrder(bool on) {
+  g_adaptive_bound_order.store(on);
 }
 
 ViewChoice ViewPlanner::choose(const map::DenseGrid& grid, const VecX& q, Rng& rng,

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include <nanoflann.hpp>
 
@@ -79,6 +80,23 @@ std::size_t NearestNeighbors::nearest(const VecX& q) const {
   return index;
 }
 
+std::size_t NearestNeighbors::nearestTwo(const VecX& q, double& d2_first, double& d2_second) const {
+  assert(count_ > 0 && q.size() == dim_);
+  std::size_t index[2] = {0, 0};
+  double d2[2] = {0.0, std::numeric_limits<double>::infinity()};
+  nanoflann::KNNResultSet<double, std::size_t> result(2);
+  result.init(index, d2);
+  index_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+  d2_first = d2[0];
+  d2_second = result.size() > 1 ? d2[1] : std::numeric_limits<double>::infinity();
+  return index[0];
+}
+
+double NearestNeighbors::squaredDistance(const VecX& q, std::size_t i) const {
+  assert(i < count_ && q.size() == dim_);
+  return Metric(index_->dataset).evalMetric(q.data(), i, static_cast<std::size_t>(dim_));
+}
+
 void NearestNeighbors::nearestK(const VecX& q, std::size_t k,
                                 std::vector<std::pair<std::size_t, double>>& out) const {
   assert(q.size() == dim_);
@@ -96,11 +114,20 @@ void NearestNeighbors::nearestK(const VecX& q, std::size_t k,
 
 void NearestNeighbors::withinRadius(const VecX& q, double r,
                                     std::vector<std::pair<std::size_t, double>>& out) const {
+  withinRadiusSquared(q, r, out);
+  sortByDistance(out);
+}
+
+void NearestNeighbors::withinRadiusSquared(const VecX& q, double r,
+                                           std::vector<std::pair<std::size_t, double>>& out) const {
   assert(q.size() == dim_);
   out.clear();
   if (count_ == 0 || !(r >= 0)) return;
   nanoflann::RadiusResultSet<double, std::size_t> result(r * r, out);
   index_->tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+}
+
+void NearestNeighbors::sortByDistance(std::vector<std::pair<std::size_t, double>>& out) {
   for (auto& e : out) e.second = std::sqrt(e.second);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     return a.second < b.second || (a.second == b.second && a.first < b.first);

@@ -44,8 +44,9 @@ int TreePlanner::bestGoalNode() const {
 
 namespace {
 
-// TreePlanner::setLookAhead.
+// TreePlanner::setLookAhead, TreePlanner::setRecheckNewNodesOnly.
 std::atomic<bool> g_look_ahead{true};
+std::atomic<bool> g_new_nodes_only{true};
 
 }  // namespace
 
@@ -57,9 +58,15 @@ void TreePlanner::setLookAhead(bool on) {
   g_look_ahead.store(on);
 }
 
-TreePlanner::FirstMotion TreePlanner::firstMotion(const VecX& sample) const {
+void TreePlanner::setRecheckNewNodesOnly(bool on) {
+  g_new_nodes_only.store(on);
+}
+
+TreePlanner::FirstMotion TreePlanner::firstMotion(const VecX& sample, bool ahead) const {
   FirstMotion m;
-  m.near = static_cast<int>(nn_->nearest(sample));
+  m.tree_size = nn_->size();
+  m.near = static_cast<int>(ahead ? nn_->nearestTwo(sample, m.d2_near, m.d2_second)
+                                  : nn_->nearest(sample));
   const VecX& q_near = tree_.node(m.near).q;
   m.q_new = steer(q_near, sample);
   m.valid = (m.q_new - q_near).squaredNorm() >= 1e-24 && checker_->isMotionValid(q_near, m.q_new);
@@ -67,12 +74,20 @@ TreePlanner::FirstMotion TreePlanner::firstMotion(const VecX& sample) const {
 }
 
 void TreePlanner::lookAhead(const VecX& sample, FirstMotion& m) const {
-  m = firstMotion(sample);
+  m = firstMotion(sample, true);
 }
 
 TreePlanner::FirstMotion* TreePlanner::stillValid(const VecX& sample, FirstMotion* ahead) const {
-  return ahead != nullptr && static_cast<int>(nn_->nearest(sample)) == ahead->near ? ahead
-                                                                                   : nullptr;
+  if (ahead == nullptr) return nullptr;
+  // Only the nodes added since can be nearer: if the nearest node was the only one at its
+  // distance and none of them is as near, it still is the nearest (no tie to break).
+  bool recheck =
+      !g_new_nodes_only.load(std::memory_order_relaxed) || !(ahead->d2_near < ahead->d2_second);
+  for (std::size_t i = ahead->tree_size; i < nn_->size() && !recheck; ++i) {
+    recheck = nn_->squaredDistance(sample, i) <= ahead->d2_near;
+  }
+  if (!recheck || static_cast<int>(nn_->nearest(sample)) == ahead->near) return ahead;
+  return nullptr;
 }
 
 GrowStatus TreePlanner::grow(const VecX& root, Rng& rng, const CancelToken* cancel) {
@@ -219,9 +234,33 @@ int RrtStar::motionValid(Memo& memo, int i, const VecX& q_new, bool toward_new) 
 }
 
 void RrtStar::lookAhead(const VecX& sample, FirstMotion& m) const {
-  m = firstMotion(sample);
+  m = firstMotion(sample, true);
+  if (!m.valid) return;
+  m.radius = neighborhoodRadius(tree_.size() + 1);
+  nn_->withinRadiusSquared(m.q_new, m.radius, m.nbrs);
   // Without `apply`, connect reads the tree and fills m.memo only.
-  if (m.valid) const_cast<RrtStar*>(this)->connect(m, m.memo, false);
+  const_cast<RrtStar*>(this)->connect(m, m.memo, false);
+}
+
+void RrtStar::neighbours(const FirstMotion& m,
+                         std::vector<std::pair<std::size_t, double>>& out) const {
+  const double r = neighborhoodRadius(tree_.size() + 1);
+  if (!(m.radius > 0.0 && r <= m.radius && g_new_nodes_only.load(std::memory_order_relaxed))) {
+    nn_->withinRadius(m.q_new, r, out);
+    return;
+  }
+  // Looked ahead within a radius at least as large: those still within r, and the nodes added
+  // since that are.
+  out.clear();
+  const double r2 = r * r;
+  for (const auto& e : m.nbrs) {
+    if (e.second < r2) out.push_back(e);
+  }
+  for (std::size_t i = m.tree_size; i < nn_->size(); ++i) {
+    const double d2 = nn_->squaredDistance(m.q_new, i);
+    if (d2 < r2) out.emplace_back(i, d2);
+  }
+  NearestNeighbors::sortByDistance(out);
 }
 
 int RrtStar::extend(const VecX& sample, FirstMotion* ahead) {
@@ -244,7 +283,7 @@ int RrtStar::connect(const FirstMotion& m, Memo& memo, bool apply) {
   // Candidates are costed in the order of their lower bounds cost(nbr) + h(nbr) ≤ total, and
   // only while a bound does not exceed the best total not known to be invalid; motions are
   // checked lazily, best total first.
-  nn_->withinRadius(q_new, neighborhoodRadius(tree_.size() + 1), nbrs);
+  neighbours(m, nbrs);
   candidates.clear();
   bool near_seen = false;
   const auto add_candidate = [&](int i, int valid) {

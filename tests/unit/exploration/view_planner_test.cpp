@@ -194,15 +194,18 @@ TEST_F(ViewPlannerTest, PrunedChoiceIsTheFullSearchsChoice) {
 TEST_F(ViewPlannerTest, PrunedRunsAreEventForEventEqualOnTheThreeScenes) {
   for (const std::string scene_id : {"E1", "E2", "E3"}) {
     std::vector<std::string> reference;
-    for (const bool prune : {false, true}) {
+    // Unpruned; pruned with the coarse bound always first; pruned (the default order).
+    for (const int prune : {0, 1, 2}) {
       session::RunSetup st = testing::explorationSetup(catalog_, catalog_.scene(scene_id).scene,
                                                        "exp_tau_rrt_star", 2);
       st.request.params.setNumber("K", 300);
       st.request.params.setNumber("max_iterations", 5);
-      st.request.params.setNumber("prune_gain", prune ? 1 : 0);
+      st.request.params.setNumber("prune_gain", prune > 0 ? 1 : 0);
       st.threads = 2;
+      ViewPlanner::setAdaptiveBoundOrder(prune == 2);
       Recorder rec;
       const Finished fin = Explorer(st).run(rec);
+      ViewPlanner::setAdaptiveBoundOrder(true);
       EXPECT_GE(fin.steps, 1) << scene_id;
       std::vector<std::string> dumped;
       for (const auto& e : rec.events) dumped.push_back(io::eventToJson(e).dump());

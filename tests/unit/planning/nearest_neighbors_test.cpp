@@ -1,6 +1,7 @@
 #include "tauex/planning/nearest_neighbors.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -44,6 +45,22 @@ TEST(NearestNeighborsTest, AgreesWithLinearScanWhileGrowing) {
     while (expected < brute.size() && brute[expected].first < r) ++expected;
     ASSERT_EQ(out.size(), expected);
     for (std::size_t k = 0; k < out.size(); ++k) EXPECT_EQ(out[k].first, brute[k].second);
+
+    // The squared distances the searches compare are squaredDistance's, bit for bit.
+    const std::vector<std::pair<std::size_t, double>> sorted = out;
+    nn.withinRadiusSquared(q, r, out);
+    ASSERT_EQ(out.size(), sorted.size());
+    for (const auto& [i, d2] : out) EXPECT_EQ(d2, nn.squaredDistance(q, i));
+    NearestNeighbors::sortByDistance(out);
+    EXPECT_EQ(out, sorted);
+    double d2_first = 0.0, d2_second = 0.0;
+    EXPECT_EQ(nn.nearestTwo(q, d2_first, d2_second), brute[0].second);
+    EXPECT_EQ(d2_first, nn.squaredDistance(q, brute[0].second));
+    if (points.size() > 1) {
+      EXPECT_EQ(d2_second, nn.squaredDistance(q, brute[1].second));
+    } else {
+      EXPECT_EQ(d2_second, std::numeric_limits<double>::infinity());
+    }
   }
   EXPECT_EQ(nn.size(), points.size());
   EXPECT_TRUE(testing::matricesNear(VecX(nn.point(123)), points[123], 0.0));

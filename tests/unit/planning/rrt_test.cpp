@@ -337,7 +337,8 @@ TEST_F(ArmPlanningTest, TauRrtStarWithEndpointTermsMatchesDirectEvaluation) {
 // is still the same) grows the serial tree: the same nodes, parents, costs and edge costs bit for
 // bit, and the same random numbers drawn, on 1, 2 and 3 threads, for RRT* with ISTA (an
 // asymmetric cost with an endpoint term: both edge directions and both motion checks are looked
-// ahead) and for RRT.
+// ahead) and for RRT, with the nearest node and the neighbours re-checked against the nodes
+// added since the look-ahead (the default) and by new searches.
 TEST_F(ArmPlanningTest, GrowthWithLookAheadIsTheSerialGrowth) {
   auto ista = std::make_shared<const cost::IstaCost>(model_);
   PlannerSettings s;
@@ -345,7 +346,8 @@ TEST_F(ArmPlanningTest, GrowthWithLookAheadIsTheSerialGrowth) {
   for (const bool star : {true, false}) {
     std::vector<std::unique_ptr<TreePlanner>> planners;
     std::vector<double> next_draw;
-    for (const int threads : {1, 2, 3}) {
+    for (const int threads : {1, 2, 3, -2}) {
+      TreePlanner::setRecheckNewNodesOnly(threads > 0);
       std::unique_ptr<TreePlanner> p;
       if (star) {
         p = std::make_unique<RrtStar>(checker_, ista, model_->lowerLimits(), model_->upperLimits(),
@@ -353,9 +355,10 @@ TEST_F(ArmPlanningTest, GrowthWithLookAheadIsTheSerialGrowth) {
       } else {
         p = std::make_unique<Rrt>(checker_, ista, model_->lowerLimits(), model_->upperLimits(), s);
       }
-      p->setThreads(threads);
+      p->setThreads(std::abs(threads));
       Rng rng(3);
       ASSERT_EQ(p->grow(start_, rng), GrowStatus::kGrown);
+      TreePlanner::setRecheckNewNodesOnly(true);
       next_draw.push_back(rng.uniform01());
       planners.push_back(std::move(p));
     }

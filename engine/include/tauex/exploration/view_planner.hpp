@@ -101,6 +101,10 @@ class ViewPlanner {
   /// casting them (default on; exact either way, so no result depends on it).
   void setOcclusionBound(bool on) { occlusion_bound_ = on; }
   bool occlusionBound() const { return occlusion_bound_; }
+  /// Whether the pruned search, with the occlusion-aware bound on, stops trying the coarse
+  /// bound first once it rules out fewer than half the nodes it is tried on (default on),
+  /// process-wide. Exact either way: only the time of the search depends on it.
+  static void setAdaptiveBoundOrder(bool on);
 
   const sensor::GainPredictor& predictor() const { return predictor_; }
   const std::shared_ptr<const cost::EdgeCost>& edgeCost() const { return edge_cost_; }
@@ -110,11 +114,13 @@ class ViewPlanner {
  private:
   /// Nodes per chunk of the parallel gain prediction; nodes in the first batch of the pruned
   /// search (each later batch twice the size, up to the largest); cells per block edge of its
-  /// coarse bound.
+  /// coarse bound; once the coarse bound goes second, the nodes it still goes first on (one in
+  /// kCoarseProbe).
   static constexpr std::size_t kGainGrain = 8;
   static constexpr std::size_t kFirstBatch = 8;
   static constexpr std::size_t kMaxBatch = 64;
   static constexpr int kBoundBlock = 4;
+  static constexpr std::size_t kCoarseProbe = 4;
 
   /// U = v^α·c^(α−1), or v alone.
   double utilityOf(double v, double c) const;

@@ -33,12 +33,22 @@ class NearestNeighbors {
 
   /// Index of the point nearest to q; requires size() > 0.
   std::size_t nearest(const VecX& q) const;
+  /// The two nearest points to q as in nearestK, by squared distance [rad²] (d2_second: +∞ if
+  /// there is one point); requires size() > 0. Returns the nearest one's index.
+  std::size_t nearestTwo(const VecX& q, double& d2_first, double& d2_second) const;
+  /// The squared distance [rad²] of q to point i, computed as the searches compute it.
+  double squaredDistance(const VecX& q, std::size_t i) const;
   /// The k nearest points (fewer if size() < k) as (index, distance [rad]), nearest first.
   void nearestK(const VecX& q, std::size_t k,
                 std::vector<std::pair<std::size_t, double>>& out) const;
   /// Every point within distance r [rad] of q as (index, distance [rad]), nearest first.
   void withinRadius(const VecX& q, double r,
                     std::vector<std::pair<std::size_t, double>>& out) const;
+  /// The same points as (index, squared distance [rad²]: squaredDistance < r·r), in no order.
+  void withinRadiusSquared(const VecX& q, double r,
+                           std::vector<std::pair<std::size_t, double>>& out) const;
+  /// Turns withinRadiusSquared's output into withinRadius's.
+  static void sortByDistance(std::vector<std::pair<std::size_t, double>>& out);
 
   struct Index;  ///< the nanoflann index (private)
 

@@ -49,6 +49,10 @@ class TreePlanner : public Planner {
   /// Whether grow() on several threads looks ahead (default) or extends one sample at a time,
   /// process-wide: the tree is the same either way.
   static void setLookAhead(bool on);
+  /// Whether a looked-ahead extension finds its nearest node unchanged by measuring the nodes
+  /// added since (default), when that node was the only one at its distance, rather than by a
+  /// new search, process-wide: the tree is the same either way.
+  static void setRecheckNewNodesOnly(bool on);
 
  protected:
   void doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,
@@ -65,15 +69,22 @@ class TreePlanner : public Planner {
   using Memo = std::vector<Known>;
   /// The first motion of an extension toward a sample: from the nearest node `near` to
   /// q_new = steer(q_near, sample), `valid` if q_new differs from q_near and the motion is valid;
-  /// `memo`: what a look-ahead computed for the rest of the extension.
+  /// `memo`: what a look-ahead computed for the rest of the extension; a look-ahead also keeps
+  /// the tree's size then, the squared distances [rad²] of the sample's two nearest nodes and,
+  /// for RRT*, q_new's neighbours within `radius` [rad] (index, squared distance [rad²]).
   struct FirstMotion {
     int near = -1;
     VecX q_new;
     bool valid = false;
     Memo memo;
+    std::size_t tree_size = 0;
+    double d2_near = 0.0, d2_second = 0.0;
+    double radius = 0.0;
+    std::vector<std::pair<std::size_t, double>> nbrs;
   };
-  /// The first motion toward `sample` in the current tree (thread-safe while it does not change).
-  FirstMotion firstMotion(const VecX& sample) const;
+  /// The first motion toward `sample` in the current tree (thread-safe while it does not change);
+  /// `ahead`: for a look-ahead (also finds the second nearest node).
+  FirstMotion firstMotion(const VecX& sample, bool ahead = false) const;
   /// Computes ahead, in the current tree, what extending toward `sample` would compute (at least
   /// its first motion), without changing anything (thread-safe while the tree does not change).
   virtual void lookAhead(const VecX& sample, FirstMotion& m) const;
@@ -156,6 +167,9 @@ class RrtStar final : public TreePlanner {
   /// motion check through `memo`; `apply`: add the node and rewire (returns the node), else
   /// only compute (returns -1).
   int connect(const FirstMotion& m, Memo& memo, bool apply);
+  /// The nodes within the neighbourhood radius of m.q_new in the tree as it is (as
+  /// NearestNeighbors::withinRadius gives them): from what m looked ahead, when it can tell.
+  void neighbours(const FirstMotion& m, std::vector<std::pair<std::size_t, double>>& out) const;
   static Known& known(Memo& memo, int node);
   double inCost(Memo& memo, int i, const VecX& q_new) const;
   double outCost(Memo& memo, int i, const VecX& q_new, double term_new) const;
