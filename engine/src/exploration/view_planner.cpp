@@ -142,10 +142,7 @@ int ViewPlanner::bestNode(const map::DenseGrid& grid, const planning::SearchTree
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return first_bound[a] > first_bound[b];
   });
-  // The unknown cells the sensor can reach from where the robot stands.
-  thread_local robot::ArmPose root_pose;
-  robot::poseArm(*robot_, X_WB_, tree.node(0).q, root_pose);
-  const sensor::UnknownBlocks blocks(grid, kBoundBlock, root_pose.X_WS.translation());
+  const sensor::UnknownBlocks blocks(grid, kBoundBlock);
   // The gain a node of cost c needs to reach utility u and to exceed min_gain, slightly under
   // it: a node whose gain lies below cannot win nor tie.
   const auto neededGain = [&](double u, double c) {
