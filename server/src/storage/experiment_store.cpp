@@ -68,8 +68,7 @@ void ExperimentStore::update(const ExperimentRecord& e) {
 std::optional<ExperimentRecord> ExperimentStore::get(const std::string& id) const {
   const auto c = database_.reader();
   Statement s(c.db, std::string("SELECT ") + kExperimentColumns + " FROM experiments WHERE id=?");
-  s.bind(1, id);
-  if (!s.step()) return std::nullopt;
+  if (!s.bind(1, id).step()) return std::nullopt;
   return readExperiment(s);
 }
 
@@ -79,7 +78,7 @@ std::vector<ExperimentRecord> ExperimentStore::list(std::size_t limit, std::int6
   Statement s(c.db, std::string("SELECT ") + kExperimentColumns +
                         " FROM experiments WHERE (?1 = 0 OR ordinal < ?1) AND (?2 = '' OR "
                         "status = ?2) ORDER BY ordinal DESC LIMIT ?3");
-  s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
+  s.bindAll(before, status, static_cast<std::int64_t>(limit));
   std::vector<ExperimentRecord> out;
   while (s.step()) out.push_back(readExperiment(s));
   return out;
@@ -112,8 +111,7 @@ void ExperimentStore::setJobs(const std::string& id, const nlohmann::json& jobs)
 nlohmann::json ExperimentStore::jobs(const std::string& id) const {
   const auto c = database_.reader();
   Statement s(c.db, "SELECT jobs FROM experiment_jobs WHERE experiment_id=?");
-  s.bind(1, id);
-  if (!s.step()) return nlohmann::json::object();
+  if (!s.bind(1, id).step()) return nlohmann::json::object();
   return nlohmann::json::parse(s.text(0));
 }
 

@@ -133,14 +133,10 @@ void RunStore::update(const RunRecord& run) {
   ++cache_generation_;
   const auto it = cache_.find(run.id);
   if (it == cache_.end()) return;
-  auto updated = std::make_shared<RunRecord>(*it->second);
-  updated->started_at = run.started_at;
-  updated->finished_at = run.finished_at;
-  updated->status = run.status;
-  updated->progress = run.progress;
-  updated->stop_reason = run.stop_reason;
-  updated->metrics = run.metrics;
-  updated->error = run.error;
+  auto updated = std::make_shared<RunRecord>(run);
+  updated->ordinal = it->second->ordinal;
+  updated->created_at = it->second->created_at;
+  updated->request = it->second->request;
   it->second = std::move(updated);
 }
 
@@ -161,8 +157,7 @@ std::optional<RunRecord> RunStore::get(const std::string& id) const {
   {
     const auto c = database_.reader();
     Statement s(c.db, std::string("SELECT ") + kRunColumns + " FROM runs WHERE id=?");
-    s.bind(1, id);
-    if (!s.step()) return std::nullopt;
+    if (!s.bind(1, id).step()) return std::nullopt;
     record = std::make_shared<const RunRecord>(readRun(s));
   }
   {
@@ -185,8 +180,7 @@ std::vector<RunRecord> RunStore::list(std::size_t limit, std::int64_t before,
                         " AND (?4 = '' OR json_extract(request, '$.scene') = ?4)"
                         " AND (?5 = '' OR json_extract(request, '$.algorithm') = ?5)"
                         " ORDER BY ordinal DESC LIMIT ?3");
-  s.bind(1, before).bind(2, status).bind(3, static_cast<std::int64_t>(limit));
-  s.bind(4, scene).bind(5, algorithm);
+  s.bindAll(before, status, static_cast<std::int64_t>(limit), scene, algorithm);
   std::vector<RunRecord> out;
   while (s.step()) out.push_back(readRun(s));
   return out;

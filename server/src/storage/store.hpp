@@ -23,9 +23,7 @@ class Store {
 
   const std::string& dataDir() const { return database_.dataDir(); }
   RunStore& runs() { return runs_; }
-  const RunStore& runs() const { return runs_; }
   ExperimentStore& experiments() { return experiments_; }
-  const ExperimentStore& experiments() const { return experiments_; }
 
   /// Uploaded scenes or robots in upload order: (id, upload document).
   using Uploads = std::vector<std::pair<std::string, nlohmann::json>>;
