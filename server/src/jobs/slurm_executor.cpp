@@ -37,13 +37,7 @@ std::string exact(double v) {
 /// Single-quoted for bash.
 std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (const char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
+  for (const char c : s) out += c == '\'' ? "'\\''" : std::string(1, c);
   return out + "'";
 }
 
@@ -54,10 +48,6 @@ std::string joined(const std::vector<T>& items) {
   os << std::setprecision(17);
   for (std::size_t i = 0; i < items.size(); ++i) os << (i ? "," : "") << items[i];
   return os.str();
-}
-
-bool startsWith(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
 }
 
 }  // namespace
@@ -205,12 +195,11 @@ std::string SlurmExecutor::taskSummary(const std::string& job_id) const {
   std::istringstream in(r.output);
   std::string line;
   while (std::getline(in, line)) {
-    std::string state, task;
+    std::string state, task, w;
     std::istringstream words(line);
-    std::string w;
     while (words >> w) {
-      if (startsWith(w, "JobState=")) state = w.substr(9);
-      if (startsWith(w, "ArrayTaskId=")) task = w.substr(12);
+      if (w.rfind("JobState=", 0) == 0) state = w.substr(9);
+      if (w.rfind("ArrayTaskId=", 0) == 0) task = w.substr(12);
     }
     if (state.empty()) continue;
     ++counts[state];
