@@ -22,29 +22,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The characters of upload ids; file names may also have '.' and '/'.
+constexpr const char* kIdChars = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-";
+
+// A relative path of those characters whose every segment is a name (not empty, "." or "..").
 bool safeFileName(const std::string& name) {
-  if (name.empty() || name.size() > 200 || name.front() == '/') return false;
-  std::string segment;
-  for (std::size_t i = 0; i <= name.size(); ++i) {
-    const char c = i < name.size() ? name[i] : '/';
-    if (c == '/') {
-      if (segment.empty() || segment == "." || segment == "..") return false;
-      segment.clear();
-      continue;
-    }
-    const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-    if (!ok) return false;
-    segment.push_back(c);
-  }
-  return true;
+  const std::string segments = "/" + name + "/";
+  return !name.empty() && name.size() <= 200 &&
+         name.find_first_not_of(std::string(kIdChars) + "./") == std::string::npos &&
+         segments.find("//") == std::string::npos && segments.find("/./") == std::string::npos &&
+         segments.find("/../") == std::string::npos;
 }
 
 bool safeId(const std::string& id) {
-  if (id.empty() || id.size() > 64) return false;
-  for (char c : id) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
-  }
-  return true;
+  return !id.empty() && id.size() <= 64 && id.find_first_not_of(kIdChars) == std::string::npos;
 }
 
 // A private directory below DATA_DIR/uploads for the files of one upload, removed when done.
