@@ -1,9 +1,9 @@
 #include "http/multipart.hpp"
 
 #include <array>
-#include <cctype>
 
 #include "http/problem.hpp"
+#include "http/router.hpp"
 #include "tauex/core/error.hpp"
 
 namespace tauex::server {
@@ -15,12 +15,6 @@ constexpr const char* kAlphabet =
 
 HttpError badForm(const std::string& detail) {
   return HttpError(400, "invalid_request", "multipart/form-data body: " + detail);
-}
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
 }
 
 std::string_view trim(std::string_view s) {
@@ -39,7 +33,7 @@ std::string headerParam(std::string_view value, const std::string& key) {
     while (j < value.size() && (value[j] == ' ' || value[j] == '\t')) ++j;
     const std::size_t eq = value.find('=', j);
     if (eq == std::string_view::npos) return "";
-    if (lower(trim(value.substr(j, eq - j))) != key) continue;
+    if (lowerCase(trim(value.substr(j, eq - j))) != key) continue;
     std::size_t k = eq + 1;
     std::string out;
     if (k < value.size() && value[k] == '"') {
@@ -82,10 +76,10 @@ std::vector<FormPart> parseMultipart(std::string_view content_type, std::string_
       headers = eol == std::string_view::npos ? std::string_view() : headers.substr(eol + 2);
       const std::size_t colon = line.find(':');
       if (colon == std::string_view::npos) throw badForm("a part header has no ':'");
-      const std::string field = lower(trim(line.substr(0, colon)));
+      const std::string field = lowerCase(trim(line.substr(0, colon)));
       const std::string_view value = trim(line.substr(colon + 1));
       if (field == "content-disposition") {
-        if (lower(value.substr(0, value.find(';'))) != "form-data") {
+        if (lowerCase(value.substr(0, value.find(';'))) != "form-data") {
           throw badForm("a part's Content-Disposition is not form-data");
         }
         part.name = headerParam(value, "name");

@@ -1,6 +1,7 @@
 #include "http/router.hpp"
 
 #include <cassert>
+#include <cctype>
 #include <set>
 
 #include "http/problem.hpp"
@@ -153,6 +154,12 @@ std::vector<std::string> commaList(std::string_view text) {
     }
   }
   return items;
+}
+
+std::string lowerCase(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
 }
 
 const Handler& Router::match(http::verb method, const std::string& path,

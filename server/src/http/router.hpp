@@ -48,6 +48,9 @@ void parseTarget(std::string_view target, std::string& path,
 /// The items of a comma-separated list ("a, b,c"), spaces and tabs removed, empty items dropped.
 std::vector<std::string> commaList(std::string_view text);
 
+/// `text` with its ASCII letters in lower case (header values, host names, file extensions).
+std::string lowerCase(std::string_view text);
+
 /// The path of a request target as parseTarget gives it, or "" when it is malformed.
 std::string routePath(std::string_view target);
 

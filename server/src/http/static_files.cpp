@@ -45,8 +45,8 @@ std::optional<std::string> staticRelativePath(std::string_view target) {
 
 std::string contentTypeFor(std::string_view file_name) {
   const std::size_t dot = file_name.rfind('.');
-  std::string ext = dot == std::string_view::npos ? "" : std::string(file_name.substr(dot + 1));
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext =
+      lowerCase(dot == std::string_view::npos ? std::string_view() : file_name.substr(dot + 1));
   static const std::vector<std::pair<std::string, std::string>> kTypes = {
       {"html", "text/html; charset=utf-8"},
       {"htm", "text/html; charset=utf-8"},

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <iostream>
@@ -51,7 +50,7 @@ std::string hostName(std::string_view host) {
   } else {
     name = std::string(host.substr(0, host.find(':')));
   }
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  name = lowerCase(name);
   while (!name.empty() && name.back() == '.') name.pop_back();
   return name;
 }
@@ -431,12 +430,10 @@ HttpServer::HttpServer(ServerConfig config, Api& api)
   // Descriptors: the soft limit raised to the hard one, and connections kept below it with
   // room for the database, run files and the listening socket.
   rlimit limit{};
-  if (::getrlimit(RLIMIT_NOFILE, &limit) == 0) {
-    if (limit.rlim_cur < limit.rlim_max) {
-      rlimit raised = limit;
-      raised.rlim_cur = limit.rlim_max;
-      if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) limit = raised;
-    }
+  if (::getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+    rlimit raised = limit;
+    raised.rlim_cur = limit.rlim_max;
+    if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) limit = raised;
   }
   constexpr std::size_t kReservedDescriptors = 64;
   max_connections_ = std::max<std::size_t>(1, config_.max_connections);
