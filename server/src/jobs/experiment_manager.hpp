@@ -31,7 +31,7 @@ struct ExperimentLimits {
 /// time on its own single worker thread, its runs one after another (each single-threaded, at
 /// a lowered thread priority), so at most one core goes to experiments and interactive runs
 /// keep their own --max-runs workers. An experiment is validated completely before it is
-/// stored; its study directory is Store::experimentDir(id) (the layout of `tauex experiment
+/// stored; its study directory is ExperimentStore::dir(id) (the layout of `tauex experiment
 /// exploration --out DIR`: study.json, runs/, and when it succeeds results.json, curves.csv,
 /// thresholds.csv, runs.csv and a CSV and SVG per figure). An experiment that was queued or
 /// running when the server stopped is queued again on the next start and resumes: the runs it
@@ -58,7 +58,7 @@ class ExperimentManager {
   ExperimentRecord create(const nlohmann::json& body);
 
   /// Queues experiments left queued or running by an earlier server process (ids from
-  /// Store::recoverExperiments). One that can no longer run (its scene is gone) is marked
+  /// ExperimentStore::recover). One that can no longer run (its scene is gone) is marked
   /// interrupted with the reason in `error`.
   void resume(const std::vector<std::string>& ids);
 
@@ -79,7 +79,6 @@ class ExperimentManager {
   std::string resultsDir(const std::string& id) const;
 
   Store& store() { return store_; }
-  const std::vector<AlgorithmInfo>& algorithms() const { return algorithms_; }
   std::size_t activeExperiments() const;
   const ExperimentLimits& limits() const { return limits_; }
 

@@ -348,8 +348,7 @@ std::shared_ptr<RunHub> RunManager::hub(const std::string& id) {
       return it->second.hub;
     }
   }
-  const RunRecord record = get(id);
-  auto h = makeHub(record);
+  auto h = makeHub(get(id));
   std::lock_guard<std::mutex> lock(mutex_);
   const auto [it, inserted] = hubs_.emplace(id, CachedHub{h, ++hub_clock_});
   if (inserted) evictIdleHubsLocked();

@@ -59,16 +59,9 @@ std::uint64_t packKey(const std::uint16_t key[3]) {
 }
 
 VoxelChange unpackKey(std::uint64_t packed, VoxelState state) {
-  VoxelChange v;
-  v.key[0] = static_cast<std::uint16_t>(packed >> 32);
-  v.key[1] = static_cast<std::uint16_t>(packed >> 16);
-  v.key[2] = static_cast<std::uint16_t>(packed);
-  v.state = state;
-  return v;
-}
-
-void notifyAll(const std::vector<std::shared_ptr<ClientQueue>>& ready) {
-  for (const auto& c : ready) c->notify();
+  return {{static_cast<std::uint16_t>(packed >> 32), static_cast<std::uint16_t>(packed >> 16),
+           static_cast<std::uint16_t>(packed)},
+          state};
 }
 
 }  // namespace
@@ -158,7 +151,7 @@ void RunHub::onEvent(const Event& event) {
     frames.push_back(textFrame(message));
     publishLocked(std::move(frames), ready);
   }
-  notifyAll(ready);
+  for (const auto& c : ready) c->notify();
 }
 
 void RunHub::publishStatus(RunStatus status, double progress) {
@@ -173,7 +166,7 @@ void RunHub::publishStatus(RunStatus status, double progress) {
                               {"progress", progress}})},
                   ready);
   }
-  notifyAll(ready);
+  for (const auto& c : ready) c->notify();
 }
 
 void RunHub::subscribe(const std::shared_ptr<ClientQueue>& client) {
