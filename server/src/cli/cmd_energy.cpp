@@ -9,6 +9,7 @@
 #include "tauex/cost/energy.hpp"
 #include "tauex/cost/factory.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/io/json_util.hpp"
 #include "tauex/io/path_io.hpp"
 
 namespace tauex::cli {
@@ -60,15 +61,13 @@ int run(const std::vector<std::string>& argv) {
   const double ista = cost::pathCost(*cost::makeCost("ista", robot), path);
 
   if (args.flag("json")) {
-    const nlohmann::json out = {
-        {"ed", ed},
-        {"ista", ista},
-        {"energy", r.energy},
-        {"duration_s", r.duration},
-        {"max_tracking_error_rad", r.max_tracking_error},
-        {"max_torque_nm",
-         std::vector<double>(r.max_torque.data(), r.max_torque.data() + r.max_torque.size())},
-        {"admissible", r.admissible}};
+    const nlohmann::json out = {{"ed", ed},
+                                {"ista", ista},
+                                {"energy", r.energy},
+                                {"duration_s", r.duration},
+                                {"max_tracking_error_rad", r.max_tracking_error},
+                                {"max_torque_nm", io::toJson(r.max_torque)},
+                                {"admissible", r.admissible}};
     std::cout << out.dump(2) << "\n";
     return 0;
   }

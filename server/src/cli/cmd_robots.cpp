@@ -5,6 +5,7 @@
 
 #include "tauex/core/error.hpp"
 #include "tauex/io/catalog.hpp"
+#include "tauex/io/json_util.hpp"
 #include "tauex/io/robot_io.hpp"
 #include "tauex/robot/holding_torque.hpp"
 
@@ -127,10 +128,7 @@ int run(const std::vector<std::string>& argv) {
       std::cout << nlohmann::json{{"robot", robot->id()},
                                   {"joints", joints},
                                   {"max_holding_norm_sq", h.max_norm_sq},
-                                  {"heaviest_pose",
-                                   std::vector<double>(
-                                       h.heaviest_pose.data(),
-                                       h.heaviest_pose.data() + h.heaviest_pose.size())},
+                                  {"heaviest_pose", io::toJson(h.heaviest_pose)},
                                   {"energy_unit", robot::holdingEnergyUnit(*robot)}}
                        .dump(2)
                 << "\n";

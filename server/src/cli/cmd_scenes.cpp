@@ -131,26 +131,24 @@ int validate(const std::vector<std::string>& targets, const std::string& scenes_
     Outcome o{f.string(), "robot", std::nullopt};
     try {
       const nlohmann::json j = io::readJsonFile(f.string());
-      if (j.is_object() && (j.contains("joints") || io::isUrdfWrapper(j))) {
-        catalog.addRobot(io::withFileContext(f.string(), [&] {
-          return io::isUrdfWrapper(j) ? io::robotFromUrdfFile(j, f.string()) : io::robotFromJson(j);
-        }));
-        outcomes.push_back(o);
-      } else {
+      if (!j.is_object() || (!j.contains("joints") && !io::isUrdfWrapper(j))) {
         scenes.emplace_back(f, j);
+        continue;
       }
+      catalog.addRobot(io::withFileContext(f.string(), [&] {
+        return io::isUrdfWrapper(j) ? io::robotFromUrdfFile(j, f.string()) : io::robotFromJson(j);
+      }));
     } catch (const Error& e) {
       o.error = e;
-      outcomes.push_back(o);
     }
+    outcomes.push_back(o);
   }
   for (const auto& [f, j] : scenes) {
     Outcome o{f.string(), "scene", std::nullopt};
     try {
       io::withFileContext(f.string(), [&] {
         const std::string dir = f.parent_path().empty() ? "." : f.parent_path().string();
-        geometry::Scene s = io::sceneFromJson(j, dir);
-        catalog.addScene(std::move(s), f.string());
+        catalog.addScene(io::sceneFromJson(j, dir), f.string());
         return 0;
       });
     } catch (const Error& e) {

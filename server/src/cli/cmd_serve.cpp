@@ -1,4 +1,3 @@
-#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -107,9 +106,7 @@ std::string serverToken(const Args& args) {
     TAUEX_CHECK(static_cast<bool>(in), ErrorCode::kInvalidArgument, "--token-file",
                 "cannot read '" + *file + "'");
     std::getline(in, token);
-    while (!token.empty() && std::isspace(static_cast<unsigned char>(token.back()))) {
-      token.pop_back();
-    }
+    token.erase(token.find_last_not_of(" \t\n\v\f\r") + 1);  // trailing white space
     TAUEX_CHECK(!token.empty(), ErrorCode::kInvalidArgument, "--token-file",
                 "'" + *file + "' has no token on its first line");
     return token;
