@@ -47,7 +47,7 @@ tauex_server_layer(jobs
 # The REST routes, one file per resource, and the request checks.
 tauex_server_layer(api
   SOURCES src/api/api.cpp src/api/responses.cpp src/api/library_routes.cpp
-          src/api/run_routes.cpp src/api/experiment_routes.cpp src/api/page_query.cpp
+          src/api/run_routes.cpp src/api/experiment_routes.cpp
           src/api/plan_request.cpp
   DEPENDS tauex_server_jobs tauex_server_plan SQLite::SQLite3)
 target_compile_definitions(tauex_server_api PRIVATE TAUEX_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
@@ -67,8 +67,7 @@ add_library(tauex_cli STATIC
   src/cli/output.cpp
   src/cli/cmd_robots.cpp
   src/cli/cmd_scenes.cpp
-  src/cli/cmd_run.cpp
-  src/cli/run_recorder.cpp)
+  src/cli/cmd_run.cpp)
 target_include_directories(tauex_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tauex_cli PUBLIC tauex::io tauex_server tauex::runs)
 tauex_apply_options(tauex_cli)

@@ -1,17 +1,16 @@
 #include "api/api.hpp"
 
-#include <cctype>
 #include <cstdlib>
 #include <iostream>
 
 #include <boost/version.hpp>
 #include <sqlite3.h>
 
-#include "api/experiment_routes.hpp"
 #include "api/plan_request.hpp"
 #include "api/responses.hpp"
 #include "http/problem.hpp"
 #include "http/static_files.hpp"
+#include "jobs/experiment_manager.hpp"
 #include "plan/motion_plan.hpp"
 #include "storage/durable_file.hpp"
 #include "tauex/core/version.hpp"
@@ -77,7 +76,7 @@ Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentMa
   addRoutes();
   addLibraryRoutes();
   addRunRoutes();
-  if (experiments_ != nullptr) addExperimentRoutes(router_, *experiments_);
+  if (experiments_ != nullptr) addExperimentRoutes();
 }
 
 Api::~Api() {
@@ -233,8 +232,7 @@ void Api::stopPlans() {
 }
 
 void Api::requireToken(const HttpRequest& request) const {
-  const bool reading = request.method() == http::verb::get || request.method() == http::verb::head;
-  if (reading) return;
+  if (request.method() == http::verb::get || request.method() == http::verb::head) return;
   if (tokenRequired()) {
     if (!authorized(request)) {
       throw HttpError(401, "unauthorized", "this call needs 'Authorization: Bearer <token>'")
@@ -248,10 +246,7 @@ void Api::requireToken(const HttpRequest& request) const {
   // header. (DELETE is never simple.)
   if (request.method() == http::verb::post) {
     const std::string type(request[http::field::content_type]);
-    std::string lower;
-    for (char c : type)
-      lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-    const bool json = lower.rfind("application/json", 0) == 0;
+    const bool json = lowerCase(type).rfind("application/json", 0) == 0;
     if (!json && request.find("X-Requested-With") == request.end()) {
       throw HttpError(415, "unsupported_media_type",
                       "a POST needs 'Content-Type: application/json' (an empty body is fine) or "

@@ -85,6 +85,12 @@ class Api {
   void addLibraryRoutes();
   /// Routes of /runs (run_routes.cpp).
   void addRunRoutes();
+  /// Routes of /experiments (experiment_routes.cpp): POST /experiments (202 + Location), GET
+  /// /experiments (newest first, paged like /runs), GET /experiments/{id}, DELETE
+  /// /experiments/{id} (204; one that has ended, with its directory), POST
+  /// /experiments/{id}/cancel, GET /experiments/{id}/results (results.json as JSON, or curves.csv
+  /// with `Accept: text/csv` or ?format=csv) and GET /experiments/{id}/results/figures/{name}.svg.
+  void addExperimentRoutes();
   /// GET /runs/{id}'s response for a record, its JSON body rendered once per record version.
   HttpResponse runResponse(const std::shared_ptr<const RunRecord>& run);
 

@@ -1,7 +1,6 @@
 #include <sstream>
 
 #include "api/api.hpp"
-#include "api/page_query.hpp"
 #include "api/responses.hpp"
 #include "http/static_files.hpp"
 #include "storage/run_csv.hpp"

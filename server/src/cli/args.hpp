@@ -78,4 +78,14 @@ Command serveCommand();
 Command planCommand();
 Command experimentCommand();
 
+/// `tauex experiment exploration --out DIR [...]`: argv are the arguments after "experiment".
+int runExplorationStudyCommand(const std::vector<std::string>& argv);
+/// `tauex experiment merge OUT DIR...`: argv are the arguments after "experiment".
+int runStudyMergeCommand(const std::vector<std::string>& argv);
+/// `tauex experiment shards --shards N [...]`: argv are the arguments after "experiment".
+int runStudyShardsCommand(const std::vector<std::string>& argv);
+/// `tauex experiment report DIR[=LABEL]... [--out FILE] [--csv FILE] [--alpha A]`: the claims
+/// of chapter 5 tested on finished study directories. argv are the arguments after "experiment".
+int runStudyReportCommand(const std::vector<std::string>& argv);
+
 }  // namespace tauex::cli

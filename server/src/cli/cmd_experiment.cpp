@@ -8,9 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.hpp"
-#include "cli/exploration_study_cli.hpp"
 #include "cli/output.hpp"
-#include "cli/study_report_cli.hpp"
 
 #include "tauex/core/error.hpp"
 #include "tauex/experiments/illustrations.hpp"
@@ -244,11 +242,6 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   const experiments::EnergyTableResult r =
       experiments::runEnergyTable(model, scene, o, std::ref(progress));
 
-  long found_tau = 0, found_d = 0;
-  for (const auto& inst : r.instances) {
-    found_tau += inst.found_tau ? 1 : 0;
-    found_d += inst.found_d ? 1 : 0;
-  }
   nlohmann::json rows = nlohmann::json::array();
   std::ostringstream csv;
   csv << "speed,energy_tau,energy_d,saving_pct,p_value,instances\n";
@@ -295,12 +288,14 @@ int runEnergyTable(const Args& args, const std::shared_ptr<const robot::RobotMod
   for (double v : o.speeds) icsv << ",energy_" << csvNumber(v);
   icsv << '\n';
   double sum[2][4] = {};
-  long both = 0;
+  long both = 0, found_tau = 0, found_d = 0;
   for (std::size_t i = 0; i < r.instances.size(); ++i) {
     const auto& inst = r.instances[i];
     const experiments::PathScores* scores[2] = {&inst.scores_tau, &inst.scores_d};
     const bool found[2] = {inst.found_tau, inst.found_d};
     const std::vector<double>* energies[2] = {&inst.energy_tau, &inst.energy_d};
+    found_tau += found[0] ? 1 : 0;
+    found_d += found[1] ? 1 : 0;
     for (int k = 0; k < 2; ++k) {
       icsv << i << ',' << (k == 0 ? "tau" : "d") << ',' << (found[k] ? 1 : 0) << ','
            << scores[k]->vertices << ',' << csvNumber(scores[k]->ed) << ','
@@ -532,11 +527,8 @@ int run(const std::vector<std::string>& argv) {
   }
   std::cout.rdbuf(text);
   const std::filesystem::path results = std::filesystem::path(dir) / "results.json";
-  if (dir.empty() || !std::filesystem::exists(results)) {
-    std::cout << "null\n";
-    return status;
-  }
-  std::cout << io::readJsonFile(results.string()).dump(2) << "\n";
+  const bool wrote = !dir.empty() && std::filesystem::exists(results);
+  std::cout << (wrote ? io::readJsonFile(results.string()).dump(2) : "null") << "\n";
   return status;
 }
 

@@ -1,12 +1,15 @@
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
 #include <iostream>
 
 #include "cli/args.hpp"
 #include "cli/output.hpp"
-#include "cli/run_recorder.hpp"
 
 #include "jobs/run_metrics.hpp"
+#include "storage/run_csv.hpp"
 #include "tauex/core/error.hpp"
 #include "tauex/io/catalog.hpp"
 #include "tauex/io/event_json.hpp"
@@ -61,6 +64,58 @@ void listAlgorithms() {
     std::cout << "\n";
   }
 }
+
+std::ofstream openFile(const std::string& path) {
+  std::ofstream f(path, std::ios::trunc);
+  TAUEX_CHECK(f.good(), ErrorCode::kIoError, path, "cannot create file");
+  f << std::setprecision(10);
+  return f;
+}
+
+/// Writes a run's events to files in a directory as they arrive: events.jsonl (every event,
+/// voxel changes included), trace.csv (one row per sensing and per executed step: simulated
+/// time, energy, volumes in the server::kTraceCsvHeader columns; no wall-clock values, so the
+/// same run gives the same bytes) and trajectory.csv (executed joint samples).
+class RunRecorder : public EventSink {
+ public:
+  /// \throws tauex::Error (io_error) if the files cannot be created.
+  RunRecorder(const std::string& dir, int dof)
+      : events_(openFile(dir + "/events.jsonl")),
+        trace_(openFile(dir + "/trace.csv")),
+        trajectory_(openFile(dir + "/trajectory.csv")),
+        trace_writer_(trace_) {
+    trajectory_ << "t_s";
+    for (int i = 0; i < dof; ++i) trajectory_ << ",q" << i;
+    trajectory_ << "\n";
+  }
+
+  void onEvent(const Event& event) override {
+    events_ << io::eventToJson(event).dump() << '\n';
+    trace_writer_.onEvent(event);
+    if (const auto* m = std::get_if<RobotMoved>(&event)) {
+      for (std::size_t i = 0; i < m->t.size(); ++i) {
+        trajectory_ << m->t[i];
+        for (Eigen::Index k = 0; k < m->q[i].size(); ++k) trajectory_ << ',' << m->q[i][k];
+        trajectory_ << '\n';
+      }
+    } else if (std::holds_alternative<Finished>(event)) {
+      events_.flush();
+      trajectory_.flush();
+    }
+    if (listener_) listener_(event);
+  }
+
+  /// Called after each event with it (for progress display).
+  void setListener(std::function<void(const Event&)> fn) { listener_ = std::move(fn); }
+
+  double energy() const { return trace_writer_.energy(); }
+  int steps() const { return trace_writer_.steps(); }
+
+ private:
+  std::ofstream events_, trace_, trajectory_;
+  server::TraceCsvWriter trace_writer_;
+  std::function<void(const Event&)> listener_;
+};
 
 int run(const std::vector<std::string>& argv) {
   const Args args(argv, {"out", "threads", "scenes-dir"}, {"help-algorithms", "quiet", "json"});

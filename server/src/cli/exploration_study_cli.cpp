@@ -1,5 +1,3 @@
-#include "cli/exploration_study_cli.hpp"
-
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -160,11 +158,8 @@ void writeOutputs(const fs::path& dir, const experiments::StudyResults& r) {
 experiments::ExplorationStudyDefinition definitionFromArgs(
     const Args& args, const std::vector<AlgorithmInfo>& available, const io::Catalog& catalog) {
   experiments::ExplorationStudyDefinition d;
-  if (auto a = args.option("algorithms")) {
-    d.algorithms = splitNames(*a, "--algorithms");
-  } else {
-    d.algorithms = experiments::studyAlgorithms(available);
-  }
+  d.algorithms = args.option("algorithms") ? splitNames(*args.option("algorithms"), "--algorithms")
+                                           : experiments::studyAlgorithms(available);
   d.scenes = splitNames(args.option("scenes", "E1,E2,E3"), "--scenes");
   d.seeds = experiments::parseSeedList(args.option("seeds", "1-50"), "--seeds");
   d.budgets = experiments::parseBudgetList(args.option("budgets", "0:30:0.5"), "--budgets");
@@ -211,7 +206,7 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
   if (args.help(kExplorationStudyUsage)) return 0;
   TAUEX_CHECK(args.positionals().size() == 1, ErrorCode::kInvalidArgument, "experiment",
               "exploration takes no further arguments (see tauex experiment --help)");
-  const std::string out = args.required("out");
+  const fs::path dir(args.required("out"));
 
   // Algorithm 5, its variants, the baselines and COV (from the coverage module).
   const std::vector<AlgorithmInfo> available = runs::explorationRunAlgorithms();
@@ -235,7 +230,6 @@ int runExplorationStudyCommand(const std::vector<std::string>& argv) {
     env.robots[scene->robot] = catalog.robot(scene->robot);
   }
 
-  const fs::path dir(out);
   server::claimStudyDirectory(dir.string(), d);
   const long shard_runs = static_cast<long>(experiments::shardRuns(d, shard).size());
   std::cerr << "exploration study: " << d.algorithms.size() << " algorithms x " << d.scenes.size()

@@ -1,5 +1,3 @@
-#include "cli/study_report_cli.hpp"
-
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
