@@ -63,7 +63,6 @@ target_link_libraries(tauex_server INTERFACE tauex_server_net)
 add_library(tauex_cli STATIC
   src/cli/cmd_serve.cpp
   src/cli/args.cpp
-  src/cli/commands.cpp
   src/cli/output.cpp
   src/cli/cmd_robots.cpp
   src/cli/cmd_scenes.cpp

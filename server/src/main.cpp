@@ -12,12 +12,21 @@
 
 namespace {
 
+/// All subcommands, in the order `tauex --help` lists them.
+const std::vector<tauex::cli::Command>& commands() {
+  namespace cli = tauex::cli;
+  static const std::vector<cli::Command> all = {
+      cli::robotsCommand(), cli::scenesCommand(), cli::energyCommand(),    cli::runCommand(),
+      cli::serveCommand(),  cli::planCommand(),   cli::experimentCommand()};
+  return all;
+}
+
 void printHelp() {
   std::cout
       << "usage: tauex [--version] [--help] COMMAND [ARGS]\n\n"
          "Minimum-energy motion planning, coverage and exploration for articulated robots.\n\n"
          "commands:\n";
-  for (const auto& c : tauex::cli::commands()) {
+  for (const auto& c : commands()) {
     std::cout << "  " << c.name << std::string(12 - std::min<std::size_t>(11, c.name.size()), ' ')
               << c.summary << "\n";
   }
@@ -36,7 +45,7 @@ int main(int argc, char** argv) {
     std::cout << "tauex " << tauex::kVersion << " (" << tauex::kGitRevision << ")\n";
     return 0;
   }
-  for (const auto& c : tauex::cli::commands()) {
+  for (const auto& c : commands()) {
     if (c.name != args[0]) continue;
     try {
       return c.run(std::vector<std::string>(args.begin() + 1, args.end()));

@@ -67,9 +67,6 @@ struct Command {
   int (*run)(const std::vector<std::string>& argv);
 };
 
-/// All subcommands, in the order `tauex --help` lists them.
-const std::vector<Command>& commands();
-
 Command robotsCommand();
 Command scenesCommand();
 Command energyCommand();
