@@ -43,6 +43,12 @@ double Rng::uniform(double lo, double hi) {
   return lo + (hi - lo) * uniform01();
 }
 
+VecX Rng::uniform(const VecX& lo, const VecX& hi) {
+  VecX x(lo.size());
+  for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = uniform(lo[j], hi[j]);
+  return x;
+}
+
 std::uint64_t Rng::below(std::uint64_t n) {
   // Lemire's rejection keeps the result exactly uniform.
   const std::uint64_t threshold = (0 - n) % n;

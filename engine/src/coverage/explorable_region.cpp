@@ -30,9 +30,8 @@ ExplorableRegion explorableRegion(const GoalRegion& goal, const geometry::Scene&
   if (checker.isValid(q_init)) r.samples.push_back(q_init);
   const long long max_draws = 100 * samples;
   long long valid = 0;
-  VecX q(lower.size());
   while (valid < samples && r.draws < max_draws) {
-    for (Eigen::Index j = 0; j < q.size(); ++j) q[j] = rng.uniform(lower[j], upper[j]);
+    const VecX q = rng.uniform(lower, upper);
     ++r.draws;
     if (!checker.isValid(q)) continue;
     r.samples.push_back(q);

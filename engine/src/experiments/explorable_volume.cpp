@@ -38,11 +38,8 @@ ExplorableVolume explorableVolume(std::shared_ptr<const geometry::Scene> scene,
     ++out.scans;
   }
   Rng rng(seed);
-  VecX q(model->dof());
   while (out.scans < samples && out.draws < 100 * samples) {
-    for (int j = 0; j < model->dof(); ++j) {
-      q(j) = rng.uniform(model->lowerLimits()(j), model->upperLimits()(j));
-    }
+    const VecX q = rng.uniform(model->lowerLimits(), model->upperLimits());
     ++out.draws;
     if (!checker.isValid(q)) continue;
     map.integrateScan(sensor.scan(q));

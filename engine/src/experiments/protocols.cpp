@@ -50,10 +50,7 @@ void checkSpeeds(const std::vector<double>& speeds, const char* where) {
 VecX sampleValid(const robot::RobotModel& model, const planning::ValidityChecker& checker,
                  Rng& rng) {
   for (int attempt = 0; attempt < 100000; ++attempt) {
-    VecX q(model.dof());
-    for (int i = 0; i < model.dof(); ++i) {
-      q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
-    }
+    VecX q = rng.uniform(model.lowerLimits(), model.upperLimits());
     if (checker.isValid(q)) return q;
   }
   throw Error(ErrorCode::kInvalidScenario, "scene", "found no valid configuration");

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "tauex/core/types.hpp"
+
 namespace tauex {
 
 /// A seeded pseudo-random generator (xoshiro256**) whose streams are the same on every
@@ -18,6 +20,8 @@ class Rng {
   double uniform01();
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi);
+  /// Uniform in the box [lo, hi), one uniform(lo[j], hi[j]) per coordinate j in order.
+  VecX uniform(const VecX& lo, const VecX& hi);
   /// Uniform integer in [0, n). Requires n > 0.
   std::uint64_t below(std::uint64_t n);
   /// Standard normal N(0, 1) (Box–Muller, both values used).
