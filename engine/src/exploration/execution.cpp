@@ -19,10 +19,6 @@ std::vector<std::size_t> byDecreasing(const std::vector<double>& score) {
   return order;
 }
 
-std::shared_ptr<const cost::EdgeCost> edCost(const session::RunSession& s) {
-  return cost::makeCost("ed", s.setup().robot, ParamSet(cost::costParams("ed")));
-}
-
 std::vector<VecX> connect(session::RunSession& s,
                           const std::shared_ptr<const session::MapValidityChecker>& checker,
                           const VecX& from, const VecX& to) {
@@ -31,8 +27,8 @@ std::vector<VecX> connect(session::RunSession& s,
   settings.step = s.p().getDouble("step");
   settings.iterations = s.p().getInt("plan_iterations");
   const auto& model = s.robot();
-  auto planner = planning::makePlanner("rrt", checker, edCost(s), model.lowerLimits(),
-                                       model.upperLimits(), settings);
+  auto planner = planning::makePlanner("rrt", checker, cost::makeCost("ed", s.setup().robot),
+                                       model.lowerLimits(), model.upperLimits(), settings);
   const planning::PlanResult r = planner->solve(from, to, s.rng(), s.cancel());
   if (!r.found()) return {};
   std::vector<VecX> path = r.path;
@@ -45,26 +41,32 @@ std::vector<VecX> connect(session::RunSession& s,
 
 std::vector<VecX> sampleValid(session::RunSession& s, const session::MapValidityChecker& checker,
                               std::size_t n, std::size_t attempts) {
-  const VecX& lo = s.robot().lowerLimits();
-  const VecX& hi = s.robot().upperLimits();
   std::vector<VecX> out;
-  VecX x(lo.size());
   for (std::size_t a = 0; a < attempts && out.size() < n; ++a) {
-    for (Eigen::Index j = 0; j < x.size(); ++j) x[j] = s.rng().uniform(lo[j], hi[j]);
-    if (checker.isValid(x)) out.push_back(x);
+    VecX x = s.rng().uniform(s.robot().lowerLimits(), s.robot().upperLimits());
+    if (checker.isValid(x)) out.push_back(std::move(x));
   }
   return out;
 }
 
-double pathLength(const std::vector<VecX>& path) {
-  double len = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) len += (path[i] - path[i - 1]).norm();
-  return len;
+std::vector<VecX> pathTo(const std::vector<VecX>& q, const std::vector<int>& parent, int i) {
+  std::vector<VecX> path;
+  for (int k = i; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
+    path.push_back(q[static_cast<std::size_t>(k)]);
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
 }
 
-std::optional<StopReason> move(session::RunSession& s, const std::vector<VecX>& path,
-                               double predicted_gain, double predicted_cost, double utility,
-                               int tree_size) {
+bool pathValid(const session::MapValidityChecker& checker, const std::vector<VecX>& path) {
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    if (!checker.isMotionValid(path[k - 1], path[k])) return false;
+  }
+  return true;
+}
+
+std::optional<Finished> move(session::RunSession& s, const std::vector<VecX>& path,
+                             double predicted_gain, double utility, int tree_size) {
   // Vertices less than 1 mrad apart make the cubic-spline reference accelerate without bound
   // (its timing follows the chord lengths): merge them.
   std::vector<VecX> merged = {path.front()};
@@ -80,10 +82,12 @@ std::optional<StopReason> move(session::RunSession& s, const std::vector<VecX>& 
   PlanChosen plan;
   plan.path = std::move(merged);
   plan.predicted_gain = predicted_gain;
-  plan.predicted_cost = predicted_cost;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    plan.predicted_cost += (path[i] - path[i - 1]).norm();
   plan.utility = utility;
   plan.tree_size = tree_size;
-  return s.execute(std::move(plan));
+  if (const std::optional<StopReason> stop = s.execute(std::move(plan))) return s.finish(*stop);
+  return std::nullopt;
 }
 
 }  // namespace baseline

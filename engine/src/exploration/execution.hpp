@@ -2,11 +2,8 @@
 
 #include <memory>
 #include <optional>
-#include <string>
 #include <vector>
 
-#include "tauex/cost/cost.hpp"
-#include "tauex/exploration/algorithms.hpp"
 #include "tauex/exploration/baselines.hpp"
 #include "tauex/session/run_session.hpp"
 
@@ -17,9 +14,6 @@ namespace baseline {
 
 /// Indices of `score` from the largest score to the smallest, ties in index order.
 std::vector<std::size_t> byDecreasing(const std::vector<double>& score);
-
-/// Joint-space Euclidean distance (ED) cost.
-std::shared_ptr<const cost::EdgeCost> edCost(const session::RunSession& s);
 
 /// A valid path from `from` to exactly `to` in the checker's map: the straight segment when it is
 /// valid, else an RRT (ED, step "step", at most "plan_iterations" samples) into the goal ball,
@@ -33,14 +27,18 @@ std::vector<VecX> connect(session::RunSession& s,
 std::vector<VecX> sampleValid(session::RunSession& s, const session::MapValidityChecker& checker,
                               std::size_t n, std::size_t attempts);
 
-/// Joint-space length of a path [rad].
-double pathLength(const std::vector<VecX>& path);
+/// The configurations from the root to node i of a tree given by each node's parent (−1 at the
+/// root).
+std::vector<VecX> pathTo(const std::vector<VecX>& q, const std::vector<int>& parent, int i);
 
-/// Executes `path` (RunSession::execute) with vertices less than 1 mrad apart merged; returns
-/// the stop reason, or std::nullopt when the path was executed to its end.
-std::optional<StopReason> move(session::RunSession& s, const std::vector<VecX>& path,
-                               double predicted_gain, double predicted_cost, double utility,
-                               int tree_size);
+/// Whether every segment of `path` is a valid motion for `checker`.
+bool pathValid(const session::MapValidityChecker& checker, const std::vector<VecX>& path);
+
+/// Executes `path` (RunSession::execute, its joint-space length as the predicted cost) with
+/// vertices less than 1 mrad apart merged; returns the run's end (RunSession::finish) when the
+/// execution stopped it, or std::nullopt when the path was executed to its end.
+std::optional<Finished> move(session::RunSession& s, const std::vector<VecX>& path,
+                             double predicted_gain, double utility, int tree_size);
 
 }  // namespace baseline
 

@@ -177,44 +177,26 @@ Finished runRoadmapExploration(session::RunSession& s, double min_entropy, const
       }
     }
     std::vector<int> reachable;
+    std::vector<VecX> candidates;
     // Milestones where the robot already stands (within 0.05 rad) see what it has just seen.
     for (std::size_t i = 0; i < n; ++i) {
       if (static_cast<int>(i) != start && std::isfinite(dist[i]) && (rm.q[i] - q0).norm() >= 0.05) {
         reachable.push_back(static_cast<int>(i));
+        candidates.push_back(rm.q[i]);
       }
     }
-    std::vector<VecX> candidates;
-    candidates.reserve(reachable.size());
-    for (const int i : reachable) candidates.push_back(rm.q[static_cast<std::size_t>(i)]);
     const std::vector<double> er = scores(*checker, candidates);
     // Milestones by decreasing ER; the first whose roadmap path is still valid.
-    std::vector<VecX> path;
-    double best_er = 0.0;
     int tries = 0;
     for (const std::size_t i : baseline::byDecreasing(er)) {
       if (!(er[i] > min_entropy) || tries >= 5) break;
       ++tries;
-      std::vector<VecX> cand;
-      for (int k = reachable[i]; k >= 0; k = prev[static_cast<std::size_t>(k)]) {
-        cand.push_back(rm.q[static_cast<std::size_t>(k)]);
-      }
-      std::reverse(cand.begin(), cand.end());
-      bool ok = true;
-      for (std::size_t k = 1; k < cand.size() && ok; ++k) {
-        ok = checker->isMotionValid(cand[k - 1], cand[k]);
-      }
-      if (ok) {
-        path = std::move(cand);
-        best_er = er[i];
-        break;
-      }
+      std::vector<VecX> path = baseline::pathTo(rm.q, prev, reachable[i]);
+      if (!baseline::pathValid(*checker, path)) continue;
+      const double gain = s.predictor().predict(s.map().grid(), path.back());
+      return baseline::move(s, path, gain, er[i], static_cast<int>(n));
     }
-    if (path.empty()) return s.finish(StopReason::kNoInformativeConfiguration);
-    const double gain = s.predictor().predict(s.map().grid(), path.back());
-    const std::optional<StopReason> stop =
-        baseline::move(s, path, gain, baseline::pathLength(path), best_er, static_cast<int>(n));
-    if (stop) return s.finish(*stop);
-    return std::nullopt;
+    return s.finish(StopReason::kNoInformativeConfiguration);
   };
   return s.runIterations(iteration);
 }
@@ -236,16 +218,8 @@ Finished runMaxEntropyReduction(session::RunSession& s) {
 
 Finished runCSpaceEntropyReduction(session::RunSession& s) {
   const ParamSet& p = s.p();
-  const auto& model = s.robot();
-  std::vector<VecX> samples;
-  const auto n = static_cast<std::size_t>(p.getInt("entropy_samples"));
-  VecX x(model.dof());
-  for (std::size_t k = 0; k < n; ++k) {
-    for (Eigen::Index j = 0; j < x.size(); ++j) {
-      x[j] = s.rng().uniform(model.lowerLimits()[j], model.upperLimits()[j]);
-    }
-    samples.push_back(x);
-  }
+  std::vector<VecX> samples(static_cast<std::size_t>(p.getInt("entropy_samples")));
+  for (VecX& x : samples) x = s.rng().uniform(s.robot().lowerLimits(), s.robot().upperLimits());
   CSpaceEntropy h(s.setup().robot, s.setup().scene->X_WB, s.map().grid(), std::move(samples),
                   p.getDouble("occupancy_prior"));
   return runRoadmapExploration(

@@ -74,33 +74,23 @@ Finished runRatingFunctions(session::RunSession& s) {
       vx = gl[best];
     }
     if (climb.size() > 1 && rx > 0.0 && vx > min_gain) {
-      const double len = baseline::pathLength(climb);
-      const std::optional<StopReason> stop =
-          baseline::move(s, climb, vx, len, rx, static_cast<int>(climb.size()));
-      if (stop) return s.finish(*stop);
-      return std::nullopt;
+      return baseline::move(s, climb, vx, rx, static_cast<int>(climb.size()));
     }
 
     // Local maximum: jump to the best random configuration with positive rating.
     const std::vector<VecX> cands = baseline::sampleValid(s, *checker, samples, 100 * samples);
     std::vector<double> gc;
     const std::vector<double> rc = ratings(cands, &gc);
-    bool moved = false;
     int tries = 0;
     for (const std::size_t i : baseline::byDecreasing(rc)) {
       if (!(rc[i] > 0.0) || !(gc[i] > min_gain) || tries >= 5) break;
       ++tries;
       const std::vector<VecX> path = baseline::connect(s, checker, q0, cands[i]);
       if (s.canceled()) return s.finish(StopReason::kCanceled);
-      if (path.empty()) continue;
-      const std::optional<StopReason> stop = baseline::move(
-          s, path, gc[i], baseline::pathLength(path), rc[i], static_cast<int>(cands.size()));
-      if (stop) return s.finish(*stop);
-      moved = true;
-      break;
+      if (!path.empty())
+        return baseline::move(s, path, gc[i], rc[i], static_cast<int>(cands.size()));
     }
-    if (!moved) return s.finish(StopReason::kNoInformativeConfiguration);
-    return std::nullopt;
+    return s.finish(StopReason::kNoInformativeConfiguration);
   };
   return s.runIterations(iteration);
 }

@@ -66,14 +66,6 @@ VecX sampleBall(Rng& rng, const VecX& c, double delta) {
 struct LocalTree {
   std::vector<VecX> q;
   std::vector<int> parent;
-  std::vector<VecX> pathTo(int i) const {
-    std::vector<VecX> path;
-    for (int k = i; k >= 0; k = parent[static_cast<std::size_t>(k)]) {
-      path.push_back(q[static_cast<std::size_t>(k)]);
-    }
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
 };
 
 }  // namespace
@@ -148,7 +140,7 @@ Finished runSensorExplorationTree(session::RunSession& s) {
         }
       }
       if (best >= 0) {
-        path = tree.pathTo(adm_index[static_cast<std::size_t>(best)]);
+        path = baseline::pathTo(tree.q, tree.parent, adm_index[static_cast<std::size_t>(best)]);
         gain = utility = v[static_cast<std::size_t>(best)];
       } else {
         // The lazy tree: its valid nodes by decreasing gain, reached through the planner.
@@ -174,12 +166,10 @@ Finished runSensorExplorationTree(session::RunSession& s) {
     }
 
     if (!path.empty()) {
-      const std::optional<StopReason> stop =
-          baseline::move(s, path, gain, baseline::pathLength(path), utility, tree_size);
+      std::optional<Finished> end = baseline::move(s, path, gain, utility, tree_size);
       est.push_back({path.back(), cur, path});
       cur = static_cast<int>(est.size()) - 1;
-      if (stop) return s.finish(*stop);
-      return std::nullopt;
+      return end;
     }
 
     // Nothing informative here: backtrack to the parent in the exploration tree.
@@ -193,11 +183,7 @@ Finished runSensorExplorationTree(session::RunSession& s) {
     if (reversed.size() >= 2) {
       reversed.front() = q0;
       reversed.back() = target;
-      bool ok = true;
-      for (std::size_t i = 1; i < reversed.size() && ok; ++i) {
-        ok = checker->isMotionValid(reversed[i - 1], reversed[i]);
-      }
-      if (ok) back = reversed;
+      if (baseline::pathValid(*checker, reversed)) back = reversed;
     }
     if (back.empty()) back = baseline::connect(s, checker, q0, target);
     if (s.canceled()) return s.finish(StopReason::kCanceled);
@@ -205,11 +191,8 @@ Finished runSensorExplorationTree(session::RunSession& s) {
       return s.finish(StopReason::kNoInformativeConfiguration,
                       "cannot backtrack to the previous node of the exploration tree");
     }
-    const std::optional<StopReason> stop =
-        baseline::move(s, back, 0.0, baseline::pathLength(back), 0.0, 0);
     cur = parent;
-    if (stop) return s.finish(*stop);
-    return std::nullopt;
+    return baseline::move(s, back, 0.0, 0.0, 0);
   };
   return s.runIterations(iteration);
 }
