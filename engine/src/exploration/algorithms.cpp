@@ -1,7 +1,6 @@
 #include "tauex/exploration/algorithms.hpp"
 
 #include <initializer_list>
-#include <utility>
 
 #include "tauex/cost/energy.hpp"
 #include "tauex/exploration/baselines.hpp"
@@ -162,54 +161,51 @@ std::vector<ParamSpec> setParams() {
 }
 
 std::vector<ExplorationAlgorithm> makeAll() {
-  const auto algorithm5 = [](AlgorithmInfo info, Algorithm5Variant variant) {
-    return ExplorationAlgorithm{std::move(info), std::move(variant), nullptr};
-  };
-  const auto baseline = [](AlgorithmInfo info, BaselineRun run) {
-    return ExplorationAlgorithm{std::move(info), std::nullopt, run};
-  };
   return {
-      algorithm5({"exp_tau_rrt_star", "exploration", "EXP-τ-RRT*",
-                  "Algorithm 5: grow τ-RRT* (ISTA cost) from the current configuration, go where "
-                  "the utility v^α·c^(α−1) of predicted gain and energy is largest",
-                  algorithm5Params(true, true)},
-                 {"rrt_star", "ista", true}),
-      algorithm5(
-          {"exp_tau_rrt", "exploration", "EXP-τ-RRT",
-           "Algorithm 5 with RRT instead of RRT* (no rewiring)", algorithm5Params(true, true)},
-          {"rrt", "ista", true}),
-      algorithm5({"exp_d_rrt_star", "exploration", "EXP-d-RRT*",
-                  "Algorithm 5 with the Euclidean joint-space distance as cost instead of ISTA",
-                  algorithm5Params(false, true)},
-                 {"rrt_star", "ed", true}),
-      algorithm5({"exp_tau_rrt_star_v", "exploration", "EXP-τ-RRT*-v",
-                  "Algorithm 5 without the utility: go where the predicted gain v is largest",
-                  algorithm5Params(true, false)},
-                 {"rrt_star", "ista", false}),
-      baseline({"rf", "exploration", "RF",
-                "Rating functions (Kruse et al. 1996): climb the rating w_gain·v − w_dist·ED "
-                "through safe configurations; at a local maximum jump to a random configuration "
-                "of positive rating (straight segment or RRT)",
-                rfParams()},
-               &runRatingFunctions),
-      baseline({"mer", "exploration", "MER (workspace)",
-                "Maximal expected entropy reduction (after Wang & Gupta 2007) with the entropy of "
-                "the workspace cells in view: incremental PRM over the free space, go along the "
-                "roadmap to the milestone whose view removes the most entropy",
-                merParams()},
-               &runMaxEntropyReduction),
-      baseline({"mer_cspace", "exploration", "MER (C-space)",
-                "Maximal expected entropy reduction with Wang & Gupta's (2007) configuration-space "
-                "entropy: the same roadmap, go to the milestone whose view most reduces the summed "
-                "marginal entropies of configurations sampled in C",
-                merCSpaceParams()},
-               &runCSpaceEntropyReduction),
-      baseline({"set", "exploration", "SET",
-                "Sensor-based exploration tree with local growth (Freda et al. 2008): local RRT in "
-                "an n-ball, move to the most informative admissible configuration, lazy tree as "
-                "fallback, backtrack along the exploration tree",
-                setParams()},
-               &runSensorExplorationTree),
+      {{"exp_tau_rrt_star", "exploration", "EXP-τ-RRT*",
+        "Algorithm 5: grow τ-RRT* (ISTA cost) from the current configuration, go where "
+        "the utility v^α·c^(α−1) of predicted gain and energy is largest",
+        algorithm5Params(true, true)},
+       Algorithm5Variant{"rrt_star", "ista", true}},
+      {{"exp_tau_rrt", "exploration", "EXP-τ-RRT",
+        "Algorithm 5 with RRT instead of RRT* (no rewiring)", algorithm5Params(true, true)},
+       Algorithm5Variant{"rrt", "ista", true}},
+      {{"exp_d_rrt_star", "exploration", "EXP-d-RRT*",
+        "Algorithm 5 with the Euclidean joint-space distance as cost instead of ISTA",
+        algorithm5Params(false, true)},
+       Algorithm5Variant{"rrt_star", "ed", true}},
+      {{"exp_tau_rrt_star_v", "exploration", "EXP-τ-RRT*-v",
+        "Algorithm 5 without the utility: go where the predicted gain v is largest",
+        algorithm5Params(true, false)},
+       Algorithm5Variant{"rrt_star", "ista", false}},
+      {{"rf", "exploration", "RF",
+        "Rating functions (Kruse et al. 1996): climb the rating w_gain·v − w_dist·ED "
+        "through safe configurations; at a local maximum jump to a random configuration "
+        "of positive rating (straight segment or RRT)",
+        rfParams()},
+       std::nullopt,
+       &runRatingFunctions},
+      {{"mer", "exploration", "MER (workspace)",
+        "Maximal expected entropy reduction (after Wang & Gupta 2007) with the entropy of "
+        "the workspace cells in view: incremental PRM over the free space, go along the "
+        "roadmap to the milestone whose view removes the most entropy",
+        merParams()},
+       std::nullopt,
+       &runMaxEntropyReduction},
+      {{"mer_cspace", "exploration", "MER (C-space)",
+        "Maximal expected entropy reduction with Wang & Gupta's (2007) configuration-space "
+        "entropy: the same roadmap, go to the milestone whose view most reduces the summed "
+        "marginal entropies of configurations sampled in C",
+        merCSpaceParams()},
+       std::nullopt,
+       &runCSpaceEntropyReduction},
+      {{"set", "exploration", "SET",
+        "Sensor-based exploration tree with local growth (Freda et al. 2008): local RRT in "
+        "an n-ball, move to the most informative admissible configuration, lazy tree as "
+        "fallback, backtrack along the exploration tree",
+        setParams()},
+       std::nullopt,
+       &runSensorExplorationTree},
   };
 }
 
