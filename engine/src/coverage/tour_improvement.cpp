@@ -47,6 +47,14 @@ class CyclicView {
   double min_gain_ = 0.0;
 };
 
+// Runs `pass` over the tour until a pass moves nothing; `pass` returns the moves it made.
+template <typename Pass>
+std::size_t untilNoMove(Pass pass) {
+  std::size_t moves = 0;
+  while (const std::size_t made = pass()) moves += made;
+  return moves;
+}
+
 }  // namespace
 
 std::vector<std::size_t> nearestNeighbourTour(const MatX& w, std::size_t start) {
@@ -80,10 +88,8 @@ std::vector<std::size_t> nearestNeighbourTour(const MatX& w, std::size_t start) 
 std::size_t improveTwoOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
   const CyclicView view(w, order, kind);
   const std::size_t n = view.size();
-  std::size_t moves = 0;
-  bool improved = true;
-  while (improved) {
-    improved = false;
+  return untilNoMove([&] {
+    std::size_t moves = 0;
     for (std::size_t i = 1; i + 1 < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
         // Reverse positions i … j: arcs (i−1, i) and (j, j+1) become (i−1, j) and (i, j+1).
@@ -93,21 +99,18 @@ std::size_t improveTwoOpt(const MatX& w, std::vector<std::size_t>& order, TourKi
           std::reverse(order.begin() + static_cast<std::ptrdiff_t>(i),
                        order.begin() + static_cast<std::ptrdiff_t>(j + 1));
           ++moves;
-          improved = true;
         }
       }
     }
-  }
-  return moves;
+    return moves;
+  });
 }
 
 std::size_t improveOrOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
   const CyclicView view(w, order, kind);
   const std::size_t n = view.size();
-  std::size_t moves = 0;
-  bool improved = true;
-  while (improved) {
-    improved = false;
+  return untilNoMove([&] {
+    std::size_t moves = 0;
     for (std::size_t length = 1; length <= 3; ++length) {
       for (std::size_t i = 1; i + length <= n; ++i) {
         // The segment occupies positions i … e; it leaves the gap between i−1 and e+1.
@@ -132,22 +135,19 @@ std::size_t improveOrOpt(const MatX& w, std::vector<std::size_t>& order, TourKin
             std::rotate(it(i), it(e + 1), it(p + 1));
           }
           ++moves;
-          improved = true;
           break;
         }
       }
     }
-  }
-  return moves;
+    return moves;
+  });
 }
 
 std::size_t improveOrThreeOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
   const CyclicView view(w, order, kind);
   const std::size_t n = view.size();
-  std::size_t moves = 0;
-  bool improved = true;
-  while (improved) {
-    improved = false;
+  return untilNoMove([&] {
+    std::size_t moves = 0;
     // Segments S2 = positions [i, j) and S3 = [j, k) swap: prev S2 S3 next → prev S3 S2 next.
     for (std::size_t i = 1; i + 1 < n; ++i) {
       std::size_t j = i + 1;
@@ -167,14 +167,13 @@ std::size_t improveOrThreeOpt(const MatX& w, std::vector<std::size_t>& order, To
         // After a move the positions from i on hold other nodes: scan the same (i, j) again.
         if (applied) {
           ++moves;
-          improved = true;
         } else {
           ++j;
         }
       }
     }
-  }
-  return moves;
+    return moves;
+  });
 }
 
 }  // namespace tauex::coverage
