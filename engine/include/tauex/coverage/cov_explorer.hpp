@@ -1,13 +1,10 @@
 #pragma once
 
-#include <memory>
-
-#include "tauex/core/algorithm_info.hpp"
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
 #include "tauex/coverage/coverage_planner.hpp"
 #include "tauex/map/occupancy_map.hpp"
-#include "tauex/session/run_setup.hpp"
+#include "tauex/session/run_session.hpp"
 
 namespace tauex::coverage {
 
@@ -39,18 +36,15 @@ class CovExplorer final : public session::ExplorationRun {
   /// \throws tauex::Error (invalid_scenario) for another kind or a robot/scene mismatch,
   ///         (invalid_parameter) for bad values.
   explicit CovExplorer(session::RunSetup setup);
-  ~CovExplorer() override;
-  CovExplorer(const CovExplorer&) = delete;
-  CovExplorer& operator=(const CovExplorer&) = delete;
 
   Finished run(EventSink& sink, const CancelToken* cancel = nullptr) override;
-  const map::OccupancyMap& map() const override;
+  const map::OccupancyMap& map() const override { return s_.map(); }
   /// Algorithm 2's result (after run; empty before).
-  const CoverageResult& coverage() const;
+  const CoverageResult& coverage() const { return result_; }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  session::RunSession s_;
+  CoverageResult result_;
 };
 
 }  // namespace tauex::coverage
