@@ -68,7 +68,10 @@ std::string exact(double v) {
   return buf;
 }
 
-void writeFileAtomically(const fs::path& path, const std::string& text) {
+}  // namespace
+
+void writeFileAtomically(const std::string& file, const std::string& text) {
+  const fs::path path(file);
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
   TAUEX_CHECK(!ec, ErrorCode::kIoError, path.parent_path().string(),
@@ -87,6 +90,8 @@ void writeFileAtomically(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path, ec);
   TAUEX_CHECK(!ec, ErrorCode::kIoError, path.string(), "cannot rename into place: " + ec.message());
 }
+
+namespace {
 
 std::string traceText(const StudyRunTrace& t) {
   std::ostringstream os;

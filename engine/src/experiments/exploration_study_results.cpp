@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -25,13 +24,6 @@ std::string num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof(buf), "%.10g", v);
   return buf;
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, path.string(), "cannot write");
-  out << text;
-  TAUEX_CHECK(static_cast<bool>(out), ErrorCode::kIoError, path.string(), "write failed");
 }
 
 const StudyCurve& curveOf(const StudyResults& r, const std::string& algorithm,
@@ -278,15 +270,12 @@ std::vector<StudyFigure> studyFigures(const ExplorationStudyDefinition& d) {
 
 void writeStudyTables(const StudyResults& r, const std::string& dir) {
   const fs::path out(dir);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  TAUEX_CHECK(!ec, ErrorCode::kIoError, dir, "cannot create directory: " + ec.message());
   const ExplorationStudyDefinition& d = r.definition;
 
   std::ostringstream curves;
   curves << kCurveHeader;
   for (const auto& c : r.curves) curveRows(curves, c, d.budgets.back());
-  writeText(out / "curves.csv", curves.str());
+  writeFileAtomically(out / "curves.csv", curves.str());
 
   std::ostringstream th;
   th << "scene,algorithm,fraction,reference_volume,reached,energy,budget_units\n";
@@ -295,7 +284,7 @@ void writeStudyTables(const StudyResults& r, const std::string& dir) {
        << num(r.reference_volume.at(t.scene)) << ',' << (t.reached ? 1 : 0) << ','
        << (t.reached ? num(t.energy) : "") << ',' << (t.reached ? num(t.budget) : "") << '\n';
   }
-  writeText(out / "thresholds.csv", th.str());
+  writeFileAtomically(out / "thresholds.csv", th.str());
 
   std::ostringstream runs;
   runs << "algorithm,scene,seed,stop_reason,steps,energy,time_s,explored,scans,max_torque_ratio,"
@@ -313,14 +302,14 @@ void writeStudyTables(const StudyResults& r, const std::string& dir) {
     }
     runs << '\n';
   }
-  writeText(out / "runs.csv", runs.str());
+  writeFileAtomically(out / "runs.csv", runs.str());
 
   for (const auto& f : studyFigures(d)) {
     std::ostringstream csv;
     csv << kCurveHeader;
     for (const auto& a : f.algorithms) curveRows(csv, curveOf(r, a, f.scene), f.max_budget);
-    writeText(out / (f.name + ".csv"), csv.str());
-    writeText(out / (f.name + ".svg"), figureSvg(r, f));
+    writeFileAtomically(out / (f.name + ".csv"), csv.str());
+    writeFileAtomically(out / (f.name + ".svg"), figureSvg(r, f));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 #include "tauex/core/error.hpp"
@@ -149,9 +150,14 @@ ClaimOutcome familyOutcome(std::vector<Comparison> family, double alpha) {
   return o;
 }
 
+double variantRange(const StudyView& v) {
+  return std::min(kVariantRange, v.maxBudget());
+}
+
+// "better explores more than worse" over 0–variantRange units, for each pair in every scene.
 std::vector<Comparison> pairsInEveryScene(
-    const StudyView& v, const std::vector<std::pair<std::string, std::string>>& pairs,
-    double range) {
+    const StudyView& v, const std::vector<std::pair<std::string, std::string>>& pairs) {
+  const double range = variantRange(v);
   std::vector<Comparison> family;
   for (const auto& scene : v.definition().scenes) {
     for (const auto& [better, worse] : pairs) {
@@ -160,10 +166,6 @@ std::vector<Comparison> pairsInEveryScene(
     }
   }
   return family;
-}
-
-double variantRange(const StudyView& v) {
-  return std::min(kVariantRange, v.maxBudget());
 }
 
 // C1: the ranking by mean volume over the whole range, per scene.
@@ -177,7 +179,7 @@ ClaimOutcome consistentRanking(const StudyView& v) {
     std::vector<double> s;
     for (const auto& a : d.algorithms) s.push_back(mean(v.rangeMeans(a, scene, v.maxBudget())));
     std::vector<std::size_t> order(s.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) {
       return s[a] > s[b];
     });
@@ -235,8 +237,7 @@ ClaimOutcome smallestInE3(const StudyView& v, double alpha) {
 ClaimOutcome marginOverGreedy(const StudyView& v, double alpha) {
   ClaimOutcome o;
   if (!v.has({kTauRrtStar, kTauRrtStarV})) return o;
-  std::vector<Comparison> family =
-      pairsInEveryScene(v, {{kTauRrtStar, kTauRrtStarV}}, variantRange(v));
+  std::vector<Comparison> family = pairsInEveryScene(v, {{kTauRrtStar, kTauRrtStarV}});
   correct(family);
   // The margin at one budget: the ratio of the mean volumes, less 1.
   const auto margin_at = [&](const std::string& scene, double budget) {
@@ -464,25 +465,22 @@ StudyReport buildStudyReport(const std::vector<ReportStudy>& studies,
     report.labels.push_back(study.label);
     std::vector<BudgetTest> tests = budgetTests(v, ref);
     std::vector<SignificanceOnset> on = onsets(v, tests, ref, alpha);
-    const double vr = variantRange(v);
     std::vector<ClaimOutcome> o(report.claims.size());
     o[0] = consistentRanking(v);
     o[1] = smallestInE3(v, alpha);
     if (v.has({kTauRrtStar, kDRrtStar, kTauRrt, kTauRrtStarV})) {
-      o[2] = familyOutcome(pairsInEveryScene(v,
-                                             {{kTauRrtStar, kTauRrt},
-                                              {kTauRrtStar, kTauRrtStarV},
-                                              {kDRrtStar, kTauRrt},
-                                              {kDRrtStar, kTauRrtStarV}},
-                                             vr),
+      o[2] = familyOutcome(pairsInEveryScene(v, {{kTauRrtStar, kTauRrt},
+                                                 {kTauRrtStar, kTauRrtStarV},
+                                                 {kDRrtStar, kTauRrt},
+                                                 {kDRrtStar, kTauRrtStarV}}),
                            alpha);
       o[4] = familyOutcome(
           pairsInEveryScene(
-              v, {{kTauRrtStar, kTauRrt}, {kDRrtStar, kTauRrt}, {kTauRrtStarV, kTauRrt}}, vr),
+              v, {{kTauRrtStar, kTauRrt}, {kDRrtStar, kTauRrt}, {kTauRrtStarV, kTauRrt}}),
           alpha);
     }
     if (v.has({kTauRrtStar, kDRrtStar})) {
-      o[3] = familyOutcome(pairsInEveryScene(v, {{kTauRrtStar, kDRrtStar}}, vr), alpha);
+      o[3] = familyOutcome(pairsInEveryScene(v, {{kTauRrtStar, kDRrtStar}}), alpha);
     }
     o[5] = marginOverGreedy(v, alpha);
     o[6] = aheadOfBaselines(v, on, ref);

@@ -41,6 +41,11 @@ struct StudyRunTrace {
   std::vector<TracePoint> points;         ///< every sensing, in order
 };
 
+/// Writes `text` to a temporary file beside `path` (creating the directories it lies in) and
+/// renames it into place, so the file either exists complete or not at all.
+/// \throws tauex::Error (io_error) if it cannot be written.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
 /// DIR/runs/<algorithm>/<scene>/<seed>.csv
 std::string runFilePath(const std::string& dir, const StudyRunKey& key);
 
