@@ -26,10 +26,6 @@ void QuinticTrajectory::evaluate(double t, VecX& q, VecX& qd, VecX& qdd) const {
   qdd = (b.ddp / (tf_ * tf_)) * delta;
 }
 
-VecX QuinticTrajectory::position(double t) const {
-  return q0_ + quinticBlend(t / tf_).p * (q1_ - q0_);
-}
-
 QuinticTrajectory QuinticTrajectory::timeScaled(double factor) const {
   TAUEX_CHECK(std::isfinite(factor) && factor > 0.0, ErrorCode::kInvalidArgument, "factor",
               "time scale must be positive");

@@ -38,7 +38,6 @@ class QuinticTrajectory {
   /// Position [rad], velocity [rad/s] and acceleration [rad/s²] at time t [s] (clamped to
   /// [0, duration()]); outputs are resized.
   void evaluate(double t, VecX& q, VecX& qd, VecX& qdd) const;
-  VecX position(double t) const;
 
   /// The same path traversed in `factor` times the time (factor > 0).
   QuinticTrajectory timeScaled(double factor) const;
