@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <utility>
 
 #include "tauex/core/error.hpp"
 #include "tauex/cost/factory.hpp"
@@ -41,10 +42,17 @@ struct CoveredTree {
   bool ok = false;  // false: the CoverageResult's message says why
 };
 
+// Grows the tree and covers with it, started at t0 [s]; when that fails (ct.ok false), r says
+// why and how long it took.
 CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rng& rng,
-                         const CancelToken* cancel, CoverageResult& r) {
+                         const CancelToken* cancel, double t0, CoverageResult& r) {
   checkProblem(p, s);
   CoveredTree ct;
+  const auto fail = [&](std::string message) {
+    r.message = std::move(message);
+    r.time_s = nowS() - t0;
+    return std::move(ct);
+  };
   planning::PlannerSettings ps;
   ps.step = s.step;
   ps.iterations = s.K;
@@ -52,14 +60,8 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
   const planning::GrowStatus st = rrt.grow(p.q_init, rng, cancel);
   r.goal_cells = p.goal->size();
   r.coverable_cells = p.coverable.size();
-  if (st == planning::GrowStatus::kInvalidRoot) {
-    r.message = "q_init is not valid in the scene";
-    return ct;
-  }
-  if (st == planning::GrowStatus::kCanceled) {
-    r.message = "canceled";
-    return ct;
-  }
+  if (st == planning::GrowStatus::kInvalidRoot) return fail("q_init is not valid in the scene");
+  if (st == planning::GrowStatus::kCanceled) return fail("canceled");
   ct.tree = rrt.tree();
   r.tree_size = ct.tree.size();
   std::vector<char> coverable(p.goal->size(), 0);
@@ -79,9 +81,8 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
   std::sort(ct.tree_union.begin(), ct.tree_union.end());
   r.tree_covered_cells = ct.tree_union.size();
   if (p.coverable.empty()) {
-    r.message = "no coverable goal cell: all " + std::to_string(r.goal_cells) +
-                " cells lie inside obstacles";
-    return ct;
+    return fail("no coverable goal cell: all " + std::to_string(r.goal_cells) +
+                " cells lie inside obstacles");
   }
   const double frac = static_cast<double>(ct.tree_union.size()) / p.coverable.size();
   if (!s.target_of_tree && frac + 1e-12 < s.coverage_target) {
@@ -90,8 +91,7 @@ CoveredTree growAndCover(const CoverageProblem& p, const CoverageSettings& s, Rn
       << " coverable goal cells stayed uncovered by the " << ct.tree.size()
       << "-node tree (covered fraction " << frac << " < coverage_target " << s.coverage_target
       << ")";
-    r.message = m.str();
-    return ct;
+    return fail(m.str());
   }
   ct.ok = true;
   return ct;
@@ -129,11 +129,8 @@ CoverageResult coverRrt(const CoverageProblem& p, const CoverageSettings& s, Rng
                         const CancelToken* cancel) {
   const double t0 = nowS();
   CoverageResult r;
-  CoveredTree ct = growAndCover(p, s, rng, cancel, r);
-  if (!ct.ok) {
-    r.time_s = nowS() - t0;
-    return r;
-  }
+  CoveredTree ct = growAndCover(p, s, rng, cancel, t0, r);
+  if (!ct.ok) return r;
   // Preorder traversal, each edge walked down and back up (explicit stack: trees are deep).
   std::vector<int> walk;
   std::size_t last_new = 0;
@@ -169,11 +166,8 @@ CoverageResult coverOptimal(const CoverageProblem& p, const CoverageSettings& s,
                             const CancelToken* cancel) {
   const double t0 = nowS();
   CoverageResult r;
-  CoveredTree ct = growAndCover(p, s, rng, cancel, r);
-  if (!ct.ok) {
-    r.time_s = nowS() - t0;
-    return r;
-  }
+  CoveredTree ct = growAndCover(p, s, rng, cancel, t0, r);
+  if (!ct.ok) return r;
   // Algorithm 3: greedy set cover from A = {q_init} over the other tree nodes.
   std::vector<std::vector<ElementId>> candidates(ct.f.begin() + 1, ct.f.end());
   const SetCoverResult cover = greedySetCover(p.goal->size(), candidates, ct.f[0]);
