@@ -34,10 +34,7 @@ CoverageProblem sceneProblem(const std::shared_ptr<const robot::RobotModel>& rob
   }
   p.lower = robot->lowerLimits();
   p.upper = robot->upperLimits();
-  p.q_init = scene->start.empty()
-                 ? robot->home()
-                 : VecX(Eigen::Map<const VecX>(scene->start.data(),
-                                               static_cast<Eigen::Index>(scene->start.size())));
+  p.q_init = scene->startOr(robot->home());
   if (explorable) {
     Rng sampler = Rng(seed).split(kExplorableStream);
     p.coverable = explorableRegion(*goal, *scene, *p.coverage, *checker, p.lower, p.upper, p.q_init,

@@ -28,11 +28,7 @@ ExplorableVolume explorableVolume(std::shared_ptr<const geometry::Scene> scene,
                                    scene->X_WB);
   const planning::SceneValidityChecker checker(model, scene);
   ExplorableVolume out;
-  const VecX start =
-      scene->start.empty()
-          ? model->home()
-          : VecX(Eigen::Map<const VecX>(scene->start.data(),
-                                        static_cast<Eigen::Index>(scene->start.size())));
+  const VecX start = scene->startOr(model->home());
   if (checker.isValid(start)) {
     map.integrateScan(sensor.scan(start));
     ++out.scans;

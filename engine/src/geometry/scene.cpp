@@ -63,4 +63,9 @@ Aabb Obstacle::bounds() const {
   return box;
 }
 
+VecX Scene::startOr(const VecX& home) const {
+  if (start.empty()) return home;
+  return Eigen::Map<const VecX>(start.data(), static_cast<Eigen::Index>(start.size()));
+}
+
 }  // namespace tauex::geometry

@@ -64,21 +64,19 @@ std::string Catalog::defaultDir() {
 Catalog Catalog::load(const std::string& dir) {
   TAUEX_CHECK(fs::is_directory(dir), ErrorCode::kIoError, dir, "scenes directory not found");
   Catalog c;
+  // Records `file` as skipped when `why` (why it is not a `what`) is not empty; returns that.
+  const auto skipped = [&](const std::string& file, const char* what, const std::string& why) {
+    if (!why.empty()) c.skipped_.push_back(file + ": not a " + what + " (" + why + "), skipped");
+    return !why.empty();
+  };
   for (const auto& f : jsonFiles(fs::path(dir) / "robots")) {
-    const std::string why = notARobot(readJsonFile(f.string()));
-    if (!why.empty()) {
-      c.skipped_.push_back(f.string() + ": not a robot (" + why + "), skipped");
-      continue;
+    if (!skipped(f.string(), "robot", notARobot(readJsonFile(f.string())))) {
+      c.addRobot(loadRobot(f.string()));
     }
-    c.addRobot(loadRobot(f.string()));
   }
   for (const auto& f : jsonFiles(dir)) {
     const std::string file = f.string();
-    const std::string why = notAScene(readJsonFile(file));
-    if (!why.empty()) {
-      c.skipped_.push_back(file + ": not a scene (" + why + "), skipped");
-      continue;
-    }
+    if (skipped(file, "scene", notAScene(readJsonFile(file)))) continue;
     geometry::Scene s = loadScene(file);
     withFileContext(file, [&] {
       c.addScene(std::move(s), file, true);
@@ -136,8 +134,7 @@ void Catalog::addScene(geometry::Scene scene, std::string file, bool builtin) {
 void checkSceneForRobot(geometry::Scene& scene, const robot::RobotModel& model) {
   if (scene.start.empty())
     scene.start.assign(model.home().data(), model.home().data() + model.dof());
-  const VecX q =
-      Eigen::Map<const VecX>(scene.start.data(), static_cast<Eigen::Index>(scene.start.size()));
+  const VecX q = scene.startOr(model.home());
   model.checkConfiguration(q, "start", ErrorCode::kInvalidScene);
   // The caller owns the model; the collision checker only borrows it for this call.
   const std::shared_ptr<const robot::RobotModel> borrowed(std::shared_ptr<void>(), &model);

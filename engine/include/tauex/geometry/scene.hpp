@@ -72,6 +72,9 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   /// Default coverage goal region (a box in W); empty (zero volume) when not declared.
   Aabb coverage_goal;
+
+  /// The start configuration, or `home` when the scene declares none.
+  VecX startOr(const VecX& home) const;
 };
 
 }  // namespace tauex::geometry
