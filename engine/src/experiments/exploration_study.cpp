@@ -119,23 +119,23 @@ std::string traceText(const StudyRunTrace& t) {
   return os.str();
 }
 
-/// Collects the sensings and the end of one run.
-class TraceSink : public EventSink {
- public:
-  explicit TraceSink(StudyRunTrace& trace) : trace_(trace) {}
+/// Collects the sensings of one run into its trace.
+struct TraceSink final : EventSink {
+  explicit TraceSink(StudyRunTrace& t) : trace(t) {}
   void onEvent(const Event& event) override {
     if (const auto* s = std::get_if<ScanApplied>(&event)) {
-      trace_.points.push_back({s->energy, s->volumes.explored, s->t, s->step});
+      trace.points.push_back({s->energy, s->volumes.explored, s->t, s->step});
     }
   }
-
- private:
-  StudyRunTrace& trace_;
+  StudyRunTrace& trace;
 };
 
-bool sameTraceApartFromTiming(StudyRunTrace a, StudyRunTrace b) {
-  a.wall_time_s = b.wall_time_s = 0.0;
-  return traceText(a) == traceText(b);
+// The value of `key` among the "key,value" fields read from the file at `path`.
+const std::string& fieldOf(const std::map<std::string, std::string>& fields, const std::string& key,
+                           const std::string& path) {
+  const auto it = fields.find(key);
+  TAUEX_CHECK(it != fields.end(), ErrorCode::kParseError, path, "'" + key + "' is missing");
+  return it->second;
 }
 
 // The [lo, hi] ranges of a seed list, each item checked.
@@ -488,19 +488,14 @@ StudyExplorable readExplorable(const std::string& path) {
                 "expected key,value lines, got '" + line + "'");
     v[line.substr(0, comma)] = line.substr(comma + 1);
   }
-  const auto get = [&](const char* key) -> const std::string& {
-    const auto it = v.find(key);
-    TAUEX_CHECK(it != v.end(), ErrorCode::kParseError, path, std::string("no ") + key);
-    return it->second;
-  };
   StudyExplorable e;
-  e.scene = get("scene");
-  e.robot = get("robot");
-  e.resolution = parseReal(get("resolution"), path);
-  e.samples = static_cast<long long>(parseReal(get("samples"), path));
-  e.volume.scans = static_cast<long long>(parseReal(get("scans"), path));
-  e.volume.draws = static_cast<long long>(parseReal(get("draws"), path));
-  e.volume.explored_m3 = parseReal(get("explored_m3"), path);
+  e.scene = fieldOf(v, "scene", path);
+  e.robot = fieldOf(v, "robot", path);
+  e.resolution = parseReal(fieldOf(v, "resolution", path), path);
+  e.samples = static_cast<long long>(parseReal(fieldOf(v, "samples", path), path));
+  e.volume.scans = static_cast<long long>(parseReal(fieldOf(v, "scans", path), path));
+  e.volume.draws = static_cast<long long>(parseReal(fieldOf(v, "draws", path), path));
+  e.volume.explored_m3 = parseReal(fieldOf(v, "explored_m3", path), path);
   return e;
 }
 
@@ -540,23 +535,17 @@ StudyRunTrace readRunTrace(const std::string& path) {
     t.points.push_back(p);
   }
   TAUEX_CHECK(columns, ErrorCode::kParseError, path, "no column header: not a study run file");
-  auto get = [&](const std::string& key) -> const std::string& {
-    const auto it = header.find(key);
-    TAUEX_CHECK(it != header.end(), ErrorCode::kParseError, path,
-                "header line '" + key + "' is missing");
-    return it->second;
-  };
-  t.key.algorithm = get("algorithm");
-  t.key.scene = get("scene");
-  t.key.seed = parseSeed(get("seed"), path + ": seed");
-  t.config = get("config");
-  t.stop_reason = get("stop_reason");
-  t.steps = static_cast<int>(parseReal(get("steps"), path + ": steps"));
-  t.energy = parseReal(get("energy"), path + ": energy");
-  t.energy_max = parseReal(get("energy_max"), path + ": energy_max");
-  t.time_s = parseReal(get("time_s"), path + ": time_s");
-  t.explored = parseReal(get("explored"), path + ": explored");
-  t.wall_time_s = parseReal(get("wall_time_s"), path + ": wall_time_s");
+  t.key.algorithm = fieldOf(header, "algorithm", path);
+  t.key.scene = fieldOf(header, "scene", path);
+  t.key.seed = parseSeed(fieldOf(header, "seed", path), path + ": seed");
+  t.config = fieldOf(header, "config", path);
+  t.stop_reason = fieldOf(header, "stop_reason", path);
+  t.steps = static_cast<int>(parseReal(fieldOf(header, "steps", path), path + ": steps"));
+  t.energy = parseReal(fieldOf(header, "energy", path), path + ": energy");
+  t.energy_max = parseReal(fieldOf(header, "energy_max", path), path + ": energy_max");
+  t.time_s = parseReal(fieldOf(header, "time_s", path), path + ": time_s");
+  t.explored = parseReal(fieldOf(header, "explored", path), path + ": explored");
+  t.wall_time_s = parseReal(fieldOf(header, "wall_time_s", path), path + ": wall_time_s");
   if (header.count("scans") == 1) {
     t.scans = static_cast<int>(parseReal(header.at("scans"), path + ": scans"));
   }
@@ -705,8 +694,9 @@ long mergeRunFiles(const ExplorationStudyDefinition& d, const std::vector<std::s
       if (!fs::exists(source)) continue;
       const StudyRunTrace trace = readRunTrace(source);
       if (fs::exists(target)) {
-        TAUEX_CHECK(sameTraceApartFromTiming(readRunTrace(target), trace),
-                    ErrorCode::kInvalidArgument, source,
+        StudyRunTrace there = readRunTrace(target);
+        there.wall_time_s = trace.wall_time_s;  // the same apart from timing
+        TAUEX_CHECK(traceText(there) == traceText(trace), ErrorCode::kInvalidArgument, source,
                     "differs from " + target + " (the shards were made by different studies)");
         continue;
       }
