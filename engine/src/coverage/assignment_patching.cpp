@@ -81,9 +81,7 @@ std::vector<std::size_t> patchedAssignmentTour(const MatX& w, TourKind kind) {
   const double forbidden = 2.0 * static_cast<double>(m) * arcs.maxCoeff() + 1.0;
   MatX c = MatX::Constant(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m), forbidden);
   c.topLeftCorner(w.rows(), w.cols()) = w;
-  for (std::size_t i = 0; i < m; ++i) {
-    c(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) = forbidden;
-  }
+  c.diagonal().setConstant(forbidden);
   if (kind == TourKind::kOpen) {
     c.col(static_cast<Eigen::Index>(n)).head(w.rows()).setZero();
     c(static_cast<Eigen::Index>(n), 0) = 0.0;

@@ -133,15 +133,11 @@ Finished runSensorExplorationTree(session::RunSession& s) {
         }
       }
       const std::vector<double> v = s.predictGains(adm);
-      int best = -1;
-      for (std::size_t i = 0; i < adm.size(); ++i) {
-        if (v[i] > min_gain && (best < 0 || v[i] > v[static_cast<std::size_t>(best)])) {
-          best = static_cast<int>(i);
-        }
-      }
-      if (best >= 0) {
-        path = baseline::pathTo(tree.q, tree.parent, adm_index[static_cast<std::size_t>(best)]);
-        gain = utility = v[static_cast<std::size_t>(best)];
+      const auto best = std::max_element(v.begin(), v.end());  // the first of equal gains
+      if (best != v.end() && *best > min_gain) {
+        path = baseline::pathTo(tree.q, tree.parent,
+                                adm_index[static_cast<std::size_t>(best - v.begin())]);
+        gain = utility = *best;
       } else {
         // The lazy tree: its valid nodes by decreasing gain, reached through the planner.
         const LocalTree lazy = grow(true);
