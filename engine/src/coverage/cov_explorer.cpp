@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "scene_problem.hpp"
-#include "tauex/core/error.hpp"
 #include "tauex/core/random.hpp"
 #include "tauex/coverage/algorithms.hpp"
 
@@ -14,12 +13,7 @@ namespace {
 // The setup checked; the dissertation's COV runs its whole path, the budgets only mark points
 // on its trace.
 session::RunSetup covSetup(session::RunSetup setup) {
-  TAUEX_CHECK(setup.robot != nullptr && setup.scene != nullptr, ErrorCode::kInvalidArgument,
-              "setup", "robot and scene are required");
-  TAUEX_CHECK(setup.request.kind == "exploration", ErrorCode::kInvalidScenario, "kind",
-              "COV runs exploration requests");
-  TAUEX_CHECK(setup.scene->robot == setup.robot->id(), ErrorCode::kInvalidScenario, "robot",
-              "scene '" + setup.scene->id + "' is made for robot '" + setup.scene->robot + "'");
+  setup = session::checkedSetup(std::move(setup), "COV");
   if (setup.request.params.getBool("whole_path")) setup.request.budget = Budget{};
   return setup;
 }

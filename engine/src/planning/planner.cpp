@@ -80,9 +80,7 @@ PlanResult Planner::solve(const VecX& start, const VecX& goal, Rng& rng,
 }
 
 VecX Planner::sampleUniform(Rng& rng) const {
-  VecX q(lower_.size());
-  for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = rng.uniform(lower_[i], upper_[i]);
-  return q;
+  return rng.uniform(lower_, upper_);
 }
 
 VecX Planner::steer(const VecX& from, const VecX& to) const {

@@ -59,9 +59,8 @@ HoldingTorques worstHoldingTorques(const RobotModel& model, int samples, std::ui
   std::vector<double> best(n + 1, -1.0);
   std::vector<VecX> start(n + 1, model.home());
   Rng rng(seed);
-  VecX q(n);
   for (int s = 0; s < samples; ++s) {
-    for (int j = 0; j < n; ++j) q(j) = rng.uniform(model.lowerLimits()(j), model.upperLimits()(j));
+    const VecX q = rng.uniform(model.lowerLimits(), model.upperLimits());
     const VecX g = rnea.gravity(q);
     for (int o = 0; o <= n; ++o) {
       if (value(g, o) > best[o]) {

@@ -8,6 +8,7 @@
 #include <exception>
 #include <mutex>
 
+#include "tauex/core/error.hpp"
 #include "tauex/cost/energy.hpp"
 
 namespace tauex::session {
@@ -65,6 +66,16 @@ class ScanQueue {
 
 }  // namespace
 
+RunSetup checkedSetup(RunSetup setup, const std::string& runner) {
+  TAUEX_CHECK(setup.robot != nullptr && setup.scene != nullptr, ErrorCode::kInvalidArgument,
+              "setup", "robot and scene are required");
+  TAUEX_CHECK(setup.request.kind == "exploration", ErrorCode::kInvalidScenario, "kind",
+              runner + " runs exploration requests");
+  TAUEX_CHECK(setup.scene->robot == setup.robot->id(), ErrorCode::kInvalidScenario, "robot",
+              "scene '" + setup.scene->id + "' is made for robot '" + setup.scene->robot + "'");
+  return setup;
+}
+
 void RunSession::setSensingDuringMotion(bool on) {
   g_sense_during_motion.store(on);
 }
@@ -76,10 +87,7 @@ RunSession::RunSession(RunSetup s)
       sensor_(setup_.robot, world_, setup_.scene->X_WB),
       predictor_(setup_.robot, setup_.scene->X_WB, gainOptions(setup_)),
       rng_(setup_.request.seed) {
-  q_ = setup_.scene->start.empty()
-           ? setup_.robot->home()
-           : VecX(Eigen::Map<const VecX>(setup_.scene->start.data(),
-                                         static_cast<Eigen::Index>(setup_.scene->start.size())));
+  q_ = setup_.scene->startOr(setup_.robot->home());
 }
 
 void RunSession::sense(double predicted_gain) {

@@ -2,9 +2,12 @@
 
 #include <memory>
 
-#include "tauex/session/run_setup.hpp"
+#include "tauex/session/run_session.hpp"
 
 namespace tauex::exploration {
+
+struct ExplorationAlgorithm;
+class ViewPlanner;
 
 /// Algorithm 5 (EXP-τ-RRT*) and its variants (Table 5.1): from the current configuration grow
 /// a tree of K samples in the map's free space (unknown blocks), score every node by the
@@ -21,15 +24,15 @@ class Explorer final : public session::ExplorationRun {
   ///         request that does not fit (wrong kind, robot/scene mismatch).
   explicit Explorer(session::RunSetup setup);
   ~Explorer() override;
-  Explorer(const Explorer&) = delete;
-  Explorer& operator=(const Explorer&) = delete;
 
   Finished run(EventSink& sink, const CancelToken* cancel = nullptr) override;
-  const map::OccupancyMap& map() const override;
+  const map::OccupancyMap& map() const override { return s_.map(); }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  session::RunSession s_;
+  const ExplorationAlgorithm& algorithm_;  ///< how the requested algorithm runs
+  /// Algorithm 5's choice of each iteration (null for the baselines, which plan on their own).
+  std::unique_ptr<const ViewPlanner> planner_;
 };
 
 }  // namespace tauex::exploration

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "tauex/core/cancel.hpp"
 #include "tauex/core/events.hpp"
@@ -26,6 +27,11 @@ struct RunSetup {
   /// (exploration::ViewPlanner::setOcclusionBound). The result does not depend on it.
   bool occlusion_bound = true;
 };
+
+/// `setup` for a run of exploration requests by `runner` (named in the message).
+/// \throws tauex::Error (invalid_argument) without a robot or scene, (invalid_scenario) for
+///         another kind or a scene made for another robot.
+RunSetup checkedSetup(RunSetup setup, const std::string& runner);
 
 /// An exploration run of any algorithm (Algorithm 5 and its variants, the baselines, COV): each
 /// runs on a RunSession, so all emit the same events and summaries.
