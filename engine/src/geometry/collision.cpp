@@ -123,9 +123,7 @@ SceneCollision::SceneCollision(std::shared_ptr<const robot::RobotModel> model,
 SceneCollision::~SceneCollision() = default;
 
 CollisionReport SceneCollision::check(const VecX& q) const {
-  TAUEX_CHECK(q.size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
-              "expected " + std::to_string(model_->dof()) + " joint values, got " +
-                  std::to_string(q.size()));
+  model_->checkSize(q);
   thread_local std::vector<robot::WorldCapsule> capsules;
   robot::worldCapsules(*model_, scene_->X_WB, q, capsules);
   return check(capsules);
@@ -173,9 +171,7 @@ CollisionReport SceneCollision::check(const std::vector<robot::WorldCapsule>& ca
 }
 
 double SceneCollision::obstacleDistance(const VecX& q) const {
-  TAUEX_CHECK(q.size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
-              "expected " + std::to_string(model_->dof()) + " joint values, got " +
-                  std::to_string(q.size()));
+  model_->checkSize(q);
   std::vector<robot::WorldCapsule> capsules;
   robot::worldCapsules(*model_, scene_->X_WB, q, capsules);
   double best = std::numeric_limits<double>::infinity();

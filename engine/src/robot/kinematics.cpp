@@ -1,15 +1,9 @@
 #include "tauex/robot/kinematics.hpp"
 
-#include <string>
-
-#include "tauex/core/error.hpp"
-
 namespace tauex::robot {
 
 void linkPoses(const RobotModel& model, const VecX& q, std::vector<Pose>& X_BL) {
-  TAUEX_CHECK(
-      q.size() == model.dof(), ErrorCode::kInvalidArgument, "q",
-      "expected " + std::to_string(model.dof()) + " joint values, got " + std::to_string(q.size()));
+  model.checkSize(q);
   const auto& joints = model.joints();
   X_BL.resize(joints.size());
   for (std::size_t j = 0; j < joints.size(); ++j) {

@@ -152,10 +152,14 @@ bool RobotModel::selfCollisionIgnored(int a, int b) const {
   return false;
 }
 
-VecX RobotModel::fullConfiguration(const VecX& q) const {
+void RobotModel::checkSize(const VecX& q, const std::string& where, ErrorCode code) const {
   TAUEX_CHECK(
-      q.size() == dof(), ErrorCode::kInvalidArgument, "q",
+      q.size() == dof(), code, where,
       "expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+}
+
+VecX RobotModel::fullConfiguration(const VecX& q) const {
+  checkSize(q);
   VecX full(numJoints());
   for (int j = 0; j < numJoints(); ++j) {
     const int k = planning_index_[static_cast<std::size_t>(j)];
@@ -170,9 +174,7 @@ bool RobotModel::withinLimits(const VecX& q) const {
 }
 
 void RobotModel::checkConfiguration(const VecX& q, const std::string& where, ErrorCode code) const {
-  TAUEX_CHECK(
-      q.size() == dof(), code, where,
-      "expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
+  checkSize(q, where, code);
   for (int k = 0; k < dof(); ++k) {
     const Joint& j = d_.joints[static_cast<std::size_t>(planning_[static_cast<std::size_t>(k)])];
     const std::string w = where + "[" + std::to_string(k) + "]";

@@ -129,9 +129,7 @@ double GainPredictor::occlusionBound(const map::DenseGrid& grid, const UnknownBl
 }
 
 double GainPredictor::predict(const map::DenseGrid& grid, const VecX& q) const {
-  TAUEX_CHECK(q.size() == model_->dof(), ErrorCode::kInvalidArgument, "q",
-              "expected " + std::to_string(model_->dof()) + " joint values, got " +
-                  std::to_string(q.size()));
+  model_->checkSize(q);
   thread_local robot::ArmPose pose;
   robot::poseArm(*model_, X_WB_, q, pose);
   return predict(grid, pose.X_WS, pose.capsules);

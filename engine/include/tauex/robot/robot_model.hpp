@@ -139,6 +139,10 @@ class RobotModel {
   /// Whether q has dof() finite entries within the joint limits.
   bool withinLimits(const VecX& q) const;
 
+  /// Checks that q has dof() values ("expected N joint values, got M").
+  /// \throws tauex::Error (code, invalid_argument by default) at `where`.
+  void checkSize(const VecX& q, const std::string& where = "q",
+                 ErrorCode code = ErrorCode::kInvalidArgument) const;
   /// Checks a configuration given by a caller: its size, finiteness and limits.
   /// \throws tauex::Error (code) at `where`, naming the joint.
   void checkConfiguration(const VecX& q, const std::string& where,
