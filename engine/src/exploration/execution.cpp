@@ -82,8 +82,7 @@ std::optional<Finished> move(session::RunSession& s, const std::vector<VecX>& pa
   PlanChosen plan;
   plan.path = std::move(merged);
   plan.predicted_gain = predicted_gain;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    plan.predicted_cost += (path[i] - path[i - 1]).norm();
+  plan.predicted_cost = cost::pathCost(cost::EuclideanCost(), path);
   plan.utility = utility;
   plan.tree_size = tree_size;
   if (const std::optional<StopReason> stop = s.execute(std::move(plan))) return s.finish(*stop);

@@ -70,9 +70,8 @@ Catalog Catalog::load(const std::string& dir) {
     return !why.empty();
   };
   for (const auto& f : jsonFiles(fs::path(dir) / "robots")) {
-    if (!skipped(f.string(), "robot", notARobot(readJsonFile(f.string())))) {
-      c.addRobot(loadRobot(f.string()));
-    }
+    if (skipped(f.string(), "robot", notARobot(readJsonFile(f.string())))) continue;
+    c.addRobot(loadRobot(f.string()));
   }
   for (const auto& f : jsonFiles(dir)) {
     const std::string file = f.string();
