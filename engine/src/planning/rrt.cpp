@@ -25,12 +25,12 @@ void TreePlanner::resetTree(const VecX& root) {
   if (track_terms_) terms_.push_back(cost_->endpointTerm(root));
 }
 
-int TreePlanner::addNode(const VecX& q, int parent, double edge_cost) {
+int TreePlanner::addNode(const VecX& q, int parent, double edge_cost, double term) {
   const int i = tree_.add(q, parent, edge_cost);
   const std::size_t k = nn_->add(q);
   assert(k == static_cast<std::size_t>(i));
   (void)k;
-  if (track_terms_) terms_.push_back(cost_->endpointTerm(q));
+  if (track_terms_) terms_.push_back(std::isnan(term) ? cost_->endpointTerm(q) : term);
   return i;
 }
 
@@ -238,6 +238,7 @@ void RrtStar::lookAhead(const VecX& sample, FirstMotion& m) const {
   if (!m.valid) return;
   m.radius = neighborhoodRadius(tree_.size() + 1);
   nn_->withinRadiusSquared(m.q_new, m.radius, m.nbrs);
+  if (track_terms_) m.term = cost_->endpointTerm(m.q_new);
   // Without `apply`, connect reads the tree and fills m.memo only.
   const_cast<RrtStar*>(this)->connect(m, m.memo, false);
 }
@@ -332,8 +333,10 @@ int RrtStar::connect(const FirstMotion& m, Memo& memo, bool apply) {
   const int parent_node = parent->node;
   // Looking ahead, the new node is not added: its cost and term are what adding it would give.
   const double cost_new = tree_.node(parent_node).cost + parent->edge_cost;
-  const double term_new = track_terms_ ? cost_->endpointTerm(q_new) : 0.0;
-  const int n = apply ? addNode(q_new, parent_node, parent->edge_cost) : -1;
+  const double term_new = !track_terms_        ? 0.0
+                          : std::isnan(m.term) ? cost_->endpointTerm(q_new)
+                                               : m.term;
+  const int n = apply ? addNode(q_new, parent_node, parent->edge_cost, term_new) : -1;
 
   // Rewiring: a neighbour moves under the new node if cost(new) + c(new → nbr) is lower.
   const bool symmetric = cost_->symmetric();

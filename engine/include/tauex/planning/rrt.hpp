@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,12 +39,12 @@ class TreePlanner : public Planner {
   /// Threads grow() may use (≤ 0: every core; default 1). With more than one, grow() draws the
   /// next kLookahead samples at once (the samples do not depend on the tree) and computes, in
   /// parallel (parallelFor, lookAhead), what extending toward each would compute in the tree as
-  /// it stands: its first motion, and for RRT* the edge costs and motion checks of the parent
-  /// choice and the rewiring. Each extension then runs serially, in order, and uses those
-  /// results if its nearest node is still the same (they depend only on the nodes' positions),
-  /// else computes them itself. So the tree, and the random numbers drawn, never depend on the
-  /// thread count (unless a cancel or a time limit stops the growth inside a batch: the batch's
-  /// samples were drawn).
+  /// it stands: its first motion, and for RRT* the endpoint term h(q_new) and the edge costs
+  /// and motion checks of the parent choice and the rewiring. Each extension then runs serially, in
+  /// order, and uses those results if its nearest node is still the same (they depend only on the
+  /// nodes' positions), else computes them itself. So the tree, and the random numbers drawn, never
+  /// depend on the thread count (unless a cancel or a time limit stops the growth inside a batch:
+  /// the batch's samples were drawn).
   void setThreads(int threads);
   static constexpr std::size_t kLookahead = 32;
   /// Whether grow() on several threads looks ahead (default) or extends one sample at a time,
@@ -71,7 +72,8 @@ class TreePlanner : public Planner {
   /// q_new = steer(q_near, sample), `valid` if q_new differs from q_near and the motion is valid;
   /// `memo`: what a look-ahead computed for the rest of the extension; a look-ahead also keeps
   /// the tree's size then, the squared distances [rad²] of the sample's two nearest nodes and,
-  /// for RRT*, q_new's neighbours within `radius` [rad] (index, squared distance [rad²]).
+  /// for RRT*, q_new's neighbours within `radius` [rad] (index, squared distance [rad²]) and
+  /// h(q_new) when terms are tracked (`term`, else NaN).
   struct FirstMotion {
     int near = -1;
     VecX q_new;
@@ -81,6 +83,7 @@ class TreePlanner : public Planner {
     double d2_near = 0.0, d2_second = 0.0;
     double radius = 0.0;
     std::vector<std::pair<std::size_t, double>> nbrs;
+    double term = std::numeric_limits<double>::quiet_NaN();
   };
   /// The first motion toward `sample` in the current tree (thread-safe while it does not change);
   /// `ahead`: for a look-ahead (also finds the second nearest node).
@@ -100,8 +103,10 @@ class TreePlanner : public Planner {
   virtual bool stopsAtFirstSolution() const = 0;
 
   void resetTree(const VecX& root);
-  /// Adds a node to the tree and the nearest-neighbour index.
-  int addNode(const VecX& q, int parent, double edge_cost);
+  /// Adds a node to the tree and the nearest-neighbour index; `term`: h(q) if the caller has
+  /// it (NaN: computed here when terms are tracked).
+  int addNode(const VecX& q, int parent, double edge_cost,
+              double term = std::numeric_limits<double>::quiet_NaN());
 
   /// h(q) of the cost (EdgeCost::endpointTerm) for node i, if terms are tracked, else 0.
   double nodeTerm(int i) const {
