@@ -469,8 +469,9 @@ BENCHMARK(BM_CovRunE3)
 // the fast bound march (4), on several threads the tree's look-ahead (5), the refresh of only
 // the octree's inner nodes above each scan's cells (6), on several threads sensing during the
 // motion (7), the gain search's coarse bound put second where it rules out few nodes (8) and, on
-// several threads, the look-ahead's nearest node re-checked against the nodes added since (9:
-// every optimisation on), on 1 or 2 threads: wall time (real_time), CPU
+// several threads, the look-ahead's nearest node re-checked against the nodes added since (9)
+// and, on several threads, the scans outside the motion read and marched on them (10: every
+// optimisation on), on 1 or 2 threads: wall time (real_time), CPU
 // time of the process, the outcome, and the peak resident memory of the process (run one case
 // alone, e.g. --benchmark_filter='BM_ExplorationRunE1/optimised:2/threads:1', for the run's own
 // peak).
@@ -484,6 +485,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   session::RunSession::setSensingDuringMotion(level >= 7);
   exploration::ViewPlanner::setAdaptiveBoundOrder(level >= 8);
   planning::TreePlanner::setRecheckNewNodesOnly(level >= 9);
+  session::RunSession::setScansOnThreads(level >= 10);
   Finished fin;
   CountingSink sink;
   for (auto _ : state) {
@@ -502,6 +504,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   session::RunSession::setSensingDuringMotion(true);
   exploration::ViewPlanner::setAdaptiveBoundOrder(true);
   planning::TreePlanner::setRecheckNewNodesOnly(true);
+  session::RunSession::setScansOnThreads(true);
   state.SetLabel(stopReasonName(fin.reason));
   state.counters["iterations"] = fin.steps;
   state.counters["scans"] = static_cast<double>(sink.scans);
@@ -512,7 +515,7 @@ void BM_ExplorationRunE1(benchmark::State& state) {
   state.counters["peak_rss_MiB"] = peakRssMiB();
 }
 BENCHMARK(BM_ExplorationRunE1)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, {1, 2}})
     ->ArgNames({"optimised", "threads"})
     ->Iterations(1)
     ->UseRealTime()

@@ -8,6 +8,7 @@
 #include <octomap/AbstractOcTree.h>
 
 #include "tauex/core/error.hpp"
+#include "tauex/core/parallel.hpp"
 
 namespace tauex::map {
 namespace {
@@ -159,36 +160,60 @@ std::vector<VoxelChange> OccupancyMap::collectChanges() {
   return changes;
 }
 
-std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan) {
+std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan, int threads) {
   TAUEX_CHECK(scan.endpoints.size() == scan.outcomes.size(), ErrorCode::kInvalidArgument,
               "scan.outcomes", "needs one outcome per endpoint");
   TAUEX_CHECK(scan.origin.allFinite(), ErrorCode::kInvalidArgument, "scan.origin",
               "must be finite");
-  touched_.clear();
-  for (std::size_t r = 0; r < scan.endpoints.size(); ++r) {
-    const RayOutcome outcome = scan.outcomes[r];
-    if (outcome == RayOutcome::kNoReturn) continue;
-    const Vec3& end = scan.endpoints[r];
-    TAUEX_CHECK(end.allFinite(), ErrorCode::kInvalidArgument,
-                "scan.endpoints[" + std::to_string(r) + "]", "must be finite");
-    const Vec3 d = end - scan.origin;
-    const bool hit = outcome == RayOutcome::kHit;
-    CellIndex end_cell;
-    const int end_linear =
-        grid_.cellOf(end, end_cell) ? grid_.linear(end_cell.x, end_cell.y, end_cell.z) : -1;
-    grid_.traverse(scan.origin, d, 0.0, 1.0, [&](int li, double, double) {
-      if (li == end_linear) return false;  // the endpoint's cell is not crossed
-      auto& m = mark_[static_cast<std::size_t>(li)];
-      if (m == 0) {
-        m = 1;
-        touched_.push_back(li);
+  const std::size_t rays = scan.endpoints.size();
+  for (std::size_t r = 0; r < rays; ++r) {
+    TAUEX_CHECK(scan.outcomes[r] == RayOutcome::kNoReturn || scan.endpoints[r].allFinite(),
+                ErrorCode::kInvalidArgument, "scan.endpoints[" + std::to_string(r) + "]",
+                "must be finite");
+  }
+  // Marks the cells the rays [begin, end) cross (1) or end in with a hit (2), listing each in
+  // the order first touched.
+  const auto march = [&](std::size_t begin, std::size_t end, std::vector<std::uint8_t>& mark,
+                         std::vector<int>& touched) {
+    touched.clear();
+    for (std::size_t r = begin; r < end; ++r) {
+      if (scan.outcomes[r] == RayOutcome::kNoReturn) continue;
+      const Vec3& p = scan.endpoints[r];
+      CellIndex end_cell;
+      const int end_linear =
+          grid_.cellOf(p, end_cell) ? grid_.linear(end_cell.x, end_cell.y, end_cell.z) : -1;
+      grid_.traverse(scan.origin, p - scan.origin, 0.0, 1.0, [&](int li, double, double) {
+        if (li == end_linear) return false;  // the endpoint's cell is not crossed
+        auto& m = mark[static_cast<std::size_t>(li)];
+        if (m == 0) {
+          m = 1;
+          touched.push_back(li);
+        }
+        return true;
+      });
+      if (scan.outcomes[r] == RayOutcome::kHit && end_linear >= 0) {
+        auto& m = mark[static_cast<std::size_t>(end_linear)];
+        if (m == 0) touched.push_back(end_linear);
+        m = 2;
       }
-      return true;
+    }
+  };
+  if (threads <= 1) {
+    march(0, rays, mark_, touched_);
+  } else {
+    // Two halves at once; then the cells only the second touched follow the first's, in its
+    // order, and a cell either ends a hit in is a hit: the marks and order of one march.
+    mark_second_.resize(mark_.size(), 0);
+    parallelFor(2, threads, [&](std::size_t half) {
+      if (half == 0) march(0, rays / 2, mark_, touched_);
+      if (half == 1) march(rays / 2, rays, mark_second_, touched_second_);
     });
-    if (hit && end_linear >= 0) {
-      auto& m = mark_[static_cast<std::size_t>(end_linear)];
-      if (m == 0) touched_.push_back(end_linear);
-      m = 2;
+    for (const int li : touched_second_) {
+      auto& m = mark_[static_cast<std::size_t>(li)];
+      auto& second = mark_second_[static_cast<std::size_t>(li)];
+      if (m == 0) touched_.push_back(li);
+      m = std::max(m, second);
+      second = 0;
     }
   }
   const bool above_touched = inner_current_ && g_incremental_inner.load(std::memory_order_relaxed);

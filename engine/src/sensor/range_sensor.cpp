@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "tauex/core/error.hpp"
+#include "tauex/core/parallel.hpp"
 #include "tauex/robot/kinematics.hpp"
 
 namespace tauex::sensor {
@@ -39,7 +40,7 @@ Pose RangeSensor::sensorPose(const VecX& q) const {
   return X_WB_ * robot::sensorPose(*model_, q);
 }
 
-map::Scan RangeSensor::scan(const VecX& q, Rng* noise_rng) const {
+map::Scan RangeSensor::scan(const VecX& q, Rng* noise_rng, int threads) const {
   const robot::SensorSpec& s = spec();
   const Pose X_WS = sensorPose(q);
   std::vector<robot::WorldCapsule> capsules, occluders;
@@ -52,7 +53,7 @@ map::Scan RangeSensor::scan(const VecX& q, Rng* noise_rng) const {
   scan.outcomes.resize(rays_.directions.size());
   const bool noisy = noise_rng != nullptr && s.noise_stddev > 0;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < rays_.directions.size(); ++i) {
+  const auto read = [&](std::size_t i) {
     const Vec3 d_W = X_WS.linear() * rays_.directions[i];  // depth z ↦ origin + z·d_W
     const double len = d_W.norm();
     double z_self = kInf;
@@ -63,12 +64,12 @@ map::Scan RangeSensor::scan(const VecX& q, Rng* noise_rng) const {
     if (z_self < z_world && z_self < s.max_range) {
       scan.endpoints[i] = scan.origin + z_self * d_W;
       scan.outcomes[i] = map::RayOutcome::kSelfOccluded;
-      continue;
+      return;
     }
     if (z_world >= s.max_range) {
       scan.endpoints[i] = scan.origin + s.max_range * d_W;
       scan.outcomes[i] = map::RayOutcome::kMaxRange;
-      continue;
+      return;
     }
     double z = z_world;
     if (noisy) z += s.noise_stddev * noise_rng->normal();
@@ -82,7 +83,9 @@ map::Scan RangeSensor::scan(const VecX& q, Rng* noise_rng) const {
       scan.endpoints[i] = scan.origin + z * d_W;
       scan.outcomes[i] = map::RayOutcome::kHit;
     }
-  }
+  };
+  // Noise is drawn in ray order, so a noisy scan reads its rays in turn.
+  parallelFor(rays_.directions.size(), noisy ? 1 : threads, read, 64);
   return scan;
 }
 

@@ -21,8 +21,9 @@ sensor::GainOptions gainOptions(const RunSetup& s) {
                                                          : sensor::kDefaultGainStride);
 }
 
-// RunSession::setSensingDuringMotion.
+// RunSession::setSensingDuringMotion, RunSession::setScansOnThreads.
 std::atomic<bool> g_sense_during_motion{true};
+std::atomic<bool> g_scans_on_threads{true};
 
 // The scans due during a motion, handed from the thread simulating it to the thread taking
 // them, in order.
@@ -80,6 +81,10 @@ void RunSession::setSensingDuringMotion(bool on) {
   g_sense_during_motion.store(on);
 }
 
+void RunSession::setScansOnThreads(bool on) {
+  g_scans_on_threads.store(on);
+}
+
 RunSession::RunSession(RunSetup s)
     : setup_(std::move(s)),
       map_(sensor::mapConfigFor(*setup_.scene, setup_.request.params.getDouble("resolution"))),
@@ -97,7 +102,8 @@ void RunSession::sense(double predicted_gain) {
 RunSession::Sensed RunSession::takeScan(const VecX& q) {
   const double explored_before = map_.volumes().explored;
   Sensed out;
-  out.changes = map_.integrateScan(sensor_.scan(q));
+  const int threads = g_scans_on_threads.load(std::memory_order_relaxed) ? threadCount() : 1;
+  out.changes = map_.integrateScan(sensor_.scan(q, nullptr, threads), threads);
   ++scans_;
   out.volumes = map_.volumes();
   out.obtained_gain = out.volumes.explored - explored_before;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -214,6 +215,33 @@ TEST(OccupancyMapTest, InnerNodesAboveTheTouchedCellsAreTheWholeTreesUpdate) {
     integrate(above_back, true, s);
     ASSERT_EQ(fullTree(whole_back), fullTree(above_back)) << "after scan " << scan << " read back";
   }
+}
+
+TEST(OccupancyMapTest, ScansMarchedInTwoHalvesGiveTheSameMap) {
+  // Rays crossing each other's cells and ending in them from both halves of each scan; a bad
+  // endpoint in the second half leaves both maps as they were.
+  OccupancyMap one(config()), two(config());
+  Rng rng(5);
+  for (int scan = 0; scan < 10; ++scan) {
+    const Scan s = randomScan(rng);
+    const auto changes_one = one.integrateScan(s, 1);
+    const auto changes_two = two.integrateScan(s, 2);
+    ASSERT_EQ(changes_one.size(), changes_two.size()) << "scan " << scan;
+    for (std::size_t i = 0; i < changes_one.size(); ++i) {
+      EXPECT_EQ(changes_one[i].state, changes_two[i].state);
+      EXPECT_EQ(std::vector<int>(changes_one[i].key, changes_one[i].key + 3),
+                std::vector<int>(changes_two[i].key, changes_two[i].key + 3));
+    }
+    ASSERT_EQ(fullTree(one), fullTree(two)) << "after scan " << scan;
+    if (scan == 4) {
+      Scan bad = randomScan(rng);
+      bad.endpoints.back().y() = NAN;
+      TAUEX_EXPECT_ERROR(two.integrateScan(bad, 2), ErrorCode::kInvalidArgument,
+                         "scan.endpoints[399]");
+      ASSERT_EQ(fullTree(one), fullTree(two));
+    }
+  }
+  EXPECT_EQ(one.volumes().explored, two.volumes().explored);
 }
 
 TEST(OccupancyMapTest, ReadRejectsWrongFiles) {

@@ -232,5 +232,30 @@ TEST_F(RangeSensorTest, NoiseIsSeededAndOffByDefault) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.01, 0.001);
 }
 
+// Without noise the rays may be read on several threads: the same scan, ray for ray; a noisy
+// scan draws its noise in ray order on any thread count.
+TEST_F(RangeSensorTest, ScansOnTwoThreadsAreTheSame) {
+  robot::RobotDescription d = model_->data();
+  d.sensor.noise_stddev = 0.01;
+  const auto noisy_model = std::make_shared<robot::RobotModel>(d);
+  geometry::Scene scene = emptyScene();
+  scene.obstacles.push_back(boxInFront(model_->home(), 0.6, 0.3));
+  const auto caster = std::make_shared<SceneRayCaster>(scene);
+  const RangeSensor exact(model_, caster, X_WB_);
+  const RangeSensor noisy(noisy_model, caster, X_WB_);
+  VecX q = model_->home();
+  q[0] += 0.3;  // part of the box, part free space
+  for (const RangeSensor* sensor : {&exact, &noisy}) {
+    Rng a(3), b(3);
+    const map::Scan one = sensor->scan(q, &a, 1);
+    const map::Scan two = sensor->scan(q, &b, 2);
+    ASSERT_EQ(one.endpoints.size(), two.endpoints.size());
+    for (std::size_t i = 0; i < one.endpoints.size(); ++i) {
+      EXPECT_TRUE(one.endpoints[i] == two.endpoints[i]) << i;
+      EXPECT_EQ(one.outcomes[i], two.outcomes[i]) << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tauex::sensor

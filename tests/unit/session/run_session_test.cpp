@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -128,14 +129,22 @@ TEST_F(RunSessionTest, AnEnergyBudgetStopsThePathMidway) {
   EXPECT_EQ(rec.all<ScanApplied>().back().energy, fin.energy);
 }
 
-// On two threads the scans due during a motion are taken while it is simulated: the same events,
-// byte for byte, as on one thread and as on two with that off, for a path run to its end and for
-// one stopped midway by the energy budget.
+// On two threads the scans due during a motion are taken while it is simulated, and the others
+// read and march their rays on both threads: the same events, byte for byte, as on one thread
+// and as on two with either off, for a path run to its end and for one stopped midway by the
+// energy budget.
 TEST_F(RunSessionTest, SensingDuringTheMotionEmitsTheSameEvents) {
   for (const double energy_max : {std::numeric_limits<double>::infinity(), 40.0}) {
     std::vector<std::string> reference;
-    for (const auto& [threads, during] : {std::pair{1, true}, {2, true}, {2, false}}) {
-      SCOPED_TRACE(std::to_string(threads) + " threads, energy_max " + std::to_string(energy_max));
+    for (const auto& [threads, during, scans_on_threads] : {std::tuple{1, true, true},
+                                                            {2, true, true},
+                                                            {2, false, true},
+                                                            {2, true, false},
+                                                            {2, false, false}}) {
+      SCOPED_TRACE(std::to_string(threads) + " threads, during " + std::to_string(during) +
+                   ", scans on threads " + std::to_string(scans_on_threads) + ", energy_max " +
+                   std::to_string(energy_max));
+      RunSession::setScansOnThreads(scans_on_threads);
       RunSetup st = setup(10);
       st.request.params.setNumber("sense_step", 0.15);
       st.request.budget.energy_max = energy_max;
@@ -154,6 +163,7 @@ TEST_F(RunSessionTest, SensingDuringTheMotionEmitsTheSameEvents) {
       plan.predicted_gain = 0.25;
       const std::optional<StopReason> stop = run.execute(plan);
       RunSession::setSensingDuringMotion(true);
+      RunSession::setScansOnThreads(true);
       EXPECT_EQ(stop.has_value(), std::isfinite(energy_max));
       run.finish(stop.value_or(StopReason::kNoInformativeConfiguration));
       std::vector<std::string> dumped;

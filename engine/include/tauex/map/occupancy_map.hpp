@@ -74,8 +74,9 @@ class OccupancyMap {
   /// cells (Amanatides–Woo); the parts outside the workspace box are ignored.
   /// \return the cells whose state changed, sorted by (z, y, x) key, with their new state
   ///         (found through OctoMap's change detection).
+  /// On `threads` > 1 the rays are marched in two halves at once, with the same result.
   /// \throws tauex::Error (invalid_argument) if the scan's sizes differ or a point is not finite.
-  std::vector<VoxelChange> integrateScan(const Scan& scan);
+  std::vector<VoxelChange> integrateScan(const Scan& scan, int threads = 1);
 
   /// Sets each listed cell to its state (the clamping bound of the state; unknown cells are
   /// left alone). Replaying every change set of a run on a fresh map reproduces every cell's
@@ -136,6 +137,8 @@ class OccupancyMap {
   double initial_unknown_ = 0.0;
   std::vector<std::uint8_t> mark_;  ///< per-cell scratch for one scan (0 none, 1 miss, 2 hit)
   std::vector<int> touched_;
+  std::vector<std::uint8_t> mark_second_;  ///< mark_ and touched_ of a second half of the rays
+  std::vector<int> touched_second_;
   std::vector<std::uint64_t> paths_;  ///< scratch: the touched cells' child paths
   bool inner_current_ = true;         ///< every inner node holds its children's largest occupancy
 };

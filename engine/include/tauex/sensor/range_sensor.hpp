@@ -37,9 +37,10 @@ class RangeSensor {
               std::shared_ptr<const SceneRayCaster> world, const Pose& X_WB);
 
   /// One scan at planning configuration q [rad] (size dof()). With `noise_rng` and
-  /// spec().noise_stddev > 0, each hit's depth gets N(0, σ²) noise drawn in ray order.
+  /// spec().noise_stddev > 0, each hit's depth gets N(0, σ²) noise drawn in ray order. Without
+  /// noise the rays are read on up to `threads` threads (parallelFor), with the same result.
   /// \throws tauex::Error (invalid_argument) if q has the wrong size.
-  map::Scan scan(const VecX& q, Rng* noise_rng = nullptr) const;
+  map::Scan scan(const VecX& q, Rng* noise_rng = nullptr, int threads = 1) const;
 
   /// Pose of the sensor frame in W at q.
   Pose sensorPose(const VecX& q) const;

@@ -78,6 +78,10 @@ class RunSession {
   /// Whether executeAndSense senses during the motion on several threads (default on),
   /// process-wide.
   static void setSensingDuringMotion(bool on);
+  /// Whether a scan taken on the run's own thread (where the robot stands, at the end of a
+  /// motion) reads and marches its rays on threadCount() threads (default on), process-wide:
+  /// the map and every event are the same.
+  static void setScansOnThreads(bool on);
   /// One iteration's move: emits `plan` (its step set to this one), executes and senses its
   /// path, counts the step as completed and records the path's end as the planned target.
   std::optional<StopReason> execute(PlanChosen plan);
