@@ -85,7 +85,8 @@ struct ControlLoop {
     e = q_ref - q;
     ed = qd_ref - qd;
     a = qdd_ref + options->kp * e + options->kd * ed + options->ki * integral;
-    rnea->inverseDynamics(q, qd, a, tau_scratch);
+    rnea->linkRotations(q, rotations);
+    rnea->inverseDynamics(rotations, qd, a, tau_scratch);
     tau = tau_scratch;
     result.max_tracking_error = std::max(result.max_tracking_error, e.cwiseAbs().maxCoeff());
     result.max_torque = result.max_torque.cwiseMax(tau.cwiseAbs());
@@ -110,6 +111,7 @@ struct ControlLoop {
   }
 
   robot::JointVec tau_scratch;
+  robot::Rnea::Rotations rotations;  // the links' rotations at q, for the plant's next step
 };
 
 class ControllerEvent : public SimTK::PeriodicEventHandler {
@@ -193,7 +195,9 @@ void simulateFast(const robot::RobotModel& model, const std::vector<VecX>& path,
   double t = 0.0;
   for (long long k = 1; t < T && !loop.stop; ++k) {
     const double t_next = std::min(static_cast<double>(k) * h, T);
-    dynamics.integrate(q, qd, loop.tau, t_next - t, options.fast_substeps);
+    // The controller has just sampled this state (t_prev == t): its link rotations hold.
+    dynamics.integrate(q, qd, loop.tau, t_next - t, options.fast_substeps,
+                       loop.t_prev == t ? &loop.rotations : nullptr);
     t = t_next;
     if (t < T) loop.step(t, q, qd);
   }

@@ -13,18 +13,30 @@ void ForwardDynamics::accelerations(const Eigen::Ref<const VecX>& q,
   JointMat m;
   JointVec bias;
   rnea_.massMatrixAndBias(q, qd, m, bias);
+  solve(m, bias, tau, qdd);
+}
+
+void ForwardDynamics::solve(const JointMat& m, const JointVec& bias,
+                            const Eigen::Ref<const VecX>& tau, JointVec& qdd) {
   const Eigen::LLT<JointMat> llt(m);
   qdd = llt.solve(tau - bias);
 }
 
 void ForwardDynamics::integrate(JointVec& q, JointVec& qd, const Eigen::Ref<const VecX>& tau,
-                                double duration, int steps) const {
+                                double duration, int steps, const Rnea::Rotations* R_q) const {
   assert(steps >= 1);
   const double h = duration / steps;
   JointVec a1, a2, a3, a4, q_mid, qd_mid;
   for (int s = 0; s < steps; ++s) {
     // Classical RK4 on x = (q, q̇), ẋ = (q̇, q̈(q, q̇, τ)).
-    accelerations(q, qd, tau, a1);
+    if (s == 0 && R_q != nullptr) {
+      JointMat m;
+      JointVec bias;
+      rnea_.massMatrixAndBias(*R_q, qd, m, bias);
+      solve(m, bias, tau, a1);
+    } else {
+      accelerations(q, qd, tau, a1);
+    }
     const JointVec v1 = qd;
     q_mid = q + 0.5 * h * v1;
     qd_mid = qd + 0.5 * h * a1;

@@ -129,6 +129,13 @@ void Rnea::inverseDynamics(const Eigen::Ref<const VecX>& q, const Eigen::Ref<con
   rnea(q.data(), qd.data(), qdd.data(), kGravity, tau.data());
 }
 
+void Rnea::inverseDynamics(const Rotations& R, const Eigen::Ref<const VecX>& qd,
+                           const Eigen::Ref<const VecX>& qdd, JointVec& tau) const {
+  assert(qd.size() == n_ && qdd.size() == n_);
+  tau.resize(n_);
+  rnea(R, qd.data(), qdd.data(), kGravity, tau.data());
+}
+
 VecX Rnea::inverseDynamics(const VecX& q, const VecX& qd, const VecX& qdd) const {
   assert(q.size() == n_ && qd.size() == n_ && qdd.size() == n_);
   VecX tau(n_);
@@ -175,6 +182,12 @@ void Rnea::massMatrixAndBias(const Eigen::Ref<const VecX>& q, const Eigen::Ref<c
   assert(q.size() == n_ && qd.size() == n_);
   Rotations R;
   linkRotations(q.data(), R);
+  massMatrixAndBias(R, qd, m, tau);
+}
+
+void Rnea::massMatrixAndBias(const Rotations& R, const Eigen::Ref<const VecX>& qd, JointMat& m,
+                             JointVec& tau) const {
+  assert(qd.size() == n_);
   massMatrix(R, m);
   std::array<double, kRneaMaxDof> zero{};
   tau.resize(n_);

@@ -27,11 +27,16 @@ class ForwardDynamics {
                      const Eigen::Ref<const VecX>& tau, JointVec& qdd) const;
 
   /// Advances q [rad] and q̇ [rad/s] by `duration` [s] under the constant torque τ [N·m] in
-  /// `steps` equal Runge–Kutta 4 steps (≥ 1).
+  /// `steps` equal Runge–Kutta 4 steps (≥ 1). `R_q`: the link rotations at q (Rnea::linkRotations)
+  /// if the caller has them, else null.
   void integrate(JointVec& q, JointVec& qd, const Eigen::Ref<const VecX>& tau, double duration,
-                 int steps = 1) const;
+                 int steps = 1, const Rnea::Rotations* R_q = nullptr) const;
 
  private:
+  /// q̈ from M and the bias at (q, q̇), for accelerations and integrate.
+  static void solve(const JointMat& m, const JointVec& bias, const Eigen::Ref<const VecX>& tau,
+                    JointVec& qdd);
+
   Rnea rnea_;
 };
 

@@ -63,6 +63,19 @@ class Rnea {
   void massMatrixAndBias(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& qd,
                          JointMat& m, JointVec& tau) const;
 
+  /// Each body's rotation in its parent body frame at q [rad] (size dof()), for the overloads
+  /// below: computed once, they give the same values, bit for bit, as the calls that take q
+  /// (also on another Rnea of the same model).
+  using Rotations = std::array<Mat3, kRneaMaxDof>;
+  void linkRotations(const Eigen::Ref<const VecX>& q, Rotations& R) const {
+    linkRotations(q.data(), R);
+  }
+  /// inverseDynamics at the q of `R`.
+  void inverseDynamics(const Rotations& R, const Eigen::Ref<const VecX>& qd,
+                       const Eigen::Ref<const VecX>& qdd, JointVec& tau) const;
+  /// massMatrixAndBias at the q of `R`.
+  void massMatrixAndBias(const Rotations& R, const Eigen::Ref<const VecX>& qd, JointMat& m,
+                         JointVec& tau) const;
   /// Kinetic energy ½ q̇ᵀ M(q) q̇ [J].
   double kineticEnergy(const VecX& q, const VecX& qd) const;
 
@@ -82,7 +95,6 @@ class Rnea {
     Mat3 inertia_com;         // [kg·m²] about com, link axes
   };
 
-  using Rotations = std::array<Mat3, kRneaMaxDof>;
   /// Each body's orientation in its parent body frame at q: R_PJ · R(axis, q_i).
   void linkRotations(const double* q, Rotations& R) const;
   /// Inverse dynamics with the bodies' rotations R (linkRotations).
