@@ -62,19 +62,21 @@ void TreePlanner::setRecheckNewNodesOnly(bool on) {
   g_new_nodes_only.store(on);
 }
 
-TreePlanner::FirstMotion TreePlanner::firstMotion(const VecX& sample, bool ahead) const {
-  FirstMotion m;
+void TreePlanner::firstMotion(const VecX& sample, FirstMotion& m, bool ahead) const {
+  m.memo.clear();
+  m.nbrs.clear();
+  m.radius = 0.0;
+  m.term = std::numeric_limits<double>::quiet_NaN();
   m.tree_size = nn_->size();
   m.near = static_cast<int>(ahead ? nn_->nearestTwo(sample, m.d2_near, m.d2_second)
                                   : nn_->nearest(sample));
   const VecX& q_near = tree_.node(m.near).q;
   m.q_new = steer(q_near, sample);
   m.valid = (m.q_new - q_near).squaredNorm() >= 1e-24 && checker_->isMotionValid(q_near, m.q_new);
-  return m;
 }
 
 void TreePlanner::lookAhead(const VecX& sample, FirstMotion& m) const {
-  m = firstMotion(sample, true);
+  firstMotion(sample, m, true);
 }
 
 TreePlanner::FirstMotion* TreePlanner::stillValid(const VecX& sample, FirstMotion* ahead) const {
@@ -156,7 +158,10 @@ void TreePlanner::doSolve(const VecX& start, const VecX& goal, Rng& rng, const C
 int Rrt::extend(const VecX& sample, FirstMotion* ahead) {
   FirstMotion own;
   const FirstMotion* known = stillValid(sample, ahead);
-  if (known == nullptr) known = &(own = firstMotion(sample));
+  if (known == nullptr) {
+    firstMotion(sample, own);
+    known = &own;
+  }
   const FirstMotion& m = *known;
   if (!m.valid) return -1;
   const double c = cost_->edgeCost(tree_.node(m.near).q, m.q_new);
@@ -234,7 +239,7 @@ int RrtStar::motionValid(Memo& memo, int i, const VecX& q_new, bool toward_new) 
 }
 
 void RrtStar::lookAhead(const VecX& sample, FirstMotion& m) const {
-  m = firstMotion(sample, true);
+  firstMotion(sample, m, true);
   if (!m.valid) return;
   m.radius = neighborhoodRadius(tree_.size() + 1);
   nn_->withinRadiusSquared(m.q_new, m.radius, m.nbrs);
@@ -266,10 +271,8 @@ void RrtStar::neighbours(const FirstMotion& m,
 
 int RrtStar::extend(const VecX& sample, FirstMotion* ahead) {
   if (FirstMotion* m = stillValid(sample, ahead)) return m->valid ? connect(*m, m->memo, true) : -1;
-  const FirstMotion m = firstMotion(sample);
-  if (!m.valid) return -1;
-  memo_.clear();
-  return connect(m, memo_, true);
+  firstMotion(sample, own_);
+  return own_.valid ? connect(own_, own_.memo, true) : -1;
 }
 
 int RrtStar::connect(const FirstMotion& m, Memo& memo, bool apply) {

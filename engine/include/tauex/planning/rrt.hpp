@@ -85,9 +85,10 @@ class TreePlanner : public Planner {
     std::vector<std::pair<std::size_t, double>> nbrs;
     double term = std::numeric_limits<double>::quiet_NaN();
   };
-  /// The first motion toward `sample` in the current tree (thread-safe while it does not change);
-  /// `ahead`: for a look-ahead (also finds the second nearest node).
-  FirstMotion firstMotion(const VecX& sample, bool ahead = false) const;
+  /// The first motion toward `sample` in the current tree, into `m` (its memo and neighbours
+  /// emptied, their storage kept); thread-safe while the tree does not change. `ahead`: for a
+  /// look-ahead (also finds the second nearest node).
+  void firstMotion(const VecX& sample, FirstMotion& m, bool ahead = false) const;
   /// Computes ahead, in the current tree, what extending toward `sample` would compute (at least
   /// its first motion), without changing anything (thread-safe while the tree does not change).
   virtual void lookAhead(const VecX& sample, FirstMotion& m) const;
@@ -182,7 +183,7 @@ class RrtStar final : public TreePlanner {
   int motionValid(Memo& memo, int i, const VecX& q_new, bool toward_new) const;
 
   double gamma_;
-  Memo memo_;
+  FirstMotion own_;  // an extension's own first motion and memo, when none was looked ahead
   struct Candidate {
     int node;
     double edge_cost;  // c(nbr → new)
