@@ -8,16 +8,16 @@ ForwardDynamics::ForwardDynamics(const RobotModel& model) : rnea_(model) {}
 
 void ForwardDynamics::accelerations(const Eigen::Ref<const VecX>& q,
                                     const Eigen::Ref<const VecX>& qd,
-                                    const Eigen::Ref<const VecX>& tau, JointVec& qdd) const {
+                                    const Eigen::Ref<const VecX>& tau, JointVec& qdd,
+                                    const Rnea::Rotations* R_q) const {
   assert(q.size() == dof() && qd.size() == dof() && tau.size() == dof());
   JointMat m;
   JointVec bias;
-  rnea_.massMatrixAndBias(q, qd, m, bias);
-  solve(m, bias, tau, qdd);
-}
-
-void ForwardDynamics::solve(const JointMat& m, const JointVec& bias,
-                            const Eigen::Ref<const VecX>& tau, JointVec& qdd) {
+  if (R_q != nullptr) {
+    rnea_.massMatrixAndBias(*R_q, qd, m, bias);
+  } else {
+    rnea_.massMatrixAndBias(q, qd, m, bias);
+  }
   const Eigen::LLT<JointMat> llt(m);
   qdd = llt.solve(tau - bias);
 }
@@ -29,14 +29,7 @@ void ForwardDynamics::integrate(JointVec& q, JointVec& qd, const Eigen::Ref<cons
   JointVec a1, a2, a3, a4, q_mid, qd_mid;
   for (int s = 0; s < steps; ++s) {
     // Classical RK4 on x = (q, q̇), ẋ = (q̇, q̈(q, q̇, τ)).
-    if (s == 0 && R_q != nullptr) {
-      JointMat m;
-      JointVec bias;
-      rnea_.massMatrixAndBias(*R_q, qd, m, bias);
-      solve(m, bias, tau, a1);
-    } else {
-      accelerations(q, qd, tau, a1);
-    }
+    accelerations(q, qd, tau, a1, s == 0 ? R_q : nullptr);
     const JointVec v1 = qd;
     q_mid = q + 0.5 * h * v1;
     qd_mid = qd + 0.5 * h * a1;

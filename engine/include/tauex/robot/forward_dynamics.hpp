@@ -22,21 +22,18 @@ class ForwardDynamics {
   int dof() const { return rnea_.dof(); }
   const Rnea& rnea() const { return rnea_; }
 
-  /// q̈ [rad/s²] for q [rad], q̇ [rad/s] and joint torques τ [N·m] (all size dof()).
+  /// q̈ [rad/s²] for q [rad], q̇ [rad/s] and joint torques τ [N·m] (all size dof()). `R_q`:
+  /// the link rotations at q (Rnea::linkRotations) if the caller has them, else null.
   void accelerations(const Eigen::Ref<const VecX>& q, const Eigen::Ref<const VecX>& qd,
-                     const Eigen::Ref<const VecX>& tau, JointVec& qdd) const;
+                     const Eigen::Ref<const VecX>& tau, JointVec& qdd,
+                     const Rnea::Rotations* R_q = nullptr) const;
 
   /// Advances q [rad] and q̇ [rad/s] by `duration` [s] under the constant torque τ [N·m] in
-  /// `steps` equal Runge–Kutta 4 steps (≥ 1). `R_q`: the link rotations at q (Rnea::linkRotations)
-  /// if the caller has them, else null.
+  /// `steps` equal Runge–Kutta 4 steps (≥ 1); `R_q` as for accelerations.
   void integrate(JointVec& q, JointVec& qd, const Eigen::Ref<const VecX>& tau, double duration,
                  int steps = 1, const Rnea::Rotations* R_q = nullptr) const;
 
  private:
-  /// q̈ from M and the bias at (q, q̇), for accelerations and integrate.
-  static void solve(const JointMat& m, const JointVec& bias, const Eigen::Ref<const VecX>& tau,
-                    JointVec& qdd);
-
   Rnea rnea_;
 };
 
