@@ -102,10 +102,6 @@ void Planner::markStart() {
   start_time_s_ = nowSeconds();
 }
 
-std::vector<std::string> plannerNames() {
-  return {"rrt", "rrt_star", "prm"};
-}
-
 std::vector<ParamSpec> plannerParamSpecs(const std::string& planner) {
   const PlannerSettings d;
   std::vector<ParamSpec> specs = {

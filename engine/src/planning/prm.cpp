@@ -32,12 +32,6 @@ class Components {
 
 }  // namespace
 
-std::size_t Prm::edgeCount() const {
-  std::size_t n = 0;
-  for (const auto& e : out_) n += e.size();
-  return n;
-}
-
 void Prm::doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,
                   PlanResult& result) {
   milestones_.clear();

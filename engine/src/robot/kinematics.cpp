@@ -52,23 +52,4 @@ Pose toolPose(const RobotModel& model, const VecX& q) {
   return framePose(linkPoses(model, q), model.tool());
 }
 
-MatX sensorJacobian(const RobotModel& model, const VecX& q) {
-  const std::vector<Pose> X_BL = linkPoses(model, q);
-  const Pose X_BS = framePose(X_BL, model.sensor().mount);
-  const Vec3 p_BS = X_BS.translation();
-  MatX jac = MatX::Zero(6, model.dof());
-  // A joint moves the sensor iff it lies on the path from the sensor's link to the base.
-  for (int j = model.sensor().mount.joint; j >= 0;
-       j = model.joints()[static_cast<std::size_t>(j)].parent) {
-    const int k = model.planningIndex(j);
-    if (k < 0) continue;
-    const Joint& jt = model.joints()[static_cast<std::size_t>(j)];
-    const Vec3 w = X_BL[static_cast<std::size_t>(j)].linear() * jt.axis;
-    const Vec3 o = X_BL[static_cast<std::size_t>(j)].translation();
-    jac.block<3, 1>(0, k) = w;
-    jac.block<3, 1>(3, k) = w.cross(p_BS - o);
-  }
-  return jac;
-}
-
 }  // namespace tauex::robot

@@ -148,13 +148,6 @@ VecX Rnea::gravity(const VecX& q) const {
   return inverseDynamics(q, zero, zero);
 }
 
-VecX Rnea::coriolis(const VecX& q, const VecX& qd) const {
-  const VecX zero = VecX::Zero(n_);
-  VecX tau(n_);
-  rnea(q.data(), qd.data(), zero.data(), 0.0, tau.data());
-  return tau;
-}
-
 MatX Rnea::massMatrix(const VecX& q) const {
   MatX m(n_, n_);
   const VecX zero = VecX::Zero(n_);

@@ -158,16 +158,6 @@ void RobotModel::checkSize(const VecX& q, const std::string& where, ErrorCode co
       "expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
 }
 
-VecX RobotModel::fullConfiguration(const VecX& q) const {
-  checkSize(q);
-  VecX full(numJoints());
-  for (int j = 0; j < numJoints(); ++j) {
-    const int k = planning_index_[static_cast<std::size_t>(j)];
-    full[j] = k >= 0 ? q[k] : d_.joints[static_cast<std::size_t>(j)].fixed_position;
-  }
-  return full;
-}
-
 bool RobotModel::withinLimits(const VecX& q) const {
   return q.size() == dof() && q.allFinite() && (q.array() >= lower_.array()).all() &&
          (q.array() <= upper_.array()).all();

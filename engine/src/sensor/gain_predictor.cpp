@@ -18,10 +18,6 @@ GainPredictor::GainPredictor(std::shared_ptr<const robot::RobotModel> model, con
   pattern_ = rayPattern(model_->sensor(), options_.pattern_rows, options_.pattern_cols);
 }
 
-double GainPredictor::maxGain() const {
-  return frustumVolume(model_->sensor(), 0.0, model_->sensor().max_range);
-}
-
 double GainPredictor::patternBound() const {
   const double r = model_->sensor().max_range;
   return static_cast<double>(pattern_.directions.size()) * pattern_.pixel_area * r * r * r / 3.0;

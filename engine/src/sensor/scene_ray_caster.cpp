@@ -77,10 +77,6 @@ SceneRayCaster::SceneRayCaster(const geometry::TriangleMesh& mesh_W)
 
 SceneRayCaster::~SceneRayCaster() = default;
 
-std::size_t SceneRayCaster::numTriangles() const {
-  return impl_->triangles.size();
-}
-
 double SceneRayCaster::castRay(const Vec3& origin, const Vec3& direction,
                                double max_distance) const {
   if (impl_->triangles.empty()) return kInf;

@@ -101,7 +101,7 @@ TEST_F(ViewPlannerTest, ChoiceIsTheNodeOfLargestUtility) {
   }
   EXPECT_NEAR(c.predicted_cost, cost, 1e-9 * cost);
   // No gain in the tree beats an unobstructed view of unknown space.
-  EXPECT_LE(c.predicted_gain, planner.predictor().maxGain() + 1e-9);
+  EXPECT_LE(c.predicted_gain, planner.predictor().patternBound() + 1e-9);
 }
 
 TEST_F(ViewPlannerTest, FirstPlanOfARunIsTheViewPlannersChoice) {

@@ -13,7 +13,7 @@ class FreeChecker final : public ValidityChecker {
 };
 
 TEST(PlannerTest, ParamSpecsDeclareDefaultsAndRanges) {
-  for (const std::string& name : plannerNames()) {
+  for (const std::string name : {"rrt", "rrt_star", "prm"}) {
     const auto specs = plannerParamSpecs(name);
     ParamSet params(specs);
     const PlannerSettings s = plannerSettings(name, params);

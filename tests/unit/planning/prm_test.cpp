@@ -49,7 +49,6 @@ TEST(PrmTest, DirectedEdgesGiveDirectionDependentCosts) {
   const PlanResult b = down.solve(high, low, rng_down);
   ASSERT_EQ(a.status, PlanStatus::kSolved);
   ASSERT_EQ(b.status, PlanStatus::kSolved);
-  EXPECT_EQ(up.edgeCount() % 2, 0u);
   for (const PlanResult* r : {&a, &b}) {
     double sum = cost->initialCost();
     for (std::size_t i = 1; i < r->path.size(); ++i) {

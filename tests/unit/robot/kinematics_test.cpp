@@ -96,27 +96,5 @@ TEST(KinematicsChainTest, LinkPosesAreEachJointsTransformChainedBitwise) {
   }
 }
 
-TEST_F(KinematicsTest, SensorJacobianMatchesFiniteDifferences) {
-  Rng rng(2);
-  constexpr double kH = 1e-6;
-  for (int k = 0; k < 50; ++k) {
-    const VecX q = randomConfiguration(rng);
-    const MatX jac = sensorJacobian(model_, q);
-    const Pose X0 = sensorPose(model_, q);
-    for (int i = 0; i < model_.dof(); ++i) {
-      VecX qp = q, qm = q;
-      qp[i] += kH;
-      qm[i] -= kH;
-      const Pose Xp = sensorPose(model_, qp), Xm = sensorPose(model_, qm);
-      const Vec3 v = (Xp.translation() - Xm.translation()) / (2 * kH);
-      const Eigen::AngleAxisd d(Xp.linear() * Xm.linear().transpose());
-      const Vec3 w = d.axis() * d.angle() / (2 * kH);
-      EXPECT_TRUE(testing::matricesNear(Vec3(jac.block<3, 1>(3, i)), v, 1e-6));
-      EXPECT_TRUE(testing::matricesNear(Vec3(jac.block<3, 1>(0, i)), w, 1e-6));
-    }
-    (void)X0;
-  }
-}
-
 }  // namespace
 }  // namespace tauex::robot

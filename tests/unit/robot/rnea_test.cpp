@@ -41,7 +41,9 @@ TEST(RneaTest, PendulumMatchesClosedForm) {
     const VecX qv = vec({q});
     EXPECT_NEAR(rnea.massMatrix(qv)(0, 0), ml2, 1e-12);
     EXPECT_NEAR(rnea.gravity(qv)[0], 0.5 * kG * std::sin(q), 1e-12);
-    EXPECT_NEAR(rnea.coriolis(qv, vec({3.0}))[0], 0.0, 1e-12);
+    // No velocity-product torque on one joint: C q̇ = ID(q, q̇, 0) − g(q) = 0.
+    EXPECT_NEAR(rnea.inverseDynamics(qv, vec({3.0}), vec({0.0}))[0] - rnea.gravity(qv)[0], 0.0,
+                1e-12);
     // A known torque: τ = M q̈ + m g l sin q.
     EXPECT_NEAR(rnea.inverseDynamics(qv, vec({1.5}), vec({-2.0}))[0],
                 ml2 * -2.0 + 0.5 * kG * std::sin(q), 1e-12);
@@ -71,7 +73,8 @@ TEST(RneaTest, PlanarTwoLinkMatchesTextbook) {
         vec({(m1 * c1 + m2 * l1) * kG * std::sin(q[0]) + m2 * c2 * kG * std::sin(q[0] + q[1]),
              m2 * c2 * kG * std::sin(q[0] + q[1])});
     EXPECT_TRUE(testing::matricesNear(rnea.massMatrix(q), m, 1e-12));
-    EXPECT_TRUE(testing::matricesNear(rnea.coriolis(q, qd), cqd, 1e-12));
+    EXPECT_TRUE(testing::matricesNear(
+        VecX(rnea.inverseDynamics(q, qd, VecX::Zero(2)) - rnea.gravity(q)), cqd, 1e-12));
     EXPECT_TRUE(testing::matricesNear(rnea.gravity(q), g, 1e-12));
     EXPECT_TRUE(testing::matricesNear(rnea.inverseDynamics(q, qd, qdd), m * qdd + cqd + g, 1e-11));
   }

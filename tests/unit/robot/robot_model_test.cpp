@@ -26,14 +26,6 @@ TEST(RobotModelTest, Arm6HasSixPlanningJointsAndAFixedGripper) {
   EXPECT_NEAR(mass, 4.6, 0.01);
 }
 
-TEST(RobotModelTest, FullConfigurationHoldsFixedJoints) {
-  const RobotModel m = arm6();
-  const VecX full = m.fullConfiguration(m.home());
-  ASSERT_EQ(full.size(), 8);
-  EXPECT_TRUE(testing::matricesNear(full.head(6), m.home(), 0));
-  EXPECT_DOUBLE_EQ(full[6], m.joints()[6].fixed_position);
-}
-
 TEST(RobotModelTest, SelfCollisionIgnoresParentChild) {
   const RobotModel m = arm6();
   EXPECT_TRUE(m.selfCollisionIgnored(2, 3));   // upper arm – forearm

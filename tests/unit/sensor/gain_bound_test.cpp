@@ -124,7 +124,8 @@ TEST_F(GainBoundTest, UpperBoundHoldsOnMapsOfARun) {
   }
   EXPECT_GT(tighter, 100);  // the bound is informative once the map has content
   EXPECT_GT(as_bare, trials * 9 / 10);
-  EXPECT_NEAR(predictor.patternBound(), predictor.maxGain(), 1e-9 * predictor.maxGain());
+  const double frustum = frustumVolume(model_->sensor(), 0.0, model_->sensor().max_range);
+  EXPECT_NEAR(predictor.patternBound(), frustum, 1e-9 * frustum);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST_F(GainPredictorTest, UnobstructedUnknownViewIsTheFrustumVolume) {
   const double frustum = frustumVolume(model_->sensor(), 0, 1.5);
   for (const int n : {8, 16, 50}) {
     const GainPredictor p(model_, Pose::Identity(), {n, n});
-    EXPECT_NEAR(p.maxGain(), frustum, 1e-12);
+    EXPECT_NEAR(p.patternBound(), frustum, 1e-9 * frustum);
     EXPECT_NEAR(p.predict(m.grid(), lookingAlongX(Vec3(-0.3, 0.01, 0.02)), {}), frustum,
                 1e-9 * frustum);
   }
@@ -116,7 +116,7 @@ TEST_F(GainPredictorTest, OwnLinksHideTheirShadow) {
   // A capsule containing the sensor origin (its own housing) hides nothing.
   robot::WorldCapsule housing{1, Vec3(-0.1, 0, 0), Vec3(0.01, 0, 0), 0.05};
   const double open = p.predict(m.grid(), X_WS, {housing});
-  EXPECT_NEAR(open, p.maxGain(), 1e-9);
+  EXPECT_NEAR(open, frustumVolume(model_->sensor(), 0, 1.5), 1e-9);
   const double hidden = open - p.predict(m.grid(), X_WS, {ball, housing});
   const double half_angle = std::asin(0.25);
   const double solid = 2 * M_PI * (1 - std::cos(half_angle));

@@ -27,7 +27,6 @@ geometry::Obstacle box(const Vec3& center, const Vec3& size) {
 TEST(SceneRayCasterTest, HitsTheNearestFace) {
   const SceneRayCaster caster(
       sceneWith({box(Vec3(1, 0, 0), Vec3(0.2, 1, 1)), box(Vec3(2, 0, 0), Vec3(0.2, 1, 1))}));
-  EXPECT_EQ(caster.numTriangles(), 24u);
   EXPECT_NEAR(caster.castRay(Vec3::Zero(), Vec3::UnitX(), 5), 0.9, 1e-12);
   EXPECT_TRUE(std::isinf(caster.castRay(Vec3::Zero(), -Vec3::UnitX(), 5)));
   EXPECT_TRUE(std::isinf(caster.castRay(Vec3::Zero(), Vec3::UnitX(), 0.8)));

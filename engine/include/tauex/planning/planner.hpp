@@ -121,9 +121,6 @@ std::vector<ParamSpec> plannerParamSpecs(const std::string& planner);
 /// Settings from checked parameter values (see plannerParamSpecs).
 PlannerSettings plannerSettings(const std::string& planner, const ParamSet& params);
 
-/// Names of the registered planners: "rrt", "rrt_star", "prm".
-std::vector<std::string> plannerNames();
-
 /// A planner by name, over the joint-limit box of `lower`/`upper`.
 /// \throws tauex::Error (unknown_algorithm) listing the known names.
 std::unique_ptr<Planner> makePlanner(const std::string& name,

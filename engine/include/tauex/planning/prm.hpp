@@ -20,8 +20,6 @@ class Prm final : public Planner {
 
   /// Milestones of the roadmap after solve [rad].
   const std::vector<VecX>& milestones() const { return milestones_; }
-  /// Number of directed edges after solve.
-  std::size_t edgeCount() const;
 
  protected:
   void doSolve(const VecX& start, const VecX& goal, Rng& rng, const CancelToken* cancel,

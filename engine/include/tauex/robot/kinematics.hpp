@@ -23,8 +23,4 @@ Pose sensorPose(const RobotModel& model, const VecX& q);
 /// Pose of the tool frame T in the base frame, X_BT(q).
 Pose toolPose(const RobotModel& model, const VecX& q);
 
-/// Geometric Jacobian of the sensor frame in the base frame: rows 0–2 angular velocity,
-/// rows 3–5 linear velocity of the sensor origin, per planning joint (6 × dof()).
-MatX sensorJacobian(const RobotModel& model, const VecX& q);
-
 }  // namespace tauex::robot

@@ -42,9 +42,6 @@ class Rnea {
   /// Gravity torques g(q) [N·m], size dof().
   VecX gravity(const VecX& q) const;
 
-  /// Velocity-product torques C(q,q̇)q̇ [N·m], size dof().
-  VecX coriolis(const VecX& q, const VecX& qd) const;
-
   /// Joint-space mass matrix M(q) [kg·m²], dof() × dof(), column j = ID(q, 0, e_j) without
   /// gravity.
   MatX massMatrix(const VecX& q) const;

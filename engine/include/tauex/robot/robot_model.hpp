@@ -121,11 +121,6 @@ class RobotModel {
   /// parent and child, or listed in self_collision_ignore.
   bool selfCollisionIgnored(int a, int b) const;
 
-  /// Angles of all joints [rad], size numJoints(), from a planning configuration (fixed joints
-  /// at their fixed position).
-  /// \throws tauex::Error (invalid_argument) if q.size() != dof().
-  VecX fullConfiguration(const VecX& q) const;
-
   /// How forward kinematics places joint j's link in its parent's, worked out once: a fixed
   /// joint's link frame (X_PJ turned by fixed_position) is constant, and a joint frame whose
   /// rotation is exactly the identity leaves the joint's rotation as it is.

@@ -93,8 +93,6 @@ class GainPredictor {
   /// rays · pixel_area · max_range³ / 3 [m³] (the frustum volume).
   double patternBound() const;
 
-  /// The largest possible gain: the frustum volume up to max range [m³].
-  double maxGain() const;
   const RayPattern& pattern() const { return pattern_; }
   const GainOptions& options() const { return options_; }
 

@@ -24,8 +24,6 @@ class SceneRayCaster {
   /// +infinity if none lies within max_distance [m].
   double castRay(const Vec3& origin, const Vec3& direction, double max_distance) const;
 
-  std::size_t numTriangles() const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
