@@ -15,16 +15,6 @@
 
 namespace tauex::geometry {
 
-const char* contactKindName(ContactKind kind) {
-  switch (kind) {
-    case ContactKind::kNone: return "none";
-    case ContactKind::kWorkspace: return "workspace";
-    case ContactKind::kSelf: return "self";
-    case ContactKind::kObstacle: return "obstacle";
-  }
-  return "unknown";
-}
-
 namespace {
 
 using FclGeometry = fcl::CollisionGeometryd;

@@ -234,7 +234,6 @@ TEST_F(CollisionTest, WorkspaceBoundsBlock) {
   const SceneCollision sc(model_, std::make_shared<Scene>(s));
   const CollisionReport r = sc.check(VecX::Zero(6));  // hangs 0.7 m down
   EXPECT_EQ(r.kind, ContactKind::kWorkspace);
-  EXPECT_STREQ(contactKindName(r.kind), "workspace");
 }
 
 TEST_F(CollisionTest, FourSpheresStartIsFree) {

@@ -26,6 +26,18 @@ bool closedAndOriented(const TriangleMesh& m) {
   return true;
 }
 
+/// Signed volume enclosed by a closed, outward-facing triangle mesh [m³] (divergence theorem).
+double enclosedVolume(const TriangleMesh& mesh) {
+  double six_v = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
+    const Vec3& c = mesh.vertices[static_cast<std::size_t>(t[2])];
+    six_v += a.dot(b.cross(c));
+  }
+  return six_v / 6.0;
+}
+
 Obstacle shape(ShapeType type) {
   Obstacle o;
   o.type = type;

@@ -15,9 +15,6 @@ namespace tauex::geometry {
 /// self-collision, then the scene's obstacles.
 enum class ContactKind { kNone, kWorkspace, kSelf, kObstacle };
 
-/// Stable name of a ContactKind: "none", "workspace", "self", "obstacle".
-const char* contactKindName(ContactKind kind);
-
 /// The outcome of one collision query at a configuration.
 struct CollisionReport {
   ContactKind kind = ContactKind::kNone;

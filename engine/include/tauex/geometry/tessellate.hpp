@@ -14,7 +14,4 @@ TriangleMesh tessellate(const Obstacle& obstacle, int segments = 32);
 /// All obstacles of a scene tessellated into one world-frame mesh (see tessellate()).
 TriangleMesh tessellateScene(const Scene& scene, int segments = 32);
 
-/// Signed volume enclosed by a closed, outward-facing triangle mesh [m³] (divergence theorem).
-double enclosedVolume(const TriangleMesh& mesh);
-
 }  // namespace tauex::geometry
