@@ -35,23 +35,10 @@ const char* nameIn(const std::array<std::pair<Enum, const char*>, N>& table, Enu
   return "unknown";
 }
 
-template <typename Enum, std::size_t N>
-std::optional<Enum> parseIn(const std::array<std::pair<Enum, const char*>, N>& table,
-                            std::string_view name) {
-  for (const auto& [v, n] : table) {
-    if (name == n) return v;
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 const char* stopReasonName(StopReason reason) {
   return nameIn(kStopReasons, reason);
-}
-
-std::optional<StopReason> parseStopReason(std::string_view name) {
-  return parseIn(kStopReasons, name);
 }
 
 std::ostream& operator<<(std::ostream& out, StopReason reason) {
@@ -63,7 +50,10 @@ const char* runStatusName(RunStatus status) {
 }
 
 std::optional<RunStatus> parseRunStatus(std::string_view name) {
-  return parseIn(kRunStatuses, name);
+  for (const auto& [status, status_name] : kRunStatuses) {
+    if (name == status_name) return status;
+  }
+  return std::nullopt;
 }
 
 std::ostream& operator<<(std::ostream& out, RunStatus status) {

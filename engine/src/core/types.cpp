@@ -24,10 +24,4 @@ Vec3 rpyFromRotation(const Mat3& r) {
   return {roll, pitch, yaw};
 }
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 }  // namespace tauex

@@ -22,12 +22,11 @@ const RunStatus kAllStatuses[] = {RunStatus::kQueued,    RunStatus::kRunning,
                                   RunStatus::kSucceeded, RunStatus::kFailed,
                                   RunStatus::kCanceled,  RunStatus::kInterrupted};
 
-TEST(StopReason, NamesAreDistinctAndParseBack) {
+TEST(StopReason, NamesAreDistinct) {
   std::set<std::string> names;
   for (StopReason r : kAllReasons) {
     const std::string name = stopReasonName(r);
     EXPECT_TRUE(names.insert(name).second) << name;
-    EXPECT_EQ(parseStopReason(name), r) << name;
     std::ostringstream out;
     out << r;
     EXPECT_EQ(out.str(), name);
@@ -36,9 +35,6 @@ TEST(StopReason, NamesAreDistinctAndParseBack) {
   EXPECT_STREQ(stopReasonName(StopReason::kNoInformativeConfiguration),
                "no_informative_configuration");
   EXPECT_STREQ(stopReasonName(StopReason::kMaxIterations), "max_iterations");
-  EXPECT_EQ(parseStopReason("server_restart"), std::nullopt);
-  EXPECT_EQ(parseStopReason(""), std::nullopt);
-  EXPECT_EQ(parseStopReason("Energy_Budget"), std::nullopt);
 }
 
 TEST(RunStatus, NamesParseBackAndTerminalOnesAreTheEnded) {

@@ -23,10 +23,5 @@ TEST(TypesTest, RpyIsZyxOrder) {
   EXPECT_TRUE(testing::matricesNear(r2 * Vec3::UnitY(), Vec3::UnitZ(), 1e-12));
 }
 
-TEST(TypesTest, SkewIsCrossProduct) {
-  const Vec3 a(1, -2, 3), b(-0.5, 4, 2);
-  EXPECT_TRUE(testing::matricesNear(skew(a) * b, a.cross(b), 1e-12));
-}
-
 }  // namespace
 }  // namespace tauex

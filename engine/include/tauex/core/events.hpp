@@ -87,9 +87,6 @@ enum class StopReason : std::uint8_t {
 /// The name of a stop reason, e.g. "energy_budget".
 const char* stopReasonName(StopReason reason);
 
-/// The stop reason of that name, or std::nullopt for any other string.
-std::optional<StopReason> parseStopReason(std::string_view name);
-
 /// Writes stopReasonName(reason).
 std::ostream& operator<<(std::ostream& out, StopReason reason);
 

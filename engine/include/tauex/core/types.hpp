@@ -29,7 +29,4 @@ Pose poseFromXyzRpy(const Vec3& xyz, const Vec3& rpy);
 /// pitch = ±π/2).
 Vec3 rpyFromRotation(const Mat3& r);
 
-/// Skew-symmetric matrix [v]× with [v]× w = v × w.
-Mat3 skew(const Vec3& v);
-
 }  // namespace tauex
