@@ -13,12 +13,6 @@ json toJson(const MapVolumes& v) {
 
 namespace {
 
-json pathJson(const std::vector<VecX>& path) {
-  json a = json::array();
-  for (const auto& q : path) a.push_back(toJson(q));
-  return a;
-}
-
 struct Encoder {
   bool include_voxels;
 
@@ -41,7 +35,7 @@ struct Encoder {
     return j;
   }
   json operator()(const RobotMoved& e) const {
-    return {{"type", "robot_moved"}, {"step", e.step}, {"t", e.t}, {"q", pathJson(e.q)}};
+    return {{"type", "robot_moved"}, {"step", e.step}, {"t", e.t}, {"q", toJson(e.q)}};
   }
   json operator()(const EnergySpent& e) const {
     return {{"type", "energy_spent"},
@@ -53,7 +47,7 @@ struct Encoder {
   json operator()(const PlanChosen& e) const {
     return {{"type", "plan_chosen"},
             {"step", e.step},
-            {"path", pathJson(e.path)},
+            {"path", toJson(e.path)},
             {"predicted_gain", e.predicted_gain},
             {"predicted_cost", e.predicted_cost},
             {"utility", e.utility},

@@ -132,10 +132,7 @@ json sceneToJson(const Scene& s, bool include_mesh_data) {
         j["file"] = o.mesh_file;
         if (o.mesh_scale != 1.0) j["scale"] = o.mesh_scale;
         if (include_mesh_data) {
-          json v = json::array(), t = json::array();
-          for (const auto& p : o.mesh.vertices) v.push_back(toJson(p));
-          for (const auto& tri : o.mesh.triangles) t.push_back({tri[0], tri[1], tri[2]});
-          j["mesh"] = {{"vertices", v}, {"triangles", t}};
+          j["mesh"] = {{"vertices", toJson(o.mesh.vertices)}, {"triangles", o.mesh.triangles}};
         }
         break;
       }

@@ -105,8 +105,6 @@ MotionPlan planMotion(const MotionPlanQuery& query, const CancelToken* cancel) {
 
 nlohmann::json motionPlanJson(const MotionPlanQuery& query, const MotionPlan& plan) {
   const planning::PlanResult& r = plan.result;
-  nlohmann::json path = nlohmann::json::array();
-  for (const auto& q : r.path) path.push_back(io::toJson(q));
   nlohmann::json out = {{"found", r.found()},
                         {"status", planning::planStatusName(r.status)},
                         {"planner", query.planner},
@@ -120,7 +118,7 @@ nlohmann::json motionPlanJson(const MotionPlanQuery& query, const MotionPlan& pl
                         {"planning_time_s", r.planning_time_s},
                         {"tree_size", r.tree_size},
                         {"speed", query.speed},
-                        {"path", path},
+                        {"path", io::toJson(r.path)},
                         {"ista", nullptr},
                         {"ed", nullptr},
                         {"energy", nullptr}};

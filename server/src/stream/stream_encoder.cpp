@@ -88,21 +88,18 @@ nlohmann::json eventMessage(const Event& event, std::uint64_t seq) {
               {"changed_voxels", e.changes.size()}};
     }
     nlohmann::json operator()(const RobotMoved& e) const {
-      nlohmann::json q = nlohmann::json::array();
-      for (const auto& qi : e.q) q.push_back(io::toJson(qi));
-      return {{"type", "robot"}, {"seq", seq}, {"step", e.step}, {"t", e.t}, {"q", q}};
+      return {
+          {"type", "robot"}, {"seq", seq}, {"step", e.step}, {"t", e.t}, {"q", io::toJson(e.q)}};
     }
     nlohmann::json operator()(const EnergySpent& e) const {
       return {{"type", "metrics"}, {"seq", seq},         {"step", e.step},
               {"t", e.t},          {"energy", e.energy}, {"torque_ratio", e.torque_ratio}};
     }
     nlohmann::json operator()(const PlanChosen& e) const {
-      nlohmann::json path = nlohmann::json::array();
-      for (const auto& q : e.path) path.push_back(io::toJson(q));
       return {{"type", "plan"},
               {"seq", seq},
               {"step", e.step},
-              {"path", path},
+              {"path", io::toJson(e.path)},
               {"predicted_gain_m3", e.predicted_gain},
               {"predicted_cost", e.predicted_cost},
               {"utility", e.utility},

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,14 @@ nlohmann::json toJson(const Vec3& v);
 nlohmann::json toJson(const VecX& v);
 /// {"xyz": [..], "rpy": [..]}
 nlohmann::json toJson(const Pose& X);
+
+/// An array of the items' JSON, e.g. a path of configurations or a mesh's vertices.
+template <typename T>
+nlohmann::json toJson(const std::vector<T>& items) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const T& item : items) a.push_back(toJson(item));
+  return a;
+}
 
 /// Runs `load`, prefixing the location of any tauex::Error it throws with `file`, so every
 /// error of a file loader reads "scenes/E1.json: obstacles[3].radius: must be positive".
