@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -61,13 +60,6 @@ std::uint64_t parseSeed(const std::string& item, const std::string& where) {
   return std::stoull(s);
 }
 
-/// 17 significant digits: reading the text back gives the same double.
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
 }  // namespace
 
 void writeFileAtomically(const std::string& file, const std::string& text) {
@@ -95,6 +87,7 @@ namespace {
 
 std::string traceText(const StudyRunTrace& t) {
   std::ostringstream os;
+  os.precision(17);  // 17 significant digits: reading the text back gives the same double
   os << "# tauex exploration study run\n"
      << "# algorithm," << t.key.algorithm << "\n"
      << "# scene," << t.key.scene << "\n"
@@ -102,19 +95,19 @@ std::string traceText(const StudyRunTrace& t) {
      << "# config," << t.config << "\n"
      << "# stop_reason," << t.stop_reason << "\n"
      << "# steps," << t.steps << "\n"
-     << "# energy," << exact(t.energy) << "\n"
-     << "# energy_max," << exact(t.energy_max) << "\n"
-     << "# time_s," << exact(t.time_s) << "\n"
-     << "# explored," << exact(t.explored) << "\n"
-     << "# wall_time_s," << exact(t.wall_time_s) << "\n";
+     << "# energy," << t.energy << "\n"
+     << "# energy_max," << t.energy_max << "\n"
+     << "# time_s," << t.time_s << "\n"
+     << "# explored," << t.explored << "\n"
+     << "# wall_time_s," << t.wall_time_s << "\n";
   if (t.scans) os << "# scans," << *t.scans << "\n";
-  if (t.max_torque_ratio) os << "# max_torque_ratio," << exact(*t.max_torque_ratio) << "\n";
+  if (t.max_torque_ratio) os << "# max_torque_ratio," << *t.max_torque_ratio << "\n";
   for (const auto& [name, value] : t.metrics) {
-    os << "# metric." << name << ',' << exact(value) << "\n";
+    os << "# metric." << name << ',' << value << "\n";
   }
   os << "energy,explored,t,step\n";
   for (const auto& p : t.points) {
-    os << exact(p.energy) << ',' << exact(p.explored) << ',' << exact(p.t) << ',' << p.step << '\n';
+    os << p.energy << ',' << p.explored << ',' << p.t << ',' << p.step << '\n';
   }
   return os.str();
 }
@@ -164,15 +157,16 @@ std::vector<std::pair<std::uint64_t, std::uint64_t>> seedRanges(const std::strin
 // 17 significant digits) that a run file records.
 std::string requestFingerprint(const RunRequest& r) {
   std::ostringstream os;
+  os.precision(17);
   os << "robot=" << r.robot << ";scene=" << r.scene << ";algorithm=" << r.algorithm
-     << ";seed=" << r.seed << ";energy_max=" << exact(r.budget.energy_max)
-     << ";time_max=" << exact(r.budget.time_max);
+     << ";seed=" << r.seed << ";energy_max=" << r.budget.energy_max
+     << ";time_max=" << r.budget.time_max;
   for (const auto& spec : r.params.specs()) {
     os << ';' << spec.name << '=';
     switch (spec.type) {
       case ParamType::kString: os << r.params.getString(spec.name); break;
       case ParamType::kBool: os << (r.params.getBool(spec.name) ? "true" : "false"); break;
-      default: os << exact(r.params.getDouble(spec.name));
+      default: os << r.params.getDouble(spec.name);
     }
   }
   return os.str();
@@ -469,10 +463,11 @@ std::string explorableFilePath(const std::string& dir, const std::string& scene)
 
 void writeExplorable(const std::string& path, const StudyExplorable& e) {
   std::ostringstream os;
+  os.precision(17);
   os << "# tauex study explorable volume\n"
-     << "scene," << e.scene << "\nrobot," << e.robot << "\nresolution," << exact(e.resolution)
+     << "scene," << e.scene << "\nrobot," << e.robot << "\nresolution," << e.resolution
      << "\nsamples," << e.samples << "\nscans," << e.volume.scans << "\ndraws," << e.volume.draws
-     << "\nexplored_m3," << exact(e.volume.explored_m3) << "\n";
+     << "\nexplored_m3," << e.volume.explored_m3 << "\n";
   writeFileAtomically(path, os.str());
 }
 

@@ -14,12 +14,6 @@ namespace {
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                 "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(6) << v;
-  return os.str();
-}
-
 std::string px(double v) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << v;
@@ -162,7 +156,7 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& op
     };
     os << "<g class=\"series\" clip-path=\"url(#plot-area)\">\n";
     if (s.style != PlotSeries::Style::kScatter) {
-      os << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << num(s.width)
+      os << "<path fill=\"none\" stroke=\"" << color << "\" stroke-width=\"" << s.width
          << "\" d=\"";
       if (s.style == PlotSeries::Style::kSegments) {
         for (std::size_t i = 0; i + 1 < s.x.size(); i += 2) {
@@ -182,7 +176,7 @@ std::string svgPlot(const std::vector<PlotSeries>& series, const PlotOptions& op
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (s.style == PlotSeries::Style::kSegments || !finite(i)) continue;  // markers
       os << "<circle cx=\"" << px(sx(s.x[i])) << "\" cy=\"" << px(sy(s.y[i])) << "\" r=\""
-         << num(s.marker_radius) << "\" fill=\"" << color << "\"/>\n";
+         << s.marker_radius << "\" fill=\"" << color << "\"/>\n";
     }
     os << "</g>\n";
     if (!s.label.empty()) legend.emplace_back(s.label, color);
