@@ -128,10 +128,9 @@ class StageProgress {
     if (bar_) bar_->finish();
   }
   void operator()(const std::string& stage, long done, long total) {
-    if (!enabled_) return;
     if (stage != stage_) {
       if (bar_) bar_->finish();
-      bar_ = std::make_unique<ProgressBar>(stage, total);
+      bar_ = std::make_unique<ProgressBar>(stage, total, enabled_);
       stage_ = stage;
     }
     bar_->update(done);
