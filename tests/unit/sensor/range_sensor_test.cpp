@@ -1,6 +1,7 @@
 #include "tauex/sensor/range_sensor.hpp"
 
 #include <memory>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -33,6 +34,18 @@ class RangeSensorTest : public ::testing::Test {
     o.size = Vec3(2 * half, 2 * half, 0.1);
     o.X_WO = X_WS * Pose(Eigen::Translation3d(0, 0, depth + 0.05));
     return o;
+  }
+
+  /// The sensor without noise and with 1 cm of depth noise, both facing a box `half` [m]
+  /// half-wide 0.6 m ahead of the home configuration.
+  std::pair<RangeSensor, RangeSensor> exactAndNoisy(double half) const {
+    robot::RobotDescription d = model_->data();
+    d.sensor.noise_stddev = 0.01;
+    geometry::Scene scene = emptyScene();
+    scene.obstacles.push_back(boxInFront(model_->home(), 0.6, half));
+    const auto caster = std::make_shared<SceneRayCaster>(scene);
+    return {RangeSensor(model_, caster, X_WB_),
+            RangeSensor(std::make_shared<robot::RobotModel>(d), caster, X_WB_)};
   }
 };
 
@@ -204,14 +217,7 @@ TEST_F(RangeSensorTest, OwnLinksHideWhatTheyCover) {
 }
 
 TEST_F(RangeSensorTest, NoiseIsSeededAndOffByDefault) {
-  robot::RobotDescription d = model_->data();
-  d.sensor.noise_stddev = 0.01;
-  const auto noisy_model = std::make_shared<robot::RobotModel>(d);
-  geometry::Scene scene = emptyScene();
-  scene.obstacles.push_back(boxInFront(model_->home(), 0.6, 0.5));
-  const auto caster = std::make_shared<SceneRayCaster>(scene);
-  const RangeSensor exact(model_, caster, X_WB_);
-  const RangeSensor noisy(noisy_model, caster, X_WB_);
+  const auto [exact, noisy] = exactAndNoisy(0.5);
   Rng a(1), b(1);
   const map::Scan s0 = exact.scan(model_->home(), &a);
   const map::Scan s1 = noisy.scan(model_->home(), &a);
@@ -235,14 +241,7 @@ TEST_F(RangeSensorTest, NoiseIsSeededAndOffByDefault) {
 // Without noise the rays may be read on several threads: the same scan, ray for ray; a noisy
 // scan draws its noise in ray order on any thread count.
 TEST_F(RangeSensorTest, ScansOnTwoThreadsAreTheSame) {
-  robot::RobotDescription d = model_->data();
-  d.sensor.noise_stddev = 0.01;
-  const auto noisy_model = std::make_shared<robot::RobotModel>(d);
-  geometry::Scene scene = emptyScene();
-  scene.obstacles.push_back(boxInFront(model_->home(), 0.6, 0.3));
-  const auto caster = std::make_shared<SceneRayCaster>(scene);
-  const RangeSensor exact(model_, caster, X_WB_);
-  const RangeSensor noisy(noisy_model, caster, X_WB_);
+  const auto [exact, noisy] = exactAndNoisy(0.3);
   VecX q = model_->home();
   q[0] += 0.3;  // part of the box, part free space
   for (const RangeSensor* sensor : {&exact, &noisy}) {
