@@ -152,9 +152,9 @@ bool RobotModel::selfCollisionIgnored(int a, int b) const {
   return false;
 }
 
-void RobotModel::checkSize(const VecX& q, const std::string& where, ErrorCode code) const {
-  TAUEX_CHECK(
-      q.size() == dof(), code, where,
+void RobotModel::throwSizeError(const VecX& q, const char* where, ErrorCode code) const {
+  throw Error(
+      code, where,
       "expected " + std::to_string(dof()) + " joint values, got " + std::to_string(q.size()));
 }
 
@@ -164,7 +164,7 @@ bool RobotModel::withinLimits(const VecX& q) const {
 }
 
 void RobotModel::checkConfiguration(const VecX& q, const std::string& where, ErrorCode code) const {
-  checkSize(q, where, code);
+  checkSize(q, where.c_str(), code);
   for (int k = 0; k < dof(); ++k) {
     const Joint& j = d_.joints[static_cast<std::size_t>(planning_[static_cast<std::size_t>(k)])];
     const std::string w = where + "[" + std::to_string(k) + "]";

@@ -96,13 +96,13 @@ RunSession::RunSession(RunSetup s)
 }
 
 void RunSession::sense(double predicted_gain) {
-  emitScan(takeScan(q_), predicted_gain);
+  emitScan(takeScan(q_, g_scans_on_threads.load(std::memory_order_relaxed) ? threadCount() : 1),
+           predicted_gain);
 }
 
-RunSession::Sensed RunSession::takeScan(const VecX& q) {
+RunSession::Sensed RunSession::takeScan(const VecX& q, int threads) {
   const double explored_before = map_.volumes().explored;
   Sensed out;
-  const int threads = g_scans_on_threads.load(std::memory_order_relaxed) ? threadCount() : 1;
   out.changes = map_.integrateScan(sensor_.scan(q, nullptr, threads), threads);
   ++scans_;
   out.volumes = map_.volumes();
@@ -221,7 +221,7 @@ std::optional<StopReason> RunSession::executeAndSense(const std::vector<VecX>& p
       VecX q;
       while (ahead.pop(index, q)) {
         try {
-          sensed.emplace_back(index, takeScan(q));
+          sensed.emplace_back(index, takeScan(q, 1));  // this thread is the scans' own
         } catch (...) {
           sensing_error = std::current_exception();
           return;

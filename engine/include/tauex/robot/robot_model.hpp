@@ -136,14 +136,18 @@ class RobotModel {
 
   /// Checks that q has dof() values ("expected N joint values, got M").
   /// \throws tauex::Error (code, invalid_argument by default) at `where`.
-  void checkSize(const VecX& q, const std::string& where = "q",
-                 ErrorCode code = ErrorCode::kInvalidArgument) const;
+  /// Called per configuration on hot paths: a plain comparison, the message only on failure.
+  void checkSize(const VecX& q, const char* where = "q",
+                 ErrorCode code = ErrorCode::kInvalidArgument) const {
+    if (q.size() != dof()) throwSizeError(q, where, code);
+  }
   /// Checks a configuration given by a caller: its size, finiteness and limits.
   /// \throws tauex::Error (code) at `where`, naming the joint.
   void checkConfiguration(const VecX& q, const std::string& where,
                           ErrorCode code = ErrorCode::kInvalidArgument) const;
 
  private:
+  [[noreturn]] void throwSizeError(const VecX& q, const char* where, ErrorCode code) const;
   RobotDescription d_;
   std::vector<int> planning_;
   std::vector<int> planning_index_;

@@ -126,8 +126,8 @@ class RunSession {
     MapVolumes volumes;
     double obtained_gain = 0.0;
   };
-  /// Takes the scan at q and integrates it.
-  Sensed takeScan(const VecX& q);
+  /// Takes the scan at q and integrates it, reading and marching its rays on `threads`.
+  Sensed takeScan(const VecX& q, int threads);
   /// Emits ScanApplied for `sensed`, at the current step, time and energy.
   void emitScan(Sensed sensed, double predicted_gain);
   bool planningRoot(const MapValidityChecker& checker, VecX& root) const;
