@@ -7,16 +7,6 @@
 #include "tauex/core/error.hpp"
 
 namespace tauex::session {
-namespace {
-
-void checkSize(const robot::RobotModel& model, const VecX& q, const char* where) {
-  TAUEX_CHECK(q.size() == model.dof(), ErrorCode::kInvalidArgument, where,
-              "has " + std::to_string(q.size()) + " entries, the robot has " +
-                  std::to_string(model.dof()) + " planning joints");
-}
-
-}  // namespace
-
 double segmentBoxDistanceSquared(const Vec3& p0, const Vec3& p1, const Vec3& box_min,
                                  const Vec3& box_max) {
   const Vec3 d = p1 - p0;
@@ -80,7 +70,7 @@ MapValidityChecker::MapValidityChecker(std::shared_ptr<const robot::RobotModel> 
       resolution_(grid.resolution()),
       size_{grid.size(0), grid.size(1), grid.size(2)} {
   TAUEX_CHECK(model_ != nullptr, ErrorCode::kInvalidArgument, "model", "is null");
-  if (q_body != nullptr) checkSize(*model_, *q_body, "q_body");
+  if (q_body != nullptr) model_->checkSize(*q_body, "q_body");
   blocked_.resize(static_cast<std::size_t>(grid.numCells()));
   for (int i = 0; i < grid.numCells(); ++i) {
     blocked_[static_cast<std::size_t>(i)] = grid.state(i) != VoxelState::kFree ? 1 : 0;
@@ -251,11 +241,26 @@ bool MapValidityChecker::capsuleBlocked(const robot::WorldCapsule& c) const {
   return false;
 }
 
-bool MapValidityChecker::inSelfCollision(const std::vector<robot::WorldCapsule>& caps) const {
+bool MapValidityChecker::inSelfCollision(const std::vector<robot::WorldCapsule>& caps,
+                                         const std::vector<double>* travel) const {
+  const std::size_t nj = model_->joints().size();
   for (std::size_t i = 0; i < caps.size(); ++i) {
     for (std::size_t j = i + 1; j < caps.size(); ++j) {
       if (model_->selfCollisionIgnored(caps[i].joint, caps[j].joint)) continue;
-      const double rr = caps[i].radius + caps[j].radius;
+      double rr = caps[i].radius + caps[j].radius;
+      if (travel != nullptr) {
+        // Two links move relative to each other only through the joints that are ancestors of
+        // one of them and not of the other (the common ancestors move both rigidly).
+        const auto li = static_cast<std::size_t>(caps[i].joint);
+        const auto lj = static_cast<std::size_t>(caps[j].joint);
+        double rel = 2.0 * kMargin;
+        for (std::size_t k = 0; k < nj; ++k) {
+          if (ancestor_[li * nj + k] != ancestor_[lj * nj + k]) {
+            rel += (*travel)[k] * (reach_[i * nj + k] + reach_[j * nj + k]);
+          }
+        }
+        rr += rel;
+      }
       if (robot::segmentSegmentDistanceSquared(caps[i].p0, caps[i].p1, caps[j].p0, caps[j].p1) <
           rr * rr) {
         return true;
@@ -273,7 +278,7 @@ bool MapValidityChecker::collisionFree(const std::vector<robot::WorldCapsule>& c
 }
 
 bool MapValidityChecker::isValid(const VecX& q) const {
-  checkSize(*model_, q, "q");
+  model_->checkSize(q);
   if (!model_->withinLimits(q)) return false;
   thread_local std::vector<robot::WorldCapsule> capsules;
   robot::worldCapsules(*model_, X_WB_, q, capsules);
@@ -288,34 +293,13 @@ bool MapValidityChecker::inflatedFree(const std::vector<robot::WorldCapsule>& ca
     c.radius += inflate[i];
     if (capsuleBlocked(c)) return false;
   }
-  // Two links move relative to each other only through the joints that are ancestors of one
-  // of them and not of the other (the common ancestors move both rigidly).
-  const std::size_t nj = model_->joints().size();
-  for (std::size_t i = 0; i < caps.size(); ++i) {
-    for (std::size_t j = i + 1; j < caps.size(); ++j) {
-      if (model_->selfCollisionIgnored(caps[i].joint, caps[j].joint)) continue;
-      const auto li = static_cast<std::size_t>(caps[i].joint);
-      const auto lj = static_cast<std::size_t>(caps[j].joint);
-      double rel = 2.0 * kMargin;
-      for (std::size_t k = 0; k < nj; ++k) {
-        if (ancestor_[li * nj + k] != ancestor_[lj * nj + k]) {
-          rel += travel[k] * (reach_[i * nj + k] + reach_[j * nj + k]);
-        }
-      }
-      const double rr = caps[i].radius + caps[j].radius + rel;
-      if (robot::segmentSegmentDistanceSquared(caps[i].p0, caps[i].p1, caps[j].p0, caps[j].p1) <
-          rr * rr) {
-        return false;
-      }
-    }
-  }
-  return true;
+  return !inSelfCollision(caps, &travel);
 }
 
 bool MapValidityChecker::isMotionValid(const VecX& a, const VecX& b) const {
   if (!certify_ || num_capsules_ < 0) return planning::ValidityChecker::isMotionValid(a, b);
-  checkSize(*model_, a, "q");
-  checkSize(*model_, b, "q");
+  model_->checkSize(a);
+  model_->checkSize(b);
   // The states of ValidityChecker::isMotionValid, computed the same way (the same roundings).
   const double d = (b - a).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(d / resolution())));

@@ -80,8 +80,10 @@ class MapValidityChecker : public planning::ValidityChecker {
   void setMotionCertificates(bool on) { certify_ = on; }
   bool motionCertificates() const { return certify_; }
 
-  /// Whether two capsules of different, non-ignored links overlap.
-  bool inSelfCollision(const std::vector<robot::WorldCapsule>& capsules) const;
+  /// Whether two capsules of different, non-ignored links overlap; with `travel`, whether they
+  /// can meet when each joint j travels at most (*travel)[j] [rad] (the motion certificates).
+  bool inSelfCollision(const std::vector<robot::WorldCapsule>& capsules,
+                       const std::vector<double>* travel = nullptr) const;
   /// Whether the capsule (W) meets a blocked cell or leaves the grid.
   bool capsuleBlocked(const robot::WorldCapsule& capsule) const;
 
