@@ -129,15 +129,4 @@ VecX CubicSplineTrajectory::position(double t) const {
   return q;
 }
 
-CubicSplineTrajectory CubicSplineTrajectory::timeScaled(double factor) const {
-  TAUEX_CHECK(std::isfinite(factor) && factor > 0.0, ErrorCode::kInvalidArgument, "factor",
-              "time scale must be positive");
-  CubicSplineTrajectory s = *this;
-  for (double& t : s.times_) t *= factor;
-  for (double& t : s.vertex_times_) t *= factor;
-  s.hold_duration_ *= factor;
-  s.second_ /= factor * factor;
-  return s;
-}
-
 }  // namespace tauex::trajectory

@@ -26,10 +26,4 @@ void QuinticTrajectory::evaluate(double t, VecX& q, VecX& qd, VecX& qdd) const {
   qdd = (b.ddp / (tf_ * tf_)) * delta;
 }
 
-QuinticTrajectory QuinticTrajectory::timeScaled(double factor) const {
-  TAUEX_CHECK(std::isfinite(factor) && factor > 0.0, ErrorCode::kInvalidArgument, "factor",
-              "time scale must be positive");
-  return QuinticTrajectory(q0_, q1_, tf_ * factor);
-}
-
 }  // namespace tauex::trajectory

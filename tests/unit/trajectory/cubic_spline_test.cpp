@@ -66,9 +66,9 @@ TEST(CubicSplineTest, TwoPointSplineIsTheCubicRestToRest) {
   }
 }
 
-TEST(CubicSplineTest, TimeScalingAndZeroLengthHold) {
+TEST(CubicSplineTest, TwiceTheDurationHalvesTheSpeedAndAZeroLengthPathHolds) {
   const auto s = CubicSplineTrajectory::withDuration(samplePath(), 3.0);
-  const auto slow = s.timeScaled(2.0);
+  const auto slow = CubicSplineTrajectory::withDuration(samplePath(), 6.0);
   EXPECT_DOUBLE_EQ(slow.duration(), 6.0);
   VecX q, qd, qdd, qs, qds, qdds;
   s.evaluate(1.1, q, qd, qdd);

@@ -48,10 +48,10 @@ TEST(QuinticTest, DerivativesMatchFiniteDifferences) {
   }
 }
 
-TEST(QuinticTest, TimeScalingSlowsDown) {
+TEST(QuinticTest, TwiceTheDurationHalvesTheSpeed) {
   const VecX q0 = VecX::Zero(2), q1 = VecX::Ones(2);
   const QuinticTrajectory fast(q0, q1, 0.5);
-  const QuinticTrajectory slow = fast.timeScaled(2.0);
+  const QuinticTrajectory slow(q0, q1, 1.0);
   EXPECT_DOUBLE_EQ(slow.duration(), 1.0);
   VecX q, qd, qdd, qs, qds, qdds;
   fast.evaluate(0.2, q, qd, qdd);

@@ -37,11 +37,6 @@ class CubicSplineTrajectory {
   void evaluate(double t, VecX& q, VecX& qd, VecX& qdd) const;
   VecX position(double t) const;
 
-  /// The same path traversed in `factor` times the time (factor > 0): velocities scale by
-  /// 1/factor, accelerations by 1/factor².
-  /// \throws tauex::Error (invalid_argument) for factor ≤ 0.
-  CubicSplineTrajectory timeScaled(double factor) const;
-
  private:
   CubicSplineTrajectory() = default;
   static CubicSplineTrajectory build(const std::vector<VecX>& path, double duration,

@@ -39,9 +39,6 @@ class QuinticTrajectory {
   /// [0, duration()]); outputs are resized.
   void evaluate(double t, VecX& q, VecX& qd, VecX& qdd) const;
 
-  /// The same path traversed in `factor` times the time (factor > 0).
-  QuinticTrajectory timeScaled(double factor) const;
-
  private:
   VecX q0_, q1_;
   double tf_;
