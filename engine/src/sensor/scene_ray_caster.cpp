@@ -72,9 +72,6 @@ struct SceneRayCaster::Impl {
 SceneRayCaster::SceneRayCaster(const geometry::Scene& scene, int segments)
     : impl_(std::make_unique<Impl>(geometry::tessellateScene(scene, segments))) {}
 
-SceneRayCaster::SceneRayCaster(const geometry::TriangleMesh& mesh_W)
-    : impl_(std::make_unique<Impl>(mesh_W)) {}
-
 SceneRayCaster::~SceneRayCaster() = default;
 
 double SceneRayCaster::castRay(const Vec3& origin, const Vec3& direction,

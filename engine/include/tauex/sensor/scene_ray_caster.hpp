@@ -14,8 +14,6 @@ class SceneRayCaster {
  public:
   /// \param segments circle subdivision of the tessellated spheres, cylinders and capsules
   explicit SceneRayCaster(const geometry::Scene& scene, int segments = 32);
-  /// A caster over world-frame triangles.
-  explicit SceneRayCaster(const geometry::TriangleMesh& mesh_W);
   ~SceneRayCaster();
   SceneRayCaster(const SceneRayCaster&) = delete;
   SceneRayCaster& operator=(const SceneRayCaster&) = delete;
