@@ -17,10 +17,7 @@ constexpr int kRandomAttempts = 100000;
 VecX randomValid(const planning::ValidityChecker& checker, const robot::RobotModel& model,
                  Rng& rng) {
   for (int attempt = 0; attempt < kRandomAttempts; ++attempt) {
-    VecX q(model.dof());
-    for (int i = 0; i < model.dof(); ++i) {
-      q[i] = rng.uniform(model.lowerLimits()[i], model.upperLimits()[i]);
-    }
+    const VecX q = rng.uniform(model.lowerLimits(), model.upperLimits());
     if (checker.isValid(q)) return q;
   }
   throw Error(ErrorCode::kInvalidScenario, "scene", "found no valid configuration to plan from");
