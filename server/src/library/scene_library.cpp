@@ -114,11 +114,11 @@ SceneLibrary::SceneLibrary(const std::string& scenes_dir, Store& store)
     std::cerr << "tauex serve: warning: " << message << "\n";
   }
   // Robots before scenes: an uploaded scene may be made for an uploaded robot.
-  for (const auto& [id, upload] : store_.robots()) {
+  for (const auto& [id, upload] : store_.uploads("robots")) {
     if (catalog_.hasRobot(id)) continue;
     catalog_.addRobot(parseRobotUpload(upload));
   }
-  for (const auto& [id, upload] : store_.scenes()) {
+  for (const auto& [id, upload] : store_.uploads("scenes")) {
     if (catalog_.hasScene(id)) continue;
     catalog_.addScene(parseUpload(upload), "upload:" + id, false);
     computeVolumesLater(id);
@@ -219,7 +219,7 @@ std::string SceneLibrary::addUpload(const nlohmann::json& body) {
                         " scene with id '" + id + "' exists already",
                     {{"id", "already taken"}});
   }
-  store_.putScene(id, body);
+  store_.putUpload("scenes", id, body);
   catalog_.addScene(std::move(scene), "upload:" + id, false);
   lock.unlock();
   computeVolumesLater(id);
@@ -257,7 +257,7 @@ std::string SceneLibrary::addRobotUpload(const nlohmann::json& body) {
                     {{"id", "already taken"}});
   }
   catalog_.addRobot(std::move(model));
-  store_.putRobot(id, body);
+  store_.putUpload("robots", id, body);
   return id;
 }
 

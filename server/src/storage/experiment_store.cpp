@@ -4,7 +4,6 @@ namespace tauex::server {
 
 using sqlite::execSql;
 using sqlite::Statement;
-using sqlite::statusColumn;
 
 namespace {
 
@@ -21,7 +20,7 @@ ExperimentRecord readExperiment(const Statement& s) {
   r.finished_at = s.text(4);
   r.label = s.text(5);
   r.definition = nlohmann::json::parse(s.text(6));
-  r.status = statusColumn(s.text(7));
+  r.status = sqlite::statusColumn(s.text(7));
   r.done = s.integer(8);
   r.total = s.integer(9);
   r.error = s.text(10);

@@ -6,7 +6,6 @@ namespace tauex::server {
 
 using sqlite::execSql;
 using sqlite::Statement;
-using sqlite::statusColumn;
 using sqlite::Transaction;
 
 namespace {
@@ -23,7 +22,7 @@ RunRecord readRun(const Statement& s) {
   r.started_at = s.text(3);
   r.finished_at = s.text(4);
   r.request = nlohmann::json::parse(s.text(5));
-  r.status = statusColumn(s.text(6));
+  r.status = sqlite::statusColumn(s.text(6));
   r.progress = s.real(7);
   r.stop_reason = s.text(8);
   r.metrics = nlohmann::json::parse(s.text(9));

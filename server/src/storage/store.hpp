@@ -27,20 +27,12 @@ class Store {
 
   /// Uploaded scenes or robots in upload order: (id, upload document).
   using Uploads = std::vector<std::pair<std::string, nlohmann::json>>;
-  void putScene(const std::string& id, const nlohmann::json& upload) {
-    putUpload("scenes", id, upload);
-  }
-  Uploads scenes() const { return uploads("scenes"); }
-  void putRobot(const std::string& id, const nlohmann::json& upload) {
-    putUpload("robots", id, upload);
-  }
-  Uploads robots() const { return uploads("robots"); }
-
- private:
-  // An upload kept in `table` (scenes, robots), and all of them in upload order.
+  /// Keeps an upload in `table` ("scenes" or "robots").
   void putUpload(const char* table, const std::string& id, const nlohmann::json& upload);
+  /// The uploads of `table` ("scenes" or "robots").
   Uploads uploads(const char* table) const;
 
+ private:
   sqlite::Database database_;
   RunStore runs_;
   ExperimentStore experiments_;

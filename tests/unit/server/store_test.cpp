@@ -266,11 +266,12 @@ TEST(Store, ScenesSurviveReopening) {
   testing::TempDir dir;
   {
     Store store(dir.str());
-    store.putScene("s1", {{"id", "s1"}});
-    store.putScene("s2", {{"scene", {{"id", "s2"}}}, {"files", nlohmann::json::object()}});
+    store.putUpload("scenes", "s1", {{"id", "s1"}});
+    store.putUpload("scenes", "s2",
+                    {{"scene", {{"id", "s2"}}}, {"files", nlohmann::json::object()}});
   }
   Store store(dir.str());
-  const auto scenes = store.scenes();
+  const auto scenes = store.uploads("scenes");
   ASSERT_EQ(scenes.size(), 2u);
   EXPECT_EQ(scenes[0].first, "s1");
   EXPECT_EQ(scenes[1].second.at("scene").at("id"), "s2");
