@@ -212,13 +212,11 @@ void ExperimentManager::execute(ExperimentRecord record,
       if (slurm_) {
         // The array has ended: every run must be there, else say what the tasks ended as.
         const auto missing = experiments::missingRuns(d, dir);
-        const auto jobs = store_.experiments().jobs(record.id);
+        const std::string job = store_.experiments().jobs(record.id).value("array_job", "");
         TAUEX_CHECK(missing.empty(), ErrorCode::kInvalidArgument, "slurm",
                     std::to_string(missing.size()) + " of " + std::to_string(record.total) +
-                        " runs are missing after Slurm job " +
-                        jobs.value("array_job", std::string()) + " ended (" +
-                        slurm_->taskSummary(jobs.value("array_job", std::string())) + "); see " +
-                        dir + "/slurm");
+                        " runs are missing after Slurm job " + job + " ended (" +
+                        slurm_->taskSummary(job) + "); see " + dir + "/slurm");
       }
       writeStudyResults(dir, experiments::loadStudyResults(d, dir));
       record.status = RunStatus::kSucceeded;

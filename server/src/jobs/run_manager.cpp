@@ -87,21 +87,20 @@ RunRecord RunManager::create(const nlohmann::json& body) {
     }
     store_.runs().insert(run);
   }
-  enqueue(run, buildScenario(run));
+  enqueue(run, runSetup(run));
   return run;
 }
 
-RunManager::Scenario RunManager::buildScenario(const RunRecord& record) const {
-  Scenario s;
-  s.setup.request = library_.runRequest(record.request, algorithms_);
-  s.setup.robot = library_.robot(s.setup.request.robot);
-  const auto own = library_.scene(s.setup.request.scene).scene;
-  s.setup.scene = io::placeRobot(own, *s.setup.robot, ErrorCode::kInvalidScenario, "robot",
-                                 io::kPlacementMargin, library_.robot(own->robot).get());
+session::RunSetup RunManager::runSetup(const RunRecord& record) const {
+  session::RunSetup setup;
+  setup.request = library_.runRequest(record.request, algorithms_);
+  setup.robot = library_.robot(setup.request.robot);
+  const auto own = library_.scene(setup.request.scene).scene;
+  setup.scene = io::placeRobot(own, *setup.robot, ErrorCode::kInvalidScenario, "robot",
+                               io::kPlacementMargin, library_.robot(own->robot).get());
   // Several runs may share the machine: each scores its tree on one thread.
-  s.setup.threads = 1;
-  s.run_dir = store_.runs().dir(record.id);
-  return s;
+  setup.threads = 1;
+  return setup;
 }
 
 std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
@@ -148,7 +147,7 @@ std::shared_ptr<RunHub> RunManager::makeHub(const RunRecord& record) const {
   return hub;
 }
 
-void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
+void RunManager::enqueue(const RunRecord& record, session::RunSetup setup) {
   auto cancel = std::make_shared<CancelToken>();
   auto hub = makeHub(record);
   {
@@ -156,8 +155,8 @@ void RunManager::enqueue(const RunRecord& record, Scenario scenario) {
     active_[record.id] = Active{cancel, false};
     hubs_[record.id] = CachedHub{hub, ++hub_clock_};
   }
-  pool_.submit([this, record, scenario = std::move(scenario), cancel, hub]() mutable {
-    execute(std::move(record), scenario, cancel, hub);
+  pool_.submit([this, record, setup = std::move(setup), cancel, hub]() mutable {
+    execute(std::move(record), setup, cancel, hub);
   });
 }
 
@@ -166,7 +165,7 @@ void RunManager::resume(const std::vector<std::string>& run_ids) {
     std::optional<RunRecord> record = store_.runs().get(id);
     if (!record || record->status != RunStatus::kQueued) continue;
     try {
-      enqueue(*record, buildScenario(*record));
+      enqueue(*record, runSetup(*record));
     } catch (const Error& e) {
       record->status = RunStatus::kFailed;
       record->stop_reason = stopReasonName(StopReason::kFailed);
@@ -221,7 +220,7 @@ class RecordingSink : public EventSink {
   TraceRow row_;
 };
 
-void RunManager::execute(RunRecord record, const Scenario& scenario,
+void RunManager::execute(RunRecord record, const session::RunSetup& setup,
                          std::shared_ptr<CancelToken> cancel, std::shared_ptr<RunHub> hub) {
   // Whatever fails below, the run leaves the active set (its slot is freed) and its end is
   // recorded as far as the disk allows; nothing escapes to the worker.
@@ -234,16 +233,17 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
       manager.evictIdleHubsLocked();
     }
   } release{*this, record.id};
+  const std::string run_dir = store_.runs().dir(record.id);
   const auto finish = [&] {
     try {
       const auto [state, voxels] = hub->finalPicture();
-      writeFileDurably(scenario.run_dir + "/" + kPictureState, state.dump());
-      writeFileDurably(scenario.run_dir + "/" + kPictureVoxels, voxels);
+      writeFileDurably(run_dir + "/" + kPictureState, state.dump());
+      writeFileDurably(run_dir + "/" + kPictureVoxels, voxels);
     } catch (const StorageError& e) {
       // The stored picture is optional (a later viewer sees the run without its map); the
       // record is not.
       std::error_code ec;
-      std::filesystem::remove(scenario.run_dir + "/" + kPictureVoxels, ec);
+      std::filesystem::remove(run_dir + "/" + kPictureVoxels, ec);
       std::cerr << "tauex serve: run " << record.id << ": " << e.what() << "\n";
       if (e.full() && record.status == RunStatus::kSucceeded) {
         record.status = RunStatus::kFailed;
@@ -278,9 +278,8 @@ void RunManager::execute(RunRecord record, const Scenario& scenario,
     record.started_at = nowRfc3339();
     store_.runs().update(record);
     hub->publishStatus(record.status, record.progress);
-    RecordingSink sink(store_, record, *hub, scenario.run_dir + "/" + kTraceCsvFile);
-    const runs::RunOutcome outcome =
-        executor_(scenario.setup, sink, cancel.get(), scenario.run_dir);
+    RecordingSink sink(store_, record, *hub, run_dir + "/" + kTraceCsvFile);
+    const runs::RunOutcome outcome = executor_(setup, sink, cancel.get(), run_dir);
     record.status = outcome.status;
     record.stop_reason = stopReasonName(outcome.finished.reason);
     record.metrics = outcomeMetrics(outcome);

@@ -79,17 +79,12 @@ class RunManager {
     std::shared_ptr<CancelToken> cancel;
     bool started = false;
   };
+  void enqueue(const RunRecord& record, session::RunSetup setup);
+  void execute(RunRecord record, const session::RunSetup& setup,
+               std::shared_ptr<CancelToken> cancel, std::shared_ptr<RunHub> hub);
   /// A run's engine set-up, validated (the robot placed in the scene, the request's parameters
-  /// checked against their ranges, budgets with infinity for none), and its directory.
-  struct Scenario {
-    session::RunSetup setup;
-    std::string run_dir;
-  };
-
-  void enqueue(const RunRecord& record, Scenario scenario);
-  void execute(RunRecord record, const Scenario& scenario, std::shared_ptr<CancelToken> cancel,
-               std::shared_ptr<RunHub> hub);
-  Scenario buildScenario(const RunRecord& record) const;
+  /// checked against their ranges, budgets with infinity for none).
+  session::RunSetup runSetup(const RunRecord& record) const;
   std::shared_ptr<RunHub> makeHub(const RunRecord& record) const;
   void evictIdleHubsLocked();
 
