@@ -25,12 +25,6 @@ constexpr const char* kApiPrefix = "/api/";
 constexpr const char* kPlansPath = "/api/v1/plans";
 constexpr std::size_t kMaxRenderedRuns = 4096;  ///< rendered run bodies kept; emptied beyond
 
-/// Whether the request is POST /api/v1/plans, in any spelling of the path.
-bool isPlanRequest(const HttpRequest& request) {
-  if (request.method() != http::verb::post) return false;
-  return routePath(toStd(request.target())) == kPlansPath;
-}
-
 /// Constant-time comparison of two secrets.
 bool secretsEqual(const std::string& a, const std::string& b) {
   unsigned char diff = a.size() == b.size() ? 0 : 1;
@@ -72,7 +66,7 @@ Api::Api(ApiConfig config, SceneLibrary& library, RunManager& runs, ExperimentMa
       runs_(runs),
       experiments_(experiments),
       started_(std::chrono::steady_clock::now()),
-      plans_(config_.plan_workers, config_.plan_cpus, config_.max_plans) {
+      plans_(config_.plan_cpus, config_.max_plans) {
   addRoutes();
   addLibraryRoutes();
   addRunRoutes();
@@ -199,7 +193,10 @@ HttpResponse Api::runResponse(const std::shared_ptr<const RunRecord>& run) {
 }
 
 void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> done) {
-  if (!isPlanRequest(request)) return done(handle(request));
+  // Only POST /api/v1/plans (in any spelling of the path) goes to the plan worker.
+  if (request.method() != http::verb::post || routePath(toStd(request.target())) != kPlansPath) {
+    return done(handle(request));
+  }
   auto shared = std::make_shared<const HttpRequest>(std::move(request));
   auto finish = std::make_shared<std::function<void(HttpResponse)>>(std::move(done));
   bool queued = false;
@@ -313,7 +310,7 @@ void Api::addRoutes() {
     return textResponse(http::status::ok, std::move(text), "application/yaml");
   });
 
-  // POST /plans is answered by handleAsync on the plan workers; this synchronous form serves
+  // POST /plans is answered by handleAsync on the plan worker; this synchronous form serves
   // handle() (the same query, computed on the calling thread).
   router_.add(V::post, base + "/plans", [this](const RequestContext& ctx) {
     const MotionPlanQuery query =

@@ -26,9 +26,8 @@ struct ApiConfig {
   std::string openapi_file;  ///< the contract served at /api/v1/openapi.yaml
   std::string build_type;    ///< CMake build type, for /health
   long long max_plan_iterations = 20000;  ///< cap on POST /plans "iterations"
-  std::size_t plan_workers = 1;           ///< threads that compute motion plans
   std::size_t max_plans = 4;              ///< plans queued or computing at once (then 429)
-  std::vector<int> plan_cpus;             ///< CPUs of the plan workers (empty: any)
+  std::vector<int> plan_cpus;             ///< CPUs of the plan worker (empty: any)
 };
 
 /// The HTTP API and the static client: routes every request, and maps every error to an
@@ -47,7 +46,7 @@ class Api {
   HttpResponse handle(const HttpRequest& request);
 
   /// Answers one request and calls `done` exactly once with the response: a motion plan
-  /// (POST /api/v1/plans) is checked here, then computed on the plan workers and answered from
+  /// (POST /api/v1/plans) is checked here, then computed on the plan worker and answered from
   /// there; every other request is answered at once on the calling thread. Never throws.
   void handleAsync(HttpRequest request, std::function<void(HttpResponse)> done);
 
@@ -58,7 +57,7 @@ class Api {
   std::optional<HttpResponse> handleFast(const HttpRequest& request);
 
   /// Refuses further plans (503), cancels the ones in flight (answered 503) and joins the plan
-  /// workers. Idempotent; the HTTP server calls it before it stops its I/O threads.
+  /// worker. Idempotent; the HTTP server calls it before it stops its I/O threads.
   void stopPlans();
 
   /// A problem as a complete response to `request`.

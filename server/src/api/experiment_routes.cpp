@@ -61,14 +61,11 @@ void Api::addExperimentRoutes() {
       throw HttpError(400, "invalid_request", "format must be json or csv",
                       {{"format", "unknown format '" + format + "'"}});
     }
-    if (format.empty() ? wantsCsv(ctx) : format == "csv") {
-      return textResponse(http::status::ok,
-                          readFile(dir + "/curves.csv", "the experiment's curves.csv is missing"),
-                          "text/csv; charset=utf-8");
-    }
+    const bool csv = format.empty() ? wantsCsv(ctx) : format == "csv";
+    const std::string file = csv ? "curves.csv" : "results.json";
     return textResponse(http::status::ok,
-                        readFile(dir + "/results.json", "the experiment's results.json is missing"),
-                        "application/json");
+                        readFile(dir + "/" + file, "the experiment's " + file + " is missing"),
+                        csv ? "text/csv; charset=utf-8" : "application/json");
   });
 
   router_.add(V::get, base + "/{id}/results/figures/{file}", [this](const RequestContext& ctx) {

@@ -1,6 +1,5 @@
 #include "jobs/plan_manager.hpp"
 
-#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -8,8 +7,8 @@
 
 namespace tauex::server {
 
-PlanManager::PlanManager(std::size_t workers, std::vector<int> cpus, std::size_t max_plans)
-    : max_plans_(max_plans), pool_(std::max<std::size_t>(1, workers), std::move(cpus)) {}
+PlanManager::PlanManager(std::vector<int> cpus, std::size_t max_plans)
+    : max_plans_(max_plans), pool_(1, std::move(cpus)) {}
 
 PlanManager::~PlanManager() {
   stop();
