@@ -127,7 +127,6 @@ int run(const std::vector<std::string>& argv) {
   config.bind = args.option("bind", "127.0.0.1");
   config.port = static_cast<std::uint16_t>(args.integer("port", 8080, 0, 65535));
   config.io_threads = args.integer("threads", 2, 1, 64);
-  config.handler_threads = config.io_threads;
   config.max_body = args.integer("max-body", 1 << 20, 1, 1 << 30);
   config.max_scene_body = args.integer("max-scene-body", 16 << 20, 1, 1 << 30);
   config.max_header = args.integer("max-header", 8192, 1, 1 << 20);

@@ -41,16 +41,13 @@ namespace {
 
 /// The host name of a Host header value, lower-case, without port or IPv6 brackets.
 std::string hostName(std::string_view host) {
-  std::string name;
+  std::string_view part = host.substr(0, host.find(':'));
   if (!host.empty() && host.front() == '[') {
-    const std::size_t close = host.find(']');
-    name = std::string(host.substr(1, close == std::string_view::npos ? host.size() : close - 1));
+    part = host.substr(1, host.find(']') - 1);  // to the end when there is no ']'
   } else if (host.find(':') != host.rfind(':')) {
-    name = std::string(host);  // a bare IPv6 address (as --allowed-hosts may give it)
-  } else {
-    name = std::string(host.substr(0, host.find(':')));
+    part = host;  // a bare IPv6 address (as --allowed-hosts may give it)
   }
-  name = lowerCase(name);
+  std::string name = lowerCase(part);
   while (!name.empty() && name.back() == '.') name.pop_back();
   return name;
 }
@@ -249,7 +246,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (ec == http::error::header_limit) {
       return problemAndClose(431, "header_too_large", "the request header is over the limit");
     }
-    if (ec == beast::error::timeout || ec == net::error::operation_aborted) return close();
     if (ec.category() == make_error_code(http::error::bad_target).category()) {
       return problemAndClose(400, "invalid_request", "malformed HTTP request: " + ec.message());
     }
@@ -421,7 +417,7 @@ HttpServer::HttpServer(ServerConfig config, Api& api)
       api_(api),
       access_log_(config_.access_log),
       ioc_(static_cast<int>(std::max<std::size_t>(1, config_.io_threads))),
-      handlers_(static_cast<int>(std::max<std::size_t>(1, config_.handler_threads))),
+      handlers_(static_cast<int>(std::max<std::size_t>(1, config_.io_threads))),
       handlers_work_(handlers_.get_executor()),
       acceptor_(net::make_strand(ioc_)),
       accept_timer_(acceptor_.get_executor()) {
@@ -444,12 +440,9 @@ HttpServer::HttpServer(ServerConfig config, Api& api)
 }
 
 bool HttpServer::hostAllowed(std::string_view host) const {
-  if (host.empty()) return true;
-  const std::string name = hostName(host);
-  for (const auto& allowed : config_.allowed_hosts) {
-    if (allowed == "*" || allowed == name) return true;
-  }
-  return false;
+  const auto& hosts = config_.allowed_hosts;
+  return host.empty() || std::find(hosts.begin(), hosts.end(), "*") != hosts.end() ||
+         std::find(hosts.begin(), hosts.end(), hostName(host)) != hosts.end();
 }
 
 HttpServer::~HttpServer() {
@@ -474,7 +467,7 @@ std::uint16_t HttpServer::start() {
   io_threads_.start("tauex-io", std::max<std::size_t>(1, config_.io_threads), [this](std::size_t) {
     runLogged(ioc_, "I/O thread");
   });
-  handler_threads_.start("tauex-handler", std::max<std::size_t>(1, config_.handler_threads),
+  handler_threads_.start("tauex-handler", std::max<std::size_t>(1, config_.io_threads),
                          [this](std::size_t) {
                            runLogged(handlers_, "request thread");
                          });

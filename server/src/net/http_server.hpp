@@ -21,8 +21,7 @@ namespace tauex::server {
 struct ServerConfig {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 8080;                   ///< 0 picks a free port
-  std::size_t io_threads = 2;                  ///< threads that parse, route and write
-  std::size_t handler_threads = 2;             ///< threads that run request handlers
+  std::size_t io_threads = 2;                  ///< I/O threads, and as many handler threads
   std::size_t max_body = 1u << 20;             ///< request body limit [bytes]
   std::size_t max_scene_body = 16u << 20;      ///< body limit of POST /scenes and /robots [bytes]
   std::size_t max_header = 8192;               ///< request header limit [bytes]
