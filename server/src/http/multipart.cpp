@@ -29,11 +29,9 @@ std::string headerParam(std::string_view value, const std::string& key) {
   std::size_t i = 0;
   while ((i = value.find(';', i)) != std::string_view::npos) {
     ++i;
-    std::size_t j = i;
-    while (j < value.size() && (value[j] == ' ' || value[j] == '\t')) ++j;
-    const std::size_t eq = value.find('=', j);
+    const std::size_t eq = value.find('=', i);
     if (eq == std::string_view::npos) return "";
-    if (lowerCase(trim(value.substr(j, eq - j))) != key) continue;
+    if (lowerCase(trim(value.substr(i, eq - i))) != key) continue;
     std::size_t k = eq + 1;
     std::string out;
     if (k < value.size() && value[k] == '"') {

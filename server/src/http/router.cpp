@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cctype>
 #include <set>
+#include <sstream>
 
 #include "http/problem.hpp"
 
@@ -35,13 +36,9 @@ int hexValue(char c) {
 // The non-empty segments of a path, in order.
 std::vector<std::string> pathSegments(const std::string& path) {
   std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t slash = path.find('/', start);
-    const std::size_t end = slash == std::string::npos ? path.size() : slash;
-    if (end > start) out.push_back(path.substr(start, end - start));
-    if (slash == std::string::npos) break;
-    start = slash + 1;
+  std::istringstream in(path);
+  for (std::string segment; std::getline(in, segment, '/');) {
+    if (!segment.empty()) out.push_back(segment);
   }
   return out;
 }

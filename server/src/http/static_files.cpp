@@ -1,5 +1,6 @@
 #include "http/static_files.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,21 +26,15 @@ std::optional<std::string> staticRelativePath(std::string_view target) {
   std::string decoded;
   if (!percentDecode(raw, decoded)) return std::nullopt;
   if (decoded.empty() || decoded.front() != '/') return std::nullopt;
-  std::vector<std::string> parts;
-  std::string segment;
-  for (std::size_t i = 0; i <= decoded.size(); ++i) {
-    const char c = i < decoded.size() ? decoded[i] : '/';
+  for (const char c : decoded) {
     if (c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return std::nullopt;
-    if (c != '/') {
-      segment.push_back(c);
-      continue;
-    }
-    if (segment == "..") return std::nullopt;
-    if (!segment.empty() && segment != ".") parts.push_back(segment);
-    segment.clear();
   }
   std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : "/") + p;
+  std::istringstream segments(decoded);
+  for (std::string segment; std::getline(segments, segment, '/');) {
+    if (segment == "..") return std::nullopt;
+    if (!segment.empty() && segment != ".") out += (out.empty() ? "" : "/") + segment;
+  }
   return out;
 }
 
@@ -110,12 +105,9 @@ bool isInside(const fs::path& root, const fs::path& p) {
   if (ec) return false;
   const fs::path real = fs::canonical(p, ec);
   if (ec) return false;
-  auto r = real_root.begin();
-  auto q = real.begin();
-  for (; r != real_root.end(); ++r, ++q) {
-    if (q == real.end() || *r != *q) return false;
-  }
-  return true;
+  // Every component of the root begins the file's path.
+  return std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end()).first ==
+         real_root.end();
 }
 
 }  // namespace
