@@ -68,32 +68,14 @@ into DIR. Instances run on --threads worker threads; instance i is seeded from
                      stdout instead of the text tables; every experiment and merge, not report
 )";
 
-std::vector<double> parseList(const std::string& text, const std::string& where) {
-  const std::vector<double> values = parseNumberList(text, where);
-  for (const double v : values) {
-    TAUEX_CHECK(v > 0, ErrorCode::kInvalidArgument, where,
-                "'" + std::to_string(v) + "' is not a positive number");
-  }
-  TAUEX_CHECK(!values.empty(), ErrorCode::kInvalidArgument, where, "needs at least one value");
-  return values;
-}
-
 // A positive integer option.
 long positiveInteger(const Args& args, const std::string& name, long fallback) {
   return static_cast<long>(args.integer(name, fallback, 1, 999999999999));
 }
 
-// --dynamics simbody|fast: the plant of the chapter-3 experiments' executions.
-cost::ExecutionOptions::Dynamics plantOption(const Args& args) {
-  const std::string v = args.option("dynamics").value_or("simbody");
-  if (v == "simbody") return cost::ExecutionOptions::Dynamics::kSimbody;
-  TAUEX_CHECK(v == "fast", ErrorCode::kInvalidArgument, "dynamics",
-              "expected simbody or fast, got '" + v + "'");
-  return cost::ExecutionOptions::Dynamics::kFast;
-}
-
 // The options ista-quality and energy-table share: --ista-m M and --ista-dt S (ISTA's samples
-// per edge and time step; an edge lasts (m−1)Δt), --dynamics, --speeds, the seed and threads.
+// per edge and time step; an edge lasts (m−1)Δt), --dynamics simbody|fast (the plant of the
+// executions), --speeds (positive), the seed and threads.
 template <typename Options>
 void sharedOptions(const Args& args, std::uint64_t seed, int threads, Options& o) {
   o.ista_samples = static_cast<int>(positiveInteger(args, "ista-m", o.ista_samples));
@@ -102,10 +84,22 @@ void sharedOptions(const Args& args, std::uint64_t seed, int threads, Options& o
                 "must be a positive time step [s]");
     o.ista_dt = *v;
   }
-  o.dynamics = plantOption(args);
+  const std::string plant = args.option("dynamics", "simbody");
+  TAUEX_CHECK(plant == "simbody" || plant == "fast", ErrorCode::kInvalidArgument, "dynamics",
+              "expected simbody or fast, got '" + plant + "'");
+  o.dynamics = plant == "fast" ? cost::ExecutionOptions::Dynamics::kFast
+                               : cost::ExecutionOptions::Dynamics::kSimbody;
   o.seed = seed;
   o.threads = threads;
-  if (auto s = args.option("speeds")) o.speeds = parseList(*s, "--speeds");
+  if (auto s = args.option("speeds")) {
+    o.speeds = parseNumberList(*s, "--speeds");
+    for (const double v : o.speeds) {
+      TAUEX_CHECK(v > 0, ErrorCode::kInvalidArgument, "--speeds",
+                  "'" + std::to_string(v) + "' is not a positive number");
+    }
+    TAUEX_CHECK(!o.speeds.empty(), ErrorCode::kInvalidArgument, "--speeds",
+                "needs at least one value");
+  }
 }
 
 void writeFile(const std::filesystem::path& path, const std::string& text) {

@@ -117,14 +117,16 @@ int run(const std::vector<std::string>& argv) {
                 "expected one robot id");
     const auto robot = catalog.robot(pos[1]);
     const robot::HoldingTorques h = robot::worstHoldingTorques(*robot);
+    nlohmann::json joints = nlohmann::json::array();
+    Table t({"joint", "holding [N·m]", "2 x holding [N·m]", "limit in file [N·m]"});
+    for (int j = 0; j < robot->dof(); ++j) {
+      const auto& name = robot->joints()[static_cast<std::size_t>(robot->planningJoint(j))].name;
+      const double limit = robot->torqueLimits()(j);
+      joints.push_back(
+          {{"name", name}, {"holding_torque", h.per_joint(j)}, {"torque_limit", limit}});
+      t.addRow({name, fixed(h.per_joint(j), 3), fixed(2 * h.per_joint(j), 3), fixed(limit, 3)});
+    }
     if (args.flag("json")) {
-      nlohmann::json joints = nlohmann::json::array();
-      for (int j = 0; j < robot->dof(); ++j) {
-        joints.push_back(
-            {{"name", robot->joints()[static_cast<std::size_t>(robot->planningJoint(j))].name},
-             {"holding_torque", h.per_joint(j)},
-             {"torque_limit", robot->torqueLimits()(j)}});
-      }
       std::cout << nlohmann::json{{"robot", robot->id()},
                                   {"joints", joints},
                                   {"max_holding_norm_sq", h.max_norm_sq},
@@ -133,12 +135,6 @@ int run(const std::vector<std::string>& argv) {
                        .dump(2)
                 << "\n";
       return 0;
-    }
-    Table t({"joint", "holding [N·m]", "2 x holding [N·m]", "limit in file [N·m]"});
-    for (int j = 0; j < robot->dof(); ++j) {
-      t.addRow({robot->joints()[static_cast<std::size_t>(robot->planningJoint(j))].name,
-                fixed(h.per_joint(j), 3), fixed(2 * h.per_joint(j), 3),
-                fixed(robot->torqueLimits()(j), 3)});
     }
     t.print(std::cout);
     std::cout << "\nenergy unit (holding the heaviest pose for 1 s): "

@@ -138,7 +138,6 @@ int run(const std::vector<std::string>& argv) {
   std::error_code ec;
   fs::create_directories(out, ec);
   TAUEX_CHECK(!ec, ErrorCode::kIoError, out, "cannot create directory: " + ec.message());
-  const bool json = args.flag("json");
 
   session::RunSetup setup;
   setup.robot = catalog.robot(request.robot);
@@ -184,7 +183,7 @@ int run(const std::vector<std::string>& argv) {
   if (!fin.message.empty()) summary["message"] = fin.message;
   io::writeTextFile(out + "/summary.json", summary.dump(2) + "\n");
   const int code = outcome.status == RunStatus::kFailed ? 1 : 0;
-  if (json) {
+  if (args.flag("json")) {
     std::cout << summary.dump(2) << "\n";
     return code;
   }

@@ -185,9 +185,8 @@ int explorable(const io::Catalog& catalog, const std::string& id, const Args& ar
   const auto robot = catalog.robot(args.option("robot", own->robot));
   const auto scene = io::placeRobot(own, *robot, ErrorCode::kInvalidArgument, "--robot",
                                     io::kPlacementMargin, catalog.robot(own->robot).get());
-  const long long samples =
-      args.number("samples") ? experiments::explorableSamples(*args.number("samples"), "--samples")
-                             : experiments::kDefaultExplorableSamples;
+  const long long samples = experiments::explorableSamples(
+      args.number("samples").value_or(experiments::kDefaultExplorableSamples), "--samples");
   const double resolution = args.number("resolution").value_or(0.04);
   const experiments::ExplorableVolume v =
       experiments::explorableVolume(scene, robot, resolution, samples);

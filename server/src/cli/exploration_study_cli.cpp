@@ -98,36 +98,26 @@ std::vector<std::string> splitNames(const std::string& text, const std::string& 
   return names;
 }
 
-// The volume at the largest budget of the grid not above `units`.
-double meanAt(const experiments::StudyCurve& c, double units) {
-  double v = c.points.front().volume.mean;
-  for (const auto& p : c.points) {
-    if (p.budget > units) break;
-    v = p.volume.mean;
-  }
-  return v;
-}
-
 void printResults(const experiments::StudyResults& r) {
   const auto& d = r.definition;
   // A middle column: the end of Figs. 5.5-5.7 (10 units) or half the grid if that is shorter.
+  // It is the largest budget of the grid not above that; a curve has a point per budget.
   const double target = d.budgets.back() > 10.0 ? 10.0 : d.budgets.back() / 2;
-  double mid = d.budgets.front();
-  for (const double b : d.budgets) {
-    if (b <= target) mid = b;
-  }
+  std::size_t mid = 0;
+  while (mid + 1 < d.budgets.size() && d.budgets[mid + 1] <= target) ++mid;
   for (const auto& scene : d.scenes) {
     std::cout << scene << " (reference volume " << fixed(r.reference_volume.at(scene), 3) << " m³, "
               << (r.reference_basis.at(scene) == "explorable" ? "explorable"
                                                               : "largest mean of any algorithm")
               << ")\n";
-    Table t({"algorithm", "n", "V(" + fixed(mid, 1) + ") [m³]",
+    Table t({"algorithm", "n", "V(" + fixed(d.budgets[mid], 1) + ") [m³]",
              "V(" + fixed(d.budgets.back(), 1) + ") [m³]", "J 90 % [u]", "J 95 % [u]", "J 99 % [u]",
              "stop reasons"});
     for (const auto& c : r.curves) {
       if (c.scene != scene) continue;
       std::vector<std::string> row = {
-          c.algorithm, std::to_string(c.points.back().volume.n), fixed(meanAt(c, mid), 3),
+          c.algorithm, std::to_string(c.points.back().volume.n),
+          fixed(c.points[mid].volume.mean, 3),
           fixed(c.points.back().volume.mean, 3) + " ± " + fixed(c.points.back().volume.ci95, 3)};
       for (const auto& th : r.thresholds) {
         if (th.scene == scene && th.algorithm == c.algorithm) {
