@@ -15,7 +15,6 @@
 #include "storage/durable_file.hpp"
 #include "tauex/core/version.hpp"
 #include "tauex/io/install_paths.hpp"
-#include "tauex/io/json_reader.hpp"
 
 namespace tauex::server {
 
@@ -198,7 +197,6 @@ void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> don
     return done(handle(request));
   }
   auto shared = std::make_shared<const HttpRequest>(std::move(request));
-  auto finish = std::make_shared<std::function<void(HttpResponse)>>(std::move(done));
   bool queued = false;
   HttpResponse refused = respond(*shared, [&] {
     requireToken(*shared);
@@ -215,13 +213,11 @@ void Api::handleAsync(HttpRequest request, std::function<void(HttpResponse)> don
             return jsonResponse(http::status::ok, motionPlanJson(*query, plan));
           });
         },
-        [finish](HttpResponse res) {
-          (*finish)(std::move(res));
-        });
+        done);  // copied: a queued plan answers through it
     queued = true;
     return HttpResponse{};
   });
-  if (!queued) (*finish)(std::move(refused));
+  if (!queued) done(std::move(refused));
 }
 
 void Api::stopPlans() {

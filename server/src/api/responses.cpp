@@ -23,8 +23,8 @@ bool integerIn(const std::string& text, long long min, long long max, long long&
 
 }  // namespace
 
-HttpResponse jsonResponse(http::status status, const nlohmann::json& body, const char* type) {
-  return textResponse(status, body.dump(), type);
+HttpResponse jsonResponse(http::status status, const nlohmann::json& body) {
+  return textResponse(status, body.dump(), "application/json");
 }
 
 HttpResponse textResponse(http::status status, std::string body, const std::string& type) {

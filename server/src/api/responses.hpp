@@ -12,9 +12,8 @@
 
 namespace tauex::server {
 
-/// A response with `body` serialised as JSON.
-HttpResponse jsonResponse(http::status status, const nlohmann::json& body,
-                          const char* type = "application/json");
+/// A response with `body` serialised as JSON (application/json).
+HttpResponse jsonResponse(http::status status, const nlohmann::json& body);
 
 /// A response with `body` as it is, of content type `type`.
 HttpResponse textResponse(http::status status, std::string body, const std::string& type);
