@@ -52,18 +52,6 @@ std::string hostName(std::string_view host) {
   return name;
 }
 
-/// The Host allow-list a server bound to `bind` uses when none is given: the loopback names
-/// for a loopback address. \throws tauex::Error invalid_argument (--allowed-hosts) otherwise.
-std::vector<std::string> defaultAllowedHosts(const std::string& bind) {
-  beast::error_code ec;
-  const net::ip::address address = net::ip::make_address(bind, ec);
-  TAUEX_CHECK(!ec && address.is_loopback(), ErrorCode::kInvalidArgument, "--allowed-hosts",
-              "is required when binding to " + bind +
-                  ": the host names clients use to reach the server (e.g. "
-                  "--allowed-hosts lab.example.org,10.0.0.5), or '*' for any");
-  return {"localhost", "127.0.0.1", "::1", hostName(bind)};
-}
-
 /// The 503 written to a connection over the cap before it is closed.
 constexpr std::string_view kBusyResponse =
     "HTTP/1.1 503 Service Unavailable\r\nContent-Type: application/problem+json\r\n"
@@ -421,7 +409,16 @@ HttpServer::HttpServer(ServerConfig config, Api& api)
       handlers_work_(handlers_.get_executor()),
       acceptor_(net::make_strand(ioc_)),
       accept_timer_(acceptor_.get_executor()) {
-  if (config_.allowed_hosts.empty()) config_.allowed_hosts = defaultAllowedHosts(config_.bind);
+  if (config_.allowed_hosts.empty()) {
+    // None given: the loopback names, for a loopback address only.
+    beast::error_code ec;
+    const net::ip::address address = net::ip::make_address(config_.bind, ec);
+    TAUEX_CHECK(!ec && address.is_loopback(), ErrorCode::kInvalidArgument, "--allowed-hosts",
+                "is required when binding to " + config_.bind +
+                    ": the host names clients use to reach the server (e.g. "
+                    "--allowed-hosts lab.example.org,10.0.0.5), or '*' for any");
+    config_.allowed_hosts = {"localhost", "127.0.0.1", "::1", hostName(config_.bind)};
+  }
   for (auto& h : config_.allowed_hosts) h = h == "*" ? h : hostName(h);
   // Descriptors: the soft limit raised to the hard one, and connections kept below it with
   // room for the database, run files and the listening socket.
