@@ -63,7 +63,6 @@ io::Catalog loadCatalog(const std::string& dir);
 struct Command {
   std::string name;
   std::string summary;  ///< one line for `tauex --help`
-  std::string usage;    ///< full help text for `tauex NAME --help`
   int (*run)(const std::vector<std::string>& argv);
 };
 

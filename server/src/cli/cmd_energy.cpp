@@ -95,7 +95,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command energyCommand() {
-  return {"energy", "ED, ISTA and simulated true energy of a path", kUsage, &run};
+  return {"energy", "ED, ISTA and simulated true energy of a path", &run};
 }
 
 }  // namespace tauex::cli

@@ -530,7 +530,7 @@ int run(const std::vector<std::string>& argv) {
 Command experimentCommand() {
   return {"experiment",
           "run an experiment (ista-quality, energy-table, illustrations; exploration, merge)",
-          kUsage, &run};
+          &run};
 }
 
 }  // namespace tauex::cli

@@ -102,7 +102,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command planCommand() {
-  return {"plan", "plan one low-energy motion (RRT, RRT*, PRM with ED or ISTA)", kUsage, &run};
+  return {"plan", "plan one low-energy motion (RRT, RRT*, PRM with ED or ISTA)", &run};
 }
 
 }  // namespace tauex::cli

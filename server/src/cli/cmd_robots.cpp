@@ -159,7 +159,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command robotsCommand() {
-  return {"robots", "list the robots, or show one", kUsage, &run};
+  return {"robots", "list the robots, or show one", &run};
 }
 
 }  // namespace tauex::cli

@@ -220,7 +220,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command runCommand() {
-  return {"run", "run an exploration or coverage scenario and write its results", kUsage, &run};
+  return {"run", "run an exploration or coverage scenario and write its results", &run};
 }
 
 }  // namespace tauex::cli

@@ -237,7 +237,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command scenesCommand() {
-  return {"scenes", "list, show or validate scenes and robot files", kUsage, &run};
+  return {"scenes", "list, show or validate scenes and robot files", &run};
 }
 
 }  // namespace tauex::cli

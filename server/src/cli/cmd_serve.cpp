@@ -216,7 +216,7 @@ int run(const std::vector<std::string>& argv) {
 }  // namespace
 
 Command serveCommand() {
-  return {"serve", "run the REST + WebSocket server", kUsage, run};
+  return {"serve", "run the REST + WebSocket server", &run};
 }
 
 }  // namespace tauex::cli
