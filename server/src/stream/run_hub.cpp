@@ -52,20 +52,6 @@ void ClientQueue::notify() const {
   if (on_ready_) on_ready_();
 }
 
-namespace {
-
-std::uint64_t packKey(const std::uint16_t key[3]) {
-  return (std::uint64_t(key[0]) << 32) | (std::uint64_t(key[1]) << 16) | key[2];
-}
-
-VoxelChange unpackKey(std::uint64_t packed, VoxelState state) {
-  return {{static_cast<std::uint16_t>(packed >> 32), static_cast<std::uint16_t>(packed >> 16),
-           static_cast<std::uint16_t>(packed)},
-          state};
-}
-
-}  // namespace
-
 RunHub::RunHub(StreamInfo info) : info_(std::move(info)) {}
 
 std::vector<FramePtr> RunHub::snapshotLocked(const char* first_type) const {
@@ -125,7 +111,7 @@ void RunHub::onEvent(const Event& event) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<FramePtr> frames;
     if (const auto* scan = std::get_if<ScanApplied>(&event)) {
-      for (const auto& v : scan->changes) voxels_[packKey(v.key)] = v.state;
+      for (const auto& v : scan->changes) voxels_[{v.key[0], v.key[1], v.key[2]}] = v.state;
       frames.push_back(std::make_shared<const Frame>(
           Frame{true, encodeVoxelFrame(FrameKind::kVoxelChanges, static_cast<std::uint32_t>(++seq_),
                                        scan->changes)}));
@@ -201,7 +187,7 @@ std::vector<VoxelChange> RunHub::voxels() const {
 std::vector<VoxelChange> RunHub::voxelsLocked() const {
   std::vector<VoxelChange> out;
   out.reserve(voxels_.size());
-  for (const auto& [key, state] : voxels_) out.push_back(unpackKey(key, state));
+  for (const auto& [key, state] : voxels_) out.push_back({{key[0], key[1], key[2]}, state});
   return out;
 }
 
@@ -237,7 +223,7 @@ std::pair<nlohmann::json, std::string> RunHub::finalPicture() const {
 void RunHub::restorePicture(const nlohmann::json& state, std::string_view voxel_frame) {
   const VoxelFrame frame = decodeVoxelFrame(voxel_frame);
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& v : frame.voxels) voxels_[packKey(v.key)] = v.state;
+  for (const auto& v : frame.voxels) voxels_[{v.key[0], v.key[1], v.key[2]}] = v.state;
   if (state.is_object()) {
     robot_ = state.value("robot", nlohmann::json());
     metrics_ = state.value("metrics", nlohmann::json::object());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -122,8 +123,8 @@ class RunHub : public EventSink {
   StreamInfo info_;
   mutable std::mutex mutex_;
   std::uint64_t seq_ = 0;
-  std::map<std::uint64_t, VoxelState> voxels_;  ///< packed key → state
-  nlohmann::json robot_ = nullptr;              ///< last joint sample {t, q}
+  std::map<std::array<std::uint16_t, 3>, VoxelState> voxels_;  ///< octree key → state
+  nlohmann::json robot_ = nullptr;                             ///< last joint sample {t, q}
   nlohmann::json metrics_ = nlohmann::json::object();
   nlohmann::json finished_ = nullptr;
   RunStatus status_ = RunStatus::kQueued;
