@@ -2,30 +2,20 @@
 
 #include <utility>
 
+#include <boost/beast/http/status.hpp>
+
 namespace tauex::server {
+
+namespace http = boost::beast::http;
 
 namespace {
 
-/// The standard reason phrase of a status ("Not Found").
+/// The standard reason phrase of a status ("Not Found"), RFC 9110's where it renamed Beast's.
 std::string statusTitle(int status) {
-  switch (status) {
-    case 400: return "Bad Request";
-    case 401: return "Unauthorized";
-    case 403: return "Forbidden";
-    case 404: return "Not Found";
-    case 405: return "Method Not Allowed";
-    case 409: return "Conflict";
-    case 413: return "Content Too Large";
-    case 415: return "Unsupported Media Type";
-    case 422: return "Unprocessable Content";
-    case 426: return "Upgrade Required";
-    case 429: return "Too Many Requests";
-    case 431: return "Request Header Fields Too Large";
-    case 500: return "Internal Server Error";
-    case 503: return "Service Unavailable";
-    case 507: return "Insufficient Storage";
-    default: return "Error";
-  }
+  if (status == 413) return "Content Too Large";
+  if (status == 422) return "Unprocessable Content";
+  const http::status known = http::int_to_status(static_cast<unsigned>(status));
+  return known == http::status::unknown ? "Error" : std::string(http::obsolete_reason(known));
 }
 
 Problem makeProblem(int status, std::string code, std::string detail,

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cctype>
+#include <charconv>
 #include <set>
 #include <sstream>
 
@@ -25,13 +26,6 @@ std::string RequestContext::header(http::field name) const {
 }
 
 namespace {
-
-int hexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 // The non-empty segments of a path, in order.
 std::vector<std::string> pathSegments(const std::string& path) {
@@ -69,11 +63,11 @@ bool percentDecode(std::string_view s, std::string& out) {
       out.push_back(s[i]);
       continue;
     }
-    if (i + 2 >= s.size()) return false;
-    const int hi = hexValue(s[i + 1]);
-    const int lo = hexValue(s[i + 2]);
-    if (hi < 0 || lo < 0) return false;
-    out.push_back(static_cast<char>(hi * 16 + lo));
+    // Exactly two hex digits (from_chars takes no sign or space).
+    unsigned byte = 0;
+    const char* hex = s.data() + i + 1;
+    if (i + 2 >= s.size() || std::from_chars(hex, hex + 2, byte, 16).ptr != hex + 2) return false;
+    out.push_back(static_cast<char>(byte));
     i += 2;
   }
   return true;
