@@ -266,9 +266,9 @@ HttpResponse Api::route(const HttpRequest& request) {
     throw HttpError(405, "method_not_allowed", "static files are read with GET")
         .withHeader("Allow", "GET, HEAD");
   }
-  StaticFile file = resolveStatic(config_.web_dir, toStd(request.target()));
-  if (file.status != 200) throw HttpError(404, "not_found", "no file at " + path);
-  HttpResponse res = textResponse(http::status::ok, std::move(file.body), file.content_type);
+  std::optional<StaticFile> file = resolveStatic(config_.web_dir, toStd(request.target()));
+  if (!file) throw HttpError(404, "not_found", "no file at " + path);
+  HttpResponse res = textResponse(http::status::ok, std::move(file->body), file->content_type);
   res.set(http::field::cache_control, "no-cache");
   return res;
 }

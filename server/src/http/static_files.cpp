@@ -13,8 +13,7 @@ namespace tauex::server {
 namespace fs = std::filesystem;
 
 std::optional<std::string> staticRelativePath(std::string_view target) {
-  const std::size_t end = target.find_first_of("?#");
-  const std::string_view raw = target.substr(0, end);
+  const std::string_view raw = target.substr(0, target.find_first_of("?#"));
   for (std::size_t i = 0; i + 2 < raw.size(); ++i) {
     if (raw[i] != '%') continue;
     const char a = raw[i + 1];
@@ -112,33 +111,24 @@ bool isInside(const fs::path& root, const fs::path& p) {
 
 }  // namespace
 
-StaticFile resolveStatic(const std::string& web_dir, std::string_view target) {
-  StaticFile out;
+std::optional<StaticFile> resolveStatic(const std::string& web_dir, std::string_view target) {
   const std::optional<std::string> rel = staticRelativePath(target);
-  if (!rel) return out;
+  if (!rel) return std::nullopt;
   const fs::path root(web_dir);
   const fs::path index = root / "index.html";
   std::error_code ec;
   if (!fs::is_regular_file(index, ec)) {
-    if (rel->empty() || *rel == "index.html") {
-      out.status = 200;
-      out.content_type = "text/html; charset=utf-8";
-      out.body = kNoClientPage;
-    }
-    return out;
+    if (!rel->empty() && *rel != "index.html") return std::nullopt;
+    return StaticFile{"text/html; charset=utf-8", kNoClientPage};
   }
   fs::path file = rel->empty() ? index : root / *rel;
   if (fs::is_directory(file, ec)) file /= "index.html";
   if (!fs::is_regular_file(file, ec)) {
-    if (fs::path(*rel).has_extension()) return out;
+    if (fs::path(*rel).has_extension()) return std::nullopt;
     file = index;
   }
-  if (!isInside(root, file) || !readFile(file.string(), out.body)) {
-    out.body.clear();
-    return out;
-  }
-  out.status = 200;
-  out.content_type = contentTypeFor(file.filename().string());
+  StaticFile out{contentTypeFor(file.filename().string()), ""};
+  if (!isInside(root, file) || !readFile(file.string(), out.body)) return std::nullopt;
   return out;
 }
 

@@ -21,7 +21,6 @@ bool readFile(const std::string& path, std::string& out);
 
 /// A file to send for a static request.
 struct StaticFile {
-  int status = 404;  ///< 200, or 404 when there is nothing to send
   std::string content_type;
   std::string body;
 };
@@ -30,6 +29,7 @@ struct StaticFile {
 /// path without an extension falls back to the root index.html (client-side routes); files
 /// whose real path (symlinks resolved) leaves `web_dir` are not served. When `web_dir` has no
 /// index.html at all, "/" gets a short page that says how to build the web client.
-StaticFile resolveStatic(const std::string& web_dir, std::string_view target);
+/// \return nullopt when there is nothing to send (404).
+std::optional<StaticFile> resolveStatic(const std::string& web_dir, std::string_view target);
 
 }  // namespace tauex::server

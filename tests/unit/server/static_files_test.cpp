@@ -50,21 +50,22 @@ TEST(ResolveStatic, ServesFilesIndexAndFallback) {
   write(web / "assets" / "app.js", "console.log(1)");
   write(web / "docs" / "index.html", "<html>docs</html>");
 
-  StaticFile f = resolveStatic(web.string(), "/");
-  EXPECT_EQ(f.status, 200);
-  EXPECT_EQ(f.body, "<html>app</html>");
+  std::optional<StaticFile> f = resolveStatic(web.string(), "/");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->body, "<html>app</html>");
   f = resolveStatic(web.string(), "/assets/app.js?v=1");
-  EXPECT_EQ(f.status, 200);
-  EXPECT_EQ(f.content_type, "text/javascript; charset=utf-8");
-  EXPECT_EQ(f.body, "console.log(1)");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->content_type, "text/javascript; charset=utf-8");
+  EXPECT_EQ(f->body, "console.log(1)");
   f = resolveStatic(web.string(), "/docs/");
-  EXPECT_EQ(f.body, "<html>docs</html>");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->body, "<html>docs</html>");
   // A client-side route (no extension) gets the app; a missing asset does not.
   f = resolveStatic(web.string(), "/runs/42");
-  EXPECT_EQ(f.status, 200);
-  EXPECT_EQ(f.body, "<html>app</html>");
-  EXPECT_EQ(resolveStatic(web.string(), "/assets/missing.js").status, 404);
-  EXPECT_EQ(resolveStatic(web.string(), "/../dist/index.html").status, 404);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->body, "<html>app</html>");
+  EXPECT_FALSE(resolveStatic(web.string(), "/assets/missing.js"));
+  EXPECT_FALSE(resolveStatic(web.string(), "/../dist/index.html"));
 }
 
 TEST(ResolveStatic, SymlinksOutOfTheWebDirAreNotServed) {
@@ -73,17 +74,16 @@ TEST(ResolveStatic, SymlinksOutOfTheWebDirAreNotServed) {
   write(web / "index.html", "app");
   write(dir.path() / "secret.txt", "secret");
   fs::create_symlink(dir.path() / "secret.txt", web / "leak.txt");
-  const StaticFile f = resolveStatic(web.string(), "/leak.txt");
-  EXPECT_EQ(f.status, 404);
-  EXPECT_TRUE(f.body.empty());
+  EXPECT_FALSE(resolveStatic(web.string(), "/leak.txt"));
 }
 
 TEST(ResolveStatic, HelpfulPageWithoutABuiltClient) {
   testing::TempDir dir;
-  const StaticFile f = resolveStatic((dir.path() / "missing").string(), "/");
-  EXPECT_EQ(f.status, 200);
-  EXPECT_NE(f.body.find("has not been built"), std::string::npos);
-  EXPECT_EQ(resolveStatic((dir.path() / "missing").string(), "/app.js").status, 404);
+  const std::optional<StaticFile> f = resolveStatic((dir.path() / "missing").string(), "/");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->content_type, "text/html; charset=utf-8");
+  EXPECT_NE(f->body.find("has not been built"), std::string::npos);
+  EXPECT_FALSE(resolveStatic((dir.path() / "missing").string(), "/app.js"));
 }
 
 }  // namespace
