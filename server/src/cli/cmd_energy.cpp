@@ -50,10 +50,8 @@ int run(const std::vector<std::string>& argv) {
   cost::ExecutionOptions options;
   options.speed = args.number("speed").value_or(0.8);
   options.duration = args.number("duration").value_or(0.0);
-  if (args.option("duration")) {
-    TAUEX_CHECK(options.duration > 0.0, ErrorCode::kInvalidArgument, "--duration",
-                "must be positive [s]");
-  }
+  TAUEX_CHECK(!args.option("duration") || options.duration > 0.0, ErrorCode::kInvalidArgument,
+              "--duration", "must be positive [s]");
   options.control_rate = args.number("control-rate").value_or(1000.0);
   options.record_every = 0;
   const cost::ExecutionResult r = cost::executePath(*robot, path, options);

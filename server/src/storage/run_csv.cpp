@@ -50,10 +50,8 @@ std::string trajectoryCsv(const std::vector<std::string>& joint_names,
     const auto& [t, q] = samples[i];
     csv << t;
     for (std::size_t k = 0; k < joint_names.size(); ++k) csv << ',' << (k < q.size() ? q[k] : 0.0);
-    const bool has_prev = i > 0 && joined(i - 1, i);
-    const bool has_next = i + 1 < n && joined(i, i + 1);
-    const std::size_t a = has_prev ? i - 1 : i;
-    const std::size_t b = has_next ? i + 1 : i;
+    const std::size_t a = i > 0 && joined(i - 1, i) ? i - 1 : i;
+    const std::size_t b = i + 1 < n && joined(i, i + 1) ? i + 1 : i;
     const double dt = samples[b].first - samples[a].first;
     for (std::size_t k = 0; k < joint_names.size(); ++k) {
       double dq = 0.0;
