@@ -86,11 +86,6 @@ void configureTree(octomap::OcTree& tree, const MapConfig& c) {
   tree.enableChangeDetection(true);
 }
 
-std::string extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  return dot == std::string::npos ? "" : path.substr(dot);
-}
-
 }  // namespace
 
 OccupancyMap::OccupancyMap(const MapConfig& config) : config_(config) {
@@ -227,7 +222,11 @@ std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan, int threa
     if (above_touched) paths_.push_back(childPath(key, levels));
   }
   if (above_touched) {
-    updateInnerAboveTouched();
+    // The inner nodes above the touched cells, bottom-up, to the largest of their children's.
+    if (!paths_.empty() && tree_->getRoot() != nullptr) {
+      std::sort(paths_.begin(), paths_.end());
+      updateInnerRecurs(*tree_, tree_->getRoot(), levels - 1, paths_, 0, paths_.size());
+    }
   } else {
     tree_->updateInnerOccupancy();
     inner_current_ = true;
@@ -237,13 +236,6 @@ std::vector<VoxelChange> OccupancyMap::integrateScan(const Scan& scan, int threa
 
 void OccupancyMap::setIncrementalInnerUpdate(bool on) {
   g_incremental_inner.store(on);
-}
-
-void OccupancyMap::updateInnerAboveTouched() {
-  if (paths_.empty() || tree_->getRoot() == nullptr) return;
-  const int levels = static_cast<int>(tree_->getTreeDepth());
-  std::sort(paths_.begin(), paths_.end());
-  updateInnerRecurs(*tree_, tree_->getRoot(), levels - 1, paths_, 0, paths_.size());
 }
 
 std::vector<VoxelChange> OccupancyMap::applyChanges(const std::vector<VoxelChange>& changes) {
@@ -310,11 +302,6 @@ MapVolumes OccupancyMap::octreeVolumes() const {
   return v;
 }
 
-void OccupancyMap::rebuildGridFromTree() {
-  for (int i = 0; i < grid_.numCells(); ++i)
-    grid_.set(i, octreeState(grid_.key(grid_.unravel(i)).data()));
-}
-
 void OccupancyMap::writeBinary(const std::string& path) const {
   TAUEX_CHECK(tree_->writeBinaryConst(path), ErrorCode::kIoError, path,
               "cannot write the .bt file");
@@ -328,7 +315,8 @@ OccupancyMap OccupancyMap::read(const std::string& path, const MapConfig& config
   OccupancyMap map(config);
   TAUEX_CHECK(std::ifstream(path).good(), ErrorCode::kIoError, path, "cannot open the file");
   std::unique_ptr<octomap::OcTree> tree;
-  const std::string ext = extension(path);
+  const auto dot = path.find_last_of('.');
+  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
   if (ext == ".bt") {
     tree = std::make_unique<octomap::OcTree>(config.resolution);
     TAUEX_CHECK(tree->readBinary(path), ErrorCode::kParseError, path, "not an OctoMap .bt file");
@@ -350,7 +338,9 @@ OccupancyMap OccupancyMap::read(const std::string& path, const MapConfig& config
   configureTree(*tree, config);
   map.tree_ = std::move(tree);
   map.inner_current_ = false;  // a file's inner nodes are refreshed on the first scan
-  map.rebuildGridFromTree();
+  for (int i = 0; i < map.grid_.numCells(); ++i) {
+    map.grid_.set(i, map.octreeState(map.grid_.key(map.grid_.unravel(i)).data()));
+  }
   return map;
 }
 

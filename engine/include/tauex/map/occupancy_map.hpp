@@ -124,12 +124,8 @@ class OccupancyMap {
   static void setIncrementalInnerUpdate(bool on);
 
  private:
-  void rebuildGridFromTree();
   VoxelState nodeState(const octomap::OcTreeNode* node) const;
   std::vector<VoxelChange> collectChanges();
-  /// Sets the occupancy of every inner node above the touched cells (their child paths in
-  /// paths_, filled by integrateScan) to the largest of its children's, bottom-up.
-  void updateInnerAboveTouched();
 
   MapConfig config_;
   std::unique_ptr<octomap::OcTree> tree_;
