@@ -1,7 +1,5 @@
 #include "tauex/geometry/collision.hpp"
 
-#include <limits>
-
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -9,7 +7,6 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 #include "tauex/core/error.hpp"
 
@@ -73,7 +70,6 @@ struct SceneCollision::Impl {
   std::vector<std::pair<int, int>> self_pairs;  // capsule indices in worldCapsules order
   std::vector<int> capsule_joint;
   fcl::CollisionRequestd request;
-  fcl::DistanceRequestd distance_request;
 };
 
 SceneCollision::SceneCollision(std::shared_ptr<const robot::RobotModel> model,
@@ -106,8 +102,6 @@ SceneCollision::SceneCollision(std::shared_ptr<const robot::RobotModel> model,
   impl_->request.num_max_contacts = 1;
   impl_->request.enable_contact = false;
   impl_->request.gjk_solver_type = fcl::GST_INDEP;
-  impl_->distance_request.gjk_solver_type = fcl::GST_INDEP;
-  impl_->distance_request.enable_nearest_points = false;
 }
 
 SceneCollision::~SceneCollision() = default;
@@ -158,28 +152,6 @@ CollisionReport SceneCollision::check(const std::vector<robot::WorldCapsule>& ca
     }
   }
   return {};
-}
-
-double SceneCollision::obstacleDistance(const VecX& q) const {
-  model_->checkSize(q);
-  std::vector<robot::WorldCapsule> capsules;
-  robot::worldCapsules(*model_, scene_->X_WB, q, capsules);
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& c : capsules) {
-    fcl::Capsuled shape(c.radius, (c.p1 - c.p0).norm());
-    shape.computeLocalAABB();
-    const fcl::Transform3d X_WC = capsulePose(c.p0, c.p1);
-    for (const FclObstacle& o : impl_->obstacles) {
-      fcl::CollisionResultd hit;
-      fcl::collide(&shape, X_WC, o.geometry.get(), o.X_WO, impl_->request, hit);
-      if (hit.isCollision()) return 0.0;
-      fcl::DistanceResultd result;
-      const double d =
-          fcl::distance(&shape, X_WC, o.geometry.get(), o.X_WO, impl_->distance_request, result);
-      best = std::min(best, std::max(0.0, d));
-    }
-  }
-  return best;
 }
 
 }  // namespace tauex::geometry

@@ -126,7 +126,6 @@ TEST_F(CollisionTest, CapsuleSphereMatchesClosedForm) {
     if (r.kind == ContactKind::kSelf) continue;
     if (std::abs(closed) < 1e-6) continue;
     EXPECT_EQ(r.kind == ContactKind::kObstacle, closed < 0) << "closed-form distance " << closed;
-    EXPECT_NEAR(sc.obstacleDistance(q), std::max(0.0, closed), 1e-4);
     (closed < 0 ? hits : misses)++;
   }
   EXPECT_GT(hits, 20);
@@ -159,9 +158,6 @@ TEST_F(CollisionTest, CapsuleBoxMatchesIndependentDistance) {
     // The independent distance is exact outside the box only, so keep clear of the boundary.
     if (std::abs(closed) < 1e-3) continue;
     EXPECT_EQ(r.kind == ContactKind::kObstacle, closed < 0) << "independent distance " << closed;
-    if (closed > 0) {
-      EXPECT_NEAR(sc.obstacleDistance(q), closed, 1e-3);
-    }
     (closed < 0 ? hits : misses)++;
   }
   EXPECT_GT(hits, 20);
@@ -190,14 +186,10 @@ TEST_F(CollisionTest, MeshBoxAgreesWithPrimitiveBox) {
   int hits = 0, disagreements = 0;
   for (int i = 0; i < 400; ++i) {
     const VecX q = randomConfiguration(rng);
-    const double d = a.obstacleDistance(q);
     const bool ca = a.inCollision(q), cb = b.inCollision(q);
     // A capsule wholly inside the mesh touches no triangle: only compare away from that case.
     if (ca != cb) ++disagreements;
     hits += ca ? 1 : 0;
-    if (d > 1e-3) {
-      EXPECT_FALSE(cb);
-    }
   }
   EXPECT_GT(hits, 10);
   EXPECT_LE(disagreements, 2);
@@ -241,7 +233,6 @@ TEST_F(CollisionTest, FourSpheresStartIsFree) {
   const SceneCollision sc(model_, s);
   VecX start = Eigen::Map<const VecX>(s->start.data(), 6);
   EXPECT_FALSE(sc.inCollision(start));
-  EXPECT_GT(sc.obstacleDistance(start), 0.0);
 }
 
 TEST_F(CollisionTest, ConcurrentQueriesAgreeWithSequential) {

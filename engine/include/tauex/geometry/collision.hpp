@@ -51,10 +51,6 @@ class SceneCollision {
   /// The same checks on capsules already posed in W (as robot::worldCapsules gives them).
   CollisionReport check(const std::vector<robot::WorldCapsule>& capsules) const;
 
-  /// Smallest distance [m] between any robot capsule and any obstacle at q (FCL distance
-  /// queries); 0 when they touch or overlap; +∞ for a scene without obstacles.
-  double obstacleDistance(const VecX& q) const;
-
   const robot::RobotModel& model() const { return *model_; }
   const Scene& scene() const { return *scene_; }
 
