@@ -97,10 +97,6 @@ void SensorCoverage::setMarkedCells(bool on) {
   g_marked_cells.store(on);
 }
 
-bool SensorCoverage::markedCells() {
-  return g_marked_cells.load();
-}
-
 std::vector<ElementId> SensorCoverage::covered(const VecX& q) const {
   const map::Scan scan = sensor_->scan(q);
   const bool marked = g_marked_cells.load(std::memory_order_relaxed);

@@ -131,7 +131,6 @@ TEST(SensorCoverage, MarkedCellsAreTheSortedDistinctSamples) {
   auto g = std::make_shared<GoalRegion>(e1.coverage_goal, 0.04);
   auto caster = std::make_shared<sensor::SceneRayCaster>(e1);
   const SensorCoverage f(std::make_shared<sensor::RangeSensor>(model, caster, e1.X_WB), g);
-  ASSERT_TRUE(SensorCoverage::markedCells());
   Rng rng(2);
   std::size_t cells = 0;
   for (int i = 0; i < 40; ++i) {

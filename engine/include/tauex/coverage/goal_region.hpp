@@ -65,7 +65,6 @@ class SensorCoverage final : public CoverageFunction {
   /// each cell the first time a ray sample falls in it, then sorting the distinct cells (on, the
   /// default), or sorting every sample and dropping repeats (off). The same cells either way.
   static void setMarkedCells(bool on);
-  static bool markedCells();
 
  private:
   std::shared_ptr<const sensor::RangeSensor> sensor_;
