@@ -530,26 +530,24 @@ StudyRunTrace readRunTrace(const std::string& path) {
     t.points.push_back(p);
   }
   TAUEX_CHECK(columns, ErrorCode::kParseError, path, "no column header: not a study run file");
+  const auto real = [&](const std::string& key) {
+    return parseReal(fieldOf(header, key, path), path + ": " + key);
+  };
   t.key.algorithm = fieldOf(header, "algorithm", path);
   t.key.scene = fieldOf(header, "scene", path);
   t.key.seed = parseSeed(fieldOf(header, "seed", path), path + ": seed");
   t.config = fieldOf(header, "config", path);
   t.stop_reason = fieldOf(header, "stop_reason", path);
-  t.steps = static_cast<int>(parseReal(fieldOf(header, "steps", path), path + ": steps"));
-  t.energy = parseReal(fieldOf(header, "energy", path), path + ": energy");
-  t.energy_max = parseReal(fieldOf(header, "energy_max", path), path + ": energy_max");
-  t.time_s = parseReal(fieldOf(header, "time_s", path), path + ": time_s");
-  t.explored = parseReal(fieldOf(header, "explored", path), path + ": explored");
-  t.wall_time_s = parseReal(fieldOf(header, "wall_time_s", path), path + ": wall_time_s");
-  if (header.count("scans") == 1) {
-    t.scans = static_cast<int>(parseReal(header.at("scans"), path + ": scans"));
-  }
-  if (header.count("max_torque_ratio") == 1) {
-    t.max_torque_ratio = parseReal(header.at("max_torque_ratio"), path + ": max_torque_ratio");
-  }
+  t.steps = static_cast<int>(real("steps"));
+  t.energy = real("energy");
+  t.energy_max = real("energy_max");
+  t.time_s = real("time_s");
+  t.explored = real("explored");
+  t.wall_time_s = real("wall_time_s");
+  if (header.count("scans") == 1) t.scans = static_cast<int>(real("scans"));
+  if (header.count("max_torque_ratio") == 1) t.max_torque_ratio = real("max_torque_ratio");
   for (const auto& [key, value] : header) {
-    if (key.rfind("metric.", 0) == 0)
-      t.metrics[key.substr(7)] = parseReal(value, path + ": " + key);
+    if (key.rfind("metric.", 0) == 0) t.metrics[key.substr(7)] = real(key);
   }
   return t;
 }

@@ -74,16 +74,13 @@ std::vector<VecX> pathFromCsv(const std::string& text, const std::string& where)
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::vector<double> values;
-    bool numeric = true;
-    std::size_t bad_column = 0;
-    std::size_t start = 0;
-    while (true) {
+    std::size_t bad_column = 0;  // 1-based column of the first field that is not a number
+    for (std::size_t start = 0;;) {
       const std::size_t comma = line.find(',', start);
       const std::string field =
           line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       double v = 0.0;
       if (!parseNumber(field, v)) {
-        numeric = false;
         bad_column = start + 1;
         break;
       }
@@ -91,12 +88,10 @@ std::vector<VecX> pathFromCsv(const std::string& text, const std::string& where)
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
-    if (!numeric && first_content) {  // a header line
-      first_content = false;
-      continue;
-    }
+    const bool header = bad_column != 0 && first_content;
     first_content = false;
-    TAUEX_CHECK(numeric, ErrorCode::kParseError, at(where, line_no, bad_column),
+    if (header) continue;
+    TAUEX_CHECK(bad_column == 0, ErrorCode::kParseError, at(where, line_no, bad_column),
                 "expected a finite number");
     if (!path.empty()) {
       TAUEX_CHECK(values.size() == static_cast<std::size_t>(path.front().size()),
