@@ -276,32 +276,6 @@ MapVolumes OccupancyMap::volumes() const {
   return v;
 }
 
-MapVolumes OccupancyMap::octreeVolumes() const {
-  MapVolumes v;
-  const Vec3& lo = config_.workspace_min;
-  const Vec3& hi = config_.workspace_max;
-  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
-    // Leaf box from its key and depth, in double (coordinates are floats in OctoMap).
-    const int level = static_cast<int>(tree_->getTreeDepth()) - static_cast<int>(it.getDepth());
-    const double size = config_.resolution * static_cast<double>(1 << level);
-    const octomap::OcTreeKey k = it.getIndexKey();
-    double vol = 1.0;
-    for (int a = 0; a < 3; ++a) {
-      const double c0 =
-          (static_cast<double>(k[static_cast<unsigned>(a)]) - 32768.0) * config_.resolution;
-      vol *= std::max(0.0, std::min(c0 + size, hi[a]) - std::max(c0, lo[a]));
-    }
-    if (tree_->isNodeOccupied(*it)) {
-      v.occupied += vol;
-    } else {
-      v.free += vol;
-    }
-  }
-  v.unknown = workspaceVolume() - v.free - v.occupied;
-  v.explored = initial_unknown_ - v.unknown;
-  return v;
-}
-
 void OccupancyMap::writeBinary(const std::string& path) const {
   TAUEX_CHECK(tree_->writeBinaryConst(path), ErrorCode::kIoError, path,
               "cannot write the .bt file");

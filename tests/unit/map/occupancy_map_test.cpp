@@ -1,5 +1,6 @@
 #include "tauex/map/occupancy_map.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -39,10 +40,33 @@ std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "/tauex_map_" + name;
 }
 
+// The volumes of `m` recomputed from its octree's leaves (their sizes, clipped to the box).
+MapVolumes octreeVolumes(const OccupancyMap& m) {
+  MapVolumes v;
+  const MapConfig& c = m.config();
+  const octomap::OcTree& tree = m.octree();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    // Leaf box from its key and depth, in double (coordinates are floats in OctoMap).
+    const int level = static_cast<int>(tree.getTreeDepth()) - static_cast<int>(it.getDepth());
+    const double size = c.resolution * static_cast<double>(1 << level);
+    const octomap::OcTreeKey k = it.getIndexKey();
+    double vol = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double c0 = (static_cast<double>(k[static_cast<unsigned>(a)]) - 32768.0) * c.resolution;
+      vol *=
+          std::max(0.0, std::min(c0 + size, c.workspace_max[a]) - std::max(c0, c.workspace_min[a]));
+    }
+    (tree.isNodeOccupied(*it) ? v.occupied : v.free) += vol;
+  }
+  v.unknown = m.workspaceVolume() - v.free - v.occupied;
+  v.explored = m.initialUnknownVolume() - v.unknown;
+  return v;
+}
+
 void expectVolumesConsistent(const OccupancyMap& m) {
   const MapVolumes v = m.volumes();
   EXPECT_NEAR(v.unknown + v.free + v.occupied, m.workspaceVolume(), 1e-9);
-  const MapVolumes o = m.octreeVolumes();
+  const MapVolumes o = octreeVolumes(m);
   EXPECT_NEAR(o.free, v.free, 1e-9);
   EXPECT_NEAR(o.occupied, v.occupied, 1e-9);
   EXPECT_NEAR(o.unknown, v.unknown, 1e-9);

@@ -91,8 +91,6 @@ class OccupancyMap {
   /// Volumes [m³] from the dense mirror, updated with every change: unknown + free + occupied =
   /// the workspace volume; explored = initially unknown volume that is no longer unknown.
   MapVolumes volumes() const;
-  /// The same volumes recomputed from the octree's leaves (their sizes, clipped to the box).
-  MapVolumes octreeVolumes() const;
   /// Volume of the workspace box [m³].
   double workspaceVolume() const;
   /// Volume unknown at the start (the workspace minus the safe region's cells) [m³].
