@@ -47,11 +47,13 @@ class CyclicView {
   double min_gain_ = 0.0;
 };
 
-// Runs `pass` over the tour until a pass moves nothing; `pass` returns the moves it made.
+// Runs pass(view, n) over the tour's n positions until it moves nothing; it returns its moves.
 template <typename Pass>
-std::size_t untilNoMove(Pass pass) {
+std::size_t untilNoMove(const MatX& w, const std::vector<std::size_t>& order, TourKind kind,
+                        Pass pass) {
+  const CyclicView view(w, order, kind);
   std::size_t moves = 0;
-  while (const std::size_t made = pass()) moves += made;
+  while (const std::size_t made = pass(view, view.size())) moves += made;
   return moves;
 }
 
@@ -86,9 +88,7 @@ std::vector<std::size_t> nearestNeighbourTour(const MatX& w, std::size_t start) 
 }
 
 std::size_t improveTwoOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
-  const CyclicView view(w, order, kind);
-  const std::size_t n = view.size();
-  return untilNoMove([&] {
+  return untilNoMove(w, order, kind, [&](const CyclicView& view, std::size_t n) {
     std::size_t moves = 0;
     for (std::size_t i = 1; i + 1 < n; ++i) {
       for (std::size_t j = i + 1; j < n; ++j) {
@@ -107,9 +107,7 @@ std::size_t improveTwoOpt(const MatX& w, std::vector<std::size_t>& order, TourKi
 }
 
 std::size_t improveOrOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
-  const CyclicView view(w, order, kind);
-  const std::size_t n = view.size();
-  return untilNoMove([&] {
+  return untilNoMove(w, order, kind, [&](const CyclicView& view, std::size_t n) {
     std::size_t moves = 0;
     for (std::size_t length = 1; length <= 3; ++length) {
       for (std::size_t i = 1; i + length <= n; ++i) {
@@ -144,9 +142,7 @@ std::size_t improveOrOpt(const MatX& w, std::vector<std::size_t>& order, TourKin
 }
 
 std::size_t improveOrThreeOpt(const MatX& w, std::vector<std::size_t>& order, TourKind kind) {
-  const CyclicView view(w, order, kind);
-  const std::size_t n = view.size();
-  return untilNoMove([&] {
+  return untilNoMove(w, order, kind, [&](const CyclicView& view, std::size_t n) {
     std::size_t moves = 0;
     // Segments S2 = positions [i, j) and S3 = [j, k) swap: prev S2 S3 next → prev S3 S2 next.
     for (std::size_t i = 1; i + 1 < n; ++i) {
