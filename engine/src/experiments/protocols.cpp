@@ -5,11 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <string>
 
 #include "tauex/core/error.hpp"
 #include "tauex/core/parallel.hpp"
-#include "tauex/cost/energy.hpp"
 #include "tauex/cost/factory.hpp"
 #include "tauex/cost/ista.hpp"
 #include "tauex/experiments/statistics.hpp"

@@ -131,16 +131,15 @@ TwoSampleTest mannWhitneyU(const std::vector<double>& x, const std::vector<doubl
   pooled.insert(pooled.end(), y.begin(), y.end());
   const std::vector<double> ranks = averageRanks(pooled);
   TwoSampleTest t;
-  t.n_x = static_cast<int>(x.size());
-  t.n_y = static_cast<int>(y.size());
   double rank_sum = 0;
   for (std::size_t i = 0; i < x.size(); ++i) rank_sum += ranks[i];
-  const double nx = t.n_x, ny = t.n_y, n = nx + ny;
+  const int size_x = static_cast<int>(x.size()), size_y = static_cast<int>(y.size());
+  const double nx = size_x, ny = size_y, n = nx + ny;
   t.statistic = rank_sum - nx * (nx + 1) / 2;
   t.effect = t.statistic / (nx * ny);
   const double ties = tieSum(pooled);
-  if (ties == 0 && std::min(t.n_x, t.n_y) <= 8) {
-    const std::vector<double> counts = exactUCounts(t.n_x, t.n_y);
+  if (ties == 0 && std::min(size_x, size_y) <= 8) {
+    const std::vector<double> counts = exactUCounts(size_x, size_y);
     const auto u = static_cast<std::size_t>(std::llround(t.statistic));
     double total = 0, below = 0, above = 0;
     for (std::size_t k = 0; k < counts.size(); ++k) {

@@ -161,7 +161,8 @@ class Importer {
         const Attachment child_at{at.joint, X_PJ * heldMotion(*joint, q)};
         // Frames without mass (tool flanges, sensor frames) carry nothing to fold.
         if (at.joint >= 0 && child->inertial && child->inertial->mass != 0.0) {
-          fold(*child, child_at);
+          LinkInertia& target = chain_.joints[static_cast<std::size_t>(at.joint)].inertia;
+          target = combine(target, inertiaIn(*child, child_at.X_AL));
         }
         visit(*child, child_at);
         continue;
@@ -265,11 +266,6 @@ class Importer {
     j.inertia = inertiaIn(child, Pose::Identity());
     chain_.joints.push_back(std::move(j));
     return static_cast<int>(chain_.joints.size()) - 1;
-  }
-
-  void fold(const urdf::Link& link, const Attachment& at) {
-    LinkInertia& target = chain_.joints[static_cast<std::size_t>(at.joint)].inertia;
-    target = combine(target, inertiaIn(link, at.X_AL));
   }
 
   void addCollision(const urdf::Link& link, const Attachment& at) {

@@ -31,8 +31,6 @@ PairedTest wilcoxonSignedRank(const std::vector<double>& x, const std::vector<do
 
 /// An unpaired two-sided significance test of two independent samples.
 struct TwoSampleTest {
-  int n_x = 0;           ///< size of the first sample
-  int n_y = 0;           ///< size of the second sample
   double statistic = 0;  ///< U of the first sample: pairs (x_i, y_j) with x_i > y_j, ties ½
   double effect = 0.5;   ///< U / (n_x·n_y): the probability that an x exceeds a y (ties ½)
   double z = 0;          ///< normal score of U (0 for the exact test)
