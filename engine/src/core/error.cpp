@@ -19,14 +19,8 @@ const char* errorCodeName(ErrorCode code) {
   return "error";
 }
 
-namespace {
-std::string compose(const std::string& where, const std::string& message) {
-  return where.empty() ? message : where + ": " + message;
-}
-}  // namespace
-
 Error::Error(ErrorCode code, std::string where, const std::string& message)
-    : std::runtime_error(compose(where, message)),
+    : std::runtime_error(where.empty() ? message : where + ": " + message),
       code_(code),
       where_(std::move(where)),
       detail_(message) {}

@@ -88,9 +88,7 @@ std::vector<double> JsonReader::numbers(const std::string& key) {
   TAUEX_CHECK(v.is_array(), code_, pathOf(key),
               std::string("must be an array of numbers, got ") + v.type_name());
   std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    out.push_back(asNumber(v[i], pathOf(key) + "[" + std::to_string(i) + "]", code_));
-  }
+  for (const auto& [item, where] : array(key)) out.push_back(asNumber(*item, where, code_));
   return out;
 }
 
