@@ -97,7 +97,7 @@ TEST(DenseGridTest, TraversalVisitsTheCellsAlongTheRayInOrder) {
 
 TEST(DenseGridTest, InterleavedRaysVisitEachRaysCellsAsOneRayAtATime) {
   // Up to 8 rays at once: per ray the same cells and the same depths, to the last bit, as
-  // traverseGrid, also when some rays are stopped early and others miss the grid.
+  // DenseGrid::traverse, also when some rays are stopped early and others miss the grid.
   const DenseGrid g = grid();
   const std::array<int, 3> size = {g.size(0), g.size(1), g.size(2)};
   using Visit = std::tuple<int, double, double>;
@@ -113,11 +113,10 @@ TEST(DenseGridTest, InterleavedRaysVisitEachRaysCellsAsOneRayAtATime) {
       d[k] = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
       if (k == 3) d[k][1] = 0.0;  // parallel to a face
       stop_after[k] = k % 3 == 0 ? 4 : 1000;
-      traverseGrid(g.origin(), g.resolution(), size, o, d[k], 0.0, t1,
-                   [&](int li, double a, double b) {
-                     one[k].emplace_back(li, a, b);
-                     return one[k].size() < stop_after[k];
-                   });
+      g.traverse(o, d[k], 0.0, t1, [&](int li, double a, double b) {
+        one[k].emplace_back(li, a, b);
+        return one[k].size() < stop_after[k];
+      });
     }
     traverseGridRays<8>(g.origin(), g.resolution(), size, o, d, count, t1,
                         [&](int k, int li, double a, double b) {

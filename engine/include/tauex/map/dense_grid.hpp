@@ -19,20 +19,13 @@ struct CellIndex {
   int z = 0;
 };
 
-/// Amanatides–Woo traversal of the ray p(t) = o + t·d, t in [t0, t1], through the box grid of
-/// size[0] × size[1] × size[2] cells of edge `resolution` [m] with its corner at `origin` (W):
-/// calls f(linear, t_in, t_out) for every cell crossed, in order (linear = x + size[0]·(y +
-/// size[1]·z)), with the part [t_in, t_out] of the ray inside it, until f returns false, the ray
-/// leaves the grid or reaches t1. Returns false iff f stopped it. DenseGrid::traverse on a
-/// grid's own cells; coarser grids over the same box use it too.
-template <typename F>
-bool traverseGrid(const Vec3& origin, double resolution, const std::array<int, 3>& size,
-                  const Vec3& o, const Vec3& d, double t0, double t1, F&& f);
-
-/// traverseGrid for up to N rays o + t·d[k] (k < count ≤ N) at once, t in [0, t1], their steps
-/// interleaved so that the processor overlaps them: calls f(k, linear, t_in, t_out) for every
-/// cell of ray k, in order along each ray (the same cells and depths as traverseGrid), until f
-/// returns false for that ray, it leaves the grid or reaches t1.
+/// Amanatides–Woo traversal of up to N rays o + t·d[k] (k < count ≤ N) at once, t in [0, t1],
+/// through the box grid of size[0] × size[1] × size[2] cells of edge `resolution` [m] with its
+/// corner at `origin` (W), their steps interleaved so that the processor overlaps them: calls
+/// f(k, linear, t_in, t_out) for every cell of ray k crossed, in order along each ray (linear =
+/// x + size[0]·(y + size[1]·z)), with the part [t_in, t_out] of the ray inside it, until f
+/// returns false for that ray, it leaves the grid or reaches t1. Per ray the same cells and
+/// depths as DenseGrid::traverse on a grid of that box; coarser grids over the box use it too.
 template <int N, typename F>
 void traverseGridRays(const Vec3& origin, double resolution, const std::array<int, 3>& size,
                       const Vec3& o, const Vec3* d, int count, double t1, F&& f);
@@ -120,8 +113,8 @@ class DenseGrid {
 
 namespace detail {
 
-/// One ray's Amanatides–Woo march (traverseGrid): the current cell and the depths at which the
-/// ray leaves it along each axis.
+/// One ray's Amanatides–Woo march (DenseGrid::traverse): the current cell and the depths at which
+/// the ray leaves it along each axis.
 struct GridMarch {
   int li = 0;                 ///< linear index of the current cell
   int stride[3] = {0, 0, 0};  ///< change of li per step along each axis
@@ -193,10 +186,9 @@ struct GridMarch {
 }  // namespace detail
 
 template <typename F>
-bool traverseGrid(const Vec3& origin, double resolution, const std::array<int, 3>& size,
-                  const Vec3& o, const Vec3& d, double t0, double t1, F&& f) {
+bool DenseGrid::traverse(const Vec3& o, const Vec3& d, double t0, double t1, F&& f) const {
   detail::GridMarch m;
-  if (!m.start(origin, resolution, size, o, d, t0, t1)) return true;
+  if (!m.start(origin_, resolution_, size_, o, d, t0, t1)) return true;
   while (true) {
     const int a = m.axis();
     const double t_out = m.tOut(a);
@@ -226,11 +218,6 @@ void traverseGridRays(const Vec3& origin, double resolution, const std::array<in
       }
     }
   }
-}
-
-template <typename F>
-bool DenseGrid::traverse(const Vec3& o, const Vec3& d, double t0, double t1, F&& f) const {
-  return traverseGrid(origin_, resolution_, size_, o, d, t0, t1, std::forward<F>(f));
 }
 
 }  // namespace tauex::map
