@@ -136,9 +136,7 @@ StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
     double reference = 0.0;
     for (const auto& algorithm : d.algorithms) {
       const std::vector<const StudyRunTrace*> cell = runsOf(r, algorithm, scene);
-      StudyCurve c;
-      c.algorithm = algorithm;
-      c.scene = scene;
+      StudyCurve c{algorithm, scene, {}, {}};
       for (const auto* t : cell) ++c.stop_reasons[t->stop_reason];
       for (const double b : d.budgets) {
         std::vector<double> volumes;
@@ -175,17 +173,14 @@ StudyResults aggregateStudy(const ExplorationStudyDefinition& d,
         mean_curve.emplace_back(e, sum / static_cast<double>(cell.size()));
       }
       for (const double f : kFractions) {
-        StudyThreshold th;
-        th.algorithm = algorithm;
-        th.scene = scene;
-        th.fraction = f;
-        for (const auto& [e, v] : mean_curve) {
-          if (reference > 0 && v >= f * reference) {
-            th.reached = true;
-            th.energy = e;
-            th.budget = e / d.energy_unit;
-            break;
-          }
+        StudyThreshold th{algorithm, scene, f};
+        const auto at = std::find_if(mean_curve.begin(), mean_curve.end(), [&](const auto& point) {
+          return reference > 0 && point.second >= f * reference;
+        });
+        th.reached = at != mean_curve.end();
+        if (th.reached) {
+          th.energy = at->first;
+          th.budget = at->first / d.energy_unit;
         }
         r.thresholds.push_back(th);
       }
